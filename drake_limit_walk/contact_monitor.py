@@ -1,0 +1,81 @@
+"""`ContactMonitor`: which sole corners touch the ground, and whether anything else does.
+
+    contact_results ──► ContactMonitor ──► sole_corner_normal_forces, non_sole_normal_force
+
+A "fall", in this package, is any contact between the ground and a robot geometry other than the
+eight sole-corner spheres (or a torso tilt beyond 30°, which the metrics check separately).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from pydrake.common.value import AbstractValue
+from pydrake.geometry import SceneGraph
+from pydrake.multibody.plant import ContactResults, MultibodyPlant
+from pydrake.multibody.tree import ModelInstanceIndex
+from pydrake.systems.framework import BasicVector, Context, LeafSystem
+
+from drake_limit_walk.robot import SIDES, corner_frame_names
+
+
+def corner_order() -> list[str]:
+    """Corner names in the order of `sole_corner_normal_forces`: left fl fr bl br, right ..."""
+    return [name for side in SIDES for name in corner_frame_names(side)]
+
+
+class ContactMonitor(LeafSystem):
+    """Normal forces on the sole-corner spheres and on every other robot geometry.
+
+    Input ports:
+        contact_results: the plant's ContactResults (point contact).
+    Output ports:
+        sole_corner_normal_forces: normal force on each of the 8 corner spheres [N], in
+            `corner_order()`.
+        non_sole_normal_force: total normal force on all other robot geometries [N] (> 0: fall).
+    """
+
+    def __init__(self, plant: MultibodyPlant, scene_graph: SceneGraph, instance: ModelInstanceIndex):
+        super().__init__()
+        inspector = scene_graph.model_inspector()
+        corner_index = {f"{name}_sphere": i for i, name in enumerate(corner_order())}
+        # Geometry id -> corner index (0..7) or -1 for any other robot geometry.
+        self._slot: dict = {}
+        for b in plant.GetBodyIndices(instance):
+            for gid in plant.GetCollisionGeometriesForBody(plant.get_body(b)):
+                name = inspector.GetName(gid).split("::")[-1]
+                self._slot[gid] = corner_index.get(name, -1)
+        found = sorted(i for i in self._slot.values() if i >= 0)
+        if found != list(range(8)):
+            raise ValueError(
+                "the robot model must have the 8 collision spheres "
+                f"{sorted(corner_index)}; found {len(found)}"
+            )
+        self._contact = self.DeclareAbstractInputPort(
+            "contact_results", AbstractValue.Make(ContactResults())
+        )
+        self.DeclareVectorOutputPort("sole_corner_normal_forces", 8, self._calc_corners)
+        self.DeclareVectorOutputPort("non_sole_normal_force", 1, self._calc_other)
+
+    def _forces(self, context: Context) -> tuple[np.ndarray, float]:
+        results: ContactResults = self._contact.Eval(context)
+        corners = np.zeros(8)
+        other = 0.0
+        for i in range(results.num_point_pair_contacts()):
+            info = results.point_pair_contact_info(i)
+            pair = info.point_pair()
+            fn = abs(float(np.dot(info.contact_force(), pair.nhat_BA_W)))
+            for gid in (pair.id_A, pair.id_B):
+                slot = self._slot.get(gid)
+                if slot is None:
+                    continue
+                if slot >= 0:
+                    corners[slot] += fn
+                else:
+                    other += fn
+        return corners, other
+
+    def _calc_corners(self, context: Context, output: BasicVector) -> None:
+        output.SetFromVector(self._forces(context)[0])
+
+    def _calc_other(self, context: Context, output: BasicVector) -> None:
+        output.SetFromVector([self._forces(context)[1]])

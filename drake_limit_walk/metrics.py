@@ -1,0 +1,137 @@
+"""Metrics of one run (``metrics.json``, a stable interface) and derived time series.
+
+`derived_series(plant, logs)` adds kinematic series computed from the logged plant state:
+sole-corner heights, torso tilt and yaw, knee angles. `compute_metrics` turns the logs into the
+keys of ``docs/architecture.md`` (SI units); a key that does not apply to a run (e.g. the IK's
+cost in a servo-only run) is ``None`` (``null`` in JSON), never left out.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from pydrake.multibody.plant import MultibodyPlant
+
+from drake_limit_walk.contact_monitor import corner_order
+from drake_limit_walk.robot import ROOT_BODY, SIDES
+
+# Torso tilt beyond which a run counts as fallen [rad].
+FALL_TILT = np.deg2rad(30.0)
+# Normal force above which a geometry counts as touching the ground [N].
+CONTACT_FORCE_THRESHOLD = 1e-3
+# Knee angle at or below which a knee counts as stretched [rad].
+STRETCHED_KNEE = np.deg2rad(3.0)
+
+METRIC_KEYS = (
+    "fell",
+    "fall_time_s",
+    "duration_s",
+    "distance_x_m",
+    "distance_y_m",
+    "yaw_change_rad",
+    "mean_velocity_x_mps",
+    "mean_velocity_y_mps",
+    "mean_yaw_rate_radps",
+    "com_height_mean_m",
+    "com_height_min_m",
+    "com_height_max_m",
+    "com_max_displacement_m",
+    "stance_knee_min_deg",
+    "stretched_knee_fraction",
+    "corners_in_contact_min",
+    "max_com_gap_m",
+    "max_com_gap_z_m",
+    "max_foot_task_error_m",
+    "zmp_outside_support_fraction",
+    "steps_taken",
+    "ik_solves_per_tick_mean",
+    "ik_time_per_tick_median_ms",
+    "wall_time_s",
+    "real_time_factor",
+)
+
+
+def derived_series(plant: MultibodyPlant, logs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """Kinematic series from the logged state: corner heights [m], torso tilt/yaw [rad], knees [rad]."""
+    context = plant.CreateDefaultContext()
+    nq = plant.num_positions()
+    corners = [plant.GetFrameByName(n) for n in corner_order()]
+    body = plant.GetBodyByName(ROOT_BODY)
+    knees = [plant.GetJointByName(f"{s}_knee_flexion_joint") for s in SIDES]
+    n = len(logs["t"])
+    corner_z = np.zeros((n, 8))
+    tilt = np.zeros(n)
+    yaw = np.zeros(n)
+    knee = np.zeros((n, 2))
+    for k in range(n):
+        plant.SetPositions(context, logs["state"][k, :nq])
+        for i, frame in enumerate(corners):
+            corner_z[k, i] = frame.CalcPoseInWorld(context).translation()[2]
+        R = plant.EvalBodyPoseInWorld(context, body).rotation().matrix()
+        tilt[k] = np.arccos(np.clip(R[2, 2], -1.0, 1.0))
+        yaw[k] = np.arctan2(R[1, 0], R[0, 0])
+        knee[k] = [j.get_angle(context) for j in knees]
+    return {"corner_heights": corner_z, "torso_tilt": tilt, "torso_yaw": yaw, "knee_angles": knee}
+
+
+def _window_start(t: np.ndarray, fraction: float) -> int:
+    t0 = t[-1] - fraction * (t[-1] - t[0])
+    return int(np.searchsorted(t, t0))
+
+
+def compute_metrics(
+    logs: dict[str, np.ndarray],
+    series: dict[str, np.ndarray],
+    *,
+    evaluation_fraction: float,
+    wall_time_s: float,
+    duration_s: float | None = None,
+    controller: dict[str, object] | None = None,
+) -> dict[str, object]:
+    """The run's metrics (see the module docstring); ``controller`` adds controller keys."""
+    t = logs["t"]
+    com = logs["com_position"]
+    forces = logs["corner_forces"]
+    other = logs["non_sole_force"][:, 0]
+    tilt = series["torso_tilt"]
+    fallen = (other > CONTACT_FORCE_THRESHOLD) | (tilt > FALL_TILT)
+    fall_index = int(np.argmax(fallen)) if fallen.any() else None
+    yaw = np.unwrap(series["torso_yaw"])
+    k0 = _window_start(t, evaluation_fraction)
+    window = max(t[-1] - t[k0], 1e-9)
+    in_contact = forces > CONTACT_FORCE_THRESHOLD
+    # A foot is in stance when all four of its corners carry load.
+    stance = np.stack([in_contact[:, 4 * i : 4 * i + 4].all(axis=1) for i in range(2)], axis=1)
+    knees = series["knee_angles"]
+    stance_knees = knees[stance]
+    m: dict[str, object] = {key: None for key in METRIC_KEYS}
+    m.update(
+        fell=bool(fall_index is not None),
+        fall_time_s=None if fall_index is None else float(t[fall_index]),
+        duration_s=float(t[-1] - t[0] if duration_s is None else duration_s),
+        distance_x_m=float(com[-1, 0] - com[0, 0]),
+        distance_y_m=float(com[-1, 1] - com[0, 1]),
+        yaw_change_rad=float(yaw[-1] - yaw[0]),
+        mean_velocity_x_mps=float((com[-1, 0] - com[k0, 0]) / window),
+        mean_velocity_y_mps=float((com[-1, 1] - com[k0, 1]) / window),
+        mean_yaw_rate_radps=float((yaw[-1] - yaw[k0]) / window),
+        com_height_mean_m=float(com[:, 2].mean()),
+        com_height_min_m=float(com[:, 2].min()),
+        com_height_max_m=float(com[:, 2].max()),
+        com_max_displacement_m=float(np.linalg.norm(com - com[0], axis=1).max()),
+        stance_knee_min_deg=float(np.rad2deg(stance_knees.min())) if stance_knees.size else None,
+        stretched_knee_fraction=(
+            float(np.mean(stance_knees <= STRETCHED_KNEE)) if stance_knees.size else None
+        ),
+        corners_in_contact_min=int(in_contact[1:].sum(axis=1).min()) if len(t) > 1 else None,
+        wall_time_s=float(wall_time_s),
+        real_time_factor=(
+            float((t[-1] - t[0] if duration_s is None else duration_s) / wall_time_s)
+            if wall_time_s > 0 else None
+        ),
+    )
+    if controller:
+        unknown = set(controller) - set(METRIC_KEYS)
+        if unknown:
+            raise KeyError(f"controller metrics {sorted(unknown)} are not metric keys")
+        m.update(controller)
+    return m

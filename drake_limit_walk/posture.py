@@ -1,0 +1,213 @@
+"""Standing postures and the COM-height workspace of mighty, by Drake's `InverseKinematics`.
+
+These are *offline* helpers (a nonlinear program per call, solved by SNOPT from the wheel): the
+initial state of a simulation, and the oracle the tests compare the package's own IK against.
+
+The standing geometry used everywhere: sole frames flat on z = 0 at x = 0 and y = ±d/2
+(d = 0.084 m, the model's foot spacing), the torso ("body") upright, the arms at the nominal
+posture (zero).
+"""
+
+from __future__ import annotations
+
+import dataclasses as dc
+
+import numpy as np
+from pydrake.math import RigidTransform, RotationMatrix
+from pydrake.multibody.inverse_kinematics import ComPositionConstraint, InverseKinematics
+from pydrake.multibody.plant import MultibodyPlant
+from pydrake.solvers import Solve
+from pydrake.systems.framework import Context
+
+from drake_limit_walk.robot import (
+    FOOT_SPACING,
+    ROOT_BODY,
+    SIDES,
+    corner_frame_names,
+    leg_joint_names,
+    sole_frame_name,
+)
+
+
+def default_sole_poses(foot_spacing: float = FOOT_SPACING) -> dict[str, RigidTransform]:
+    """World poses of the two sole frames when standing: flat, at x = 0, y = ±d/2."""
+    return {
+        "left": RigidTransform([0.0, foot_spacing / 2, 0.0]),
+        "right": RigidTransform([0.0, -foot_spacing / 2, 0.0]),
+    }
+
+
+def support_center(plant: MultibodyPlant, sole_poses: dict[str, RigidTransform]) -> np.ndarray:
+    """Centre of the sole corners of both feet in the world for the given sole poses [m]."""
+    context = plant.CreateDefaultContext()
+    points = []
+    for side in SIDES:
+        sole = plant.GetFrameByName(sole_frame_name(side))
+        for name in corner_frame_names(side):
+            X_SC = plant.GetFrameByName(name).CalcPose(context, sole)
+            points.append(sole_poses[side].multiply(X_SC.translation()))
+    return np.mean(points, axis=0)
+
+
+def _support_box(plant: MultibodyPlant, sole_poses: dict[str, RigidTransform]):
+    context = plant.CreateDefaultContext()
+    points = []
+    for side in SIDES:
+        sole = plant.GetFrameByName(sole_frame_name(side))
+        for name in corner_frame_names(side):
+            X_SC = plant.GetFrameByName(name).CalcPose(context, sole)
+            points.append(sole_poses[side].multiply(X_SC.translation()))
+    points = np.array(points)
+    return points.min(axis=0), points.max(axis=0)
+
+
+@dc.dataclass
+class _Problem:
+    ik: InverseKinematics
+    q: object
+    com: object
+
+
+def _standing_problem(
+    plant: MultibodyPlant, sole_poses: dict[str, RigidTransform], torso_tolerance: float
+) -> _Problem:
+    ik = InverseKinematics(plant, with_joint_limits=True)
+    world = plant.world_frame()
+    # Soles: three corner points each, exact (an orientation constraint with a zero bound has a
+    # zero gradient at its solution, which SNOPT reports as infeasible).
+    context = plant.CreateDefaultContext()
+    for side in SIDES:
+        X = sole_poses[side]
+        sole = plant.GetFrameByName(sole_frame_name(side))
+        for name in corner_frame_names(side)[:3]:
+            corner = plant.GetFrameByName(name)
+            p_SC = corner.CalcPose(context, sole).translation()
+            p_WC = X.multiply(p_SC)
+            ik.AddPositionConstraint(sole, p_SC, world, p_WC, p_WC)
+    body = plant.GetBodyByName(ROOT_BODY).body_frame()
+    ik.AddOrientationConstraint(
+        world, RotationMatrix(), body, RotationMatrix(), max(torso_tolerance, 1e-4)
+    )
+    q = ik.q()
+    prog = ik.get_mutable_prog()
+    # Every joint that is not a leg joint (the arms) stays at its nominal (zero) posture.
+    leg = {n for s in SIDES for n in leg_joint_names(s)}
+    for j in plant.GetJointIndices():
+        joint = plant.get_joint(j)
+        if joint.num_positions() == 1 and joint.name() not in leg:
+            lo, hi = joint.position_lower_limits()[0], joint.position_upper_limits()[0]
+            nominal = float(np.clip(0.0, lo, hi))
+            prog.AddBoundingBoxConstraint(nominal, nominal, q[joint.position_start()])
+    com = prog.NewContinuousVariables(3, "p_WCcm")
+    constraint = ComPositionConstraint(plant, None, world, ik.context())
+    prog.AddConstraint(constraint, np.concatenate([q, com]))
+    return _Problem(ik, q, com)
+
+
+def _initial_guess(plant: MultibodyPlant, knee: float, base_height: float) -> np.ndarray:
+    """A bent-knee guess: hip and ankle pitch each half the knee angle (torso upright)."""
+    context = plant.CreateDefaultContext()
+    for side in SIDES:
+        names = leg_joint_names(side)
+        plant.GetJointByName(names[0]).set_angle(context, knee / 2)
+        plant.GetJointByName(names[3]).set_angle(context, knee)
+        plant.GetJointByName(names[4]).set_angle(context, knee / 2)
+    plant.SetFreeBodyPose(context, plant.GetBodyByName(ROOT_BODY), RigidTransform([0, 0, base_height]))
+    return plant.GetPositions(context)
+
+
+def SolveStandingPosture(
+    plant: MultibodyPlant,
+    com_height: float,
+    *,
+    com_xy: np.ndarray | None = None,
+    sole_poses: dict[str, RigidTransform] | None = None,
+) -> np.ndarray:
+    """Joint positions (full plant q) standing with soles flat and the COM at ``com_height``.
+
+    Args:
+        plant: a finalized mighty plant.
+        com_height: COM height above the soles [m].
+        com_xy: COM x, y in the world [m]; default the centre of the support polygon.
+        sole_poses: world poses of the sole frames; default `default_sole_poses()`.
+
+    Raises:
+        ValueError: the height cannot be reached with the soles flat and the torso upright.
+    """
+    if not np.isfinite(com_height) or com_height <= 0:
+        raise ValueError(f"com_height={com_height!r} must be a positive height in metres")
+    sole_poses = sole_poses or default_sole_poses()
+    if com_xy is None:
+        com_xy = support_center(plant, sole_poses)[:2]
+    problem = _standing_problem(plant, sole_poses, torso_tolerance=1e-4)
+    prog = problem.ik.get_mutable_prog()
+    target = np.array([com_xy[0], com_xy[1], com_height])
+    prog.AddBoundingBoxConstraint(target, target, problem.com)
+    guess = _initial_guess(plant, knee=0.8, base_height=com_height + 0.06)
+    prog.AddQuadraticErrorCost(1e-3 * np.eye(len(guess)), guess, problem.q)
+    prog.SetInitialGuess(problem.q, guess)
+    prog.SetInitialGuess(problem.com, target)
+    result = Solve(prog)
+    if not result.is_success():
+        raise ValueError(
+            f"com_height={com_height!r} m with COM xy {np.round(com_xy, 4).tolist()} is not "
+            "reachable with the soles flat and the torso upright"
+        )
+    return result.GetSolution(problem.q)
+
+
+def FindComHeightLimits(
+    plant: MultibodyPlant,
+    *,
+    sole_poses: dict[str, RigidTransform] | None = None,
+    torso_tolerance: float = 1e-4,
+    com_over_support: bool = True,
+) -> tuple[tuple[float, np.ndarray], tuple[float, np.ndarray]]:
+    """Lowest and highest COM height with the soles flat and the torso upright.
+
+    With ``com_over_support`` (default) the COM's ground projection must lie in the support
+    rectangle spanned by the sole corners (static balance: a posture the robot can stand in);
+    otherwise x and y are free (then the lowest "posture" folds the hips to 90 degrees with the
+    COM far behind the heels: reachable kinematically, not standable). Solved as two nonlinear programs (minimise / maximise z_Cm)
+    from a few initial guesses; the best feasible solution of each is returned.
+
+    Returns:
+        ((z_min, q_at_min), (z_max, q_at_max)) [m], full plant positions.
+    """
+    sole_poses = sole_poses or default_sole_poses()
+    out = []
+    for sign in (+1.0, -1.0):  # +1: minimise z, -1: maximise z
+        best: tuple[float, np.ndarray] | None = None
+        for knee in (0.2, 0.8, 1.5):
+            problem = _standing_problem(plant, sole_poses, torso_tolerance)
+            prog = problem.ik.get_mutable_prog()
+            prog.AddLinearCost([0.0, 0.0, sign], 0.0, problem.com)
+            if com_over_support:
+                lo, hi = _support_box(plant, sole_poses)
+                prog.AddBoundingBoxConstraint(
+                    [lo[0], lo[1], -np.inf], [hi[0], hi[1], np.inf], problem.com
+                )
+            guess = _initial_guess(plant, knee=knee, base_height=0.30)
+            prog.SetInitialGuess(problem.q, guess)
+            prog.SetInitialGuess(problem.com, [0.03, 0.0, 0.25])
+            result = Solve(prog)
+            if not result.is_success():
+                continue
+            z = float(result.GetSolution(problem.com)[2])
+            if best is None or sign * z < sign * best[0]:
+                best = (z, result.GetSolution(problem.q))
+        if best is None:
+            raise RuntimeError("no feasible standing posture found (check the model)")
+        out.append(best)
+    return out[0], out[1]
+
+
+def SetStandingState(plant: MultibodyPlant, plant_context: Context, com_height: float, **kwargs) -> np.ndarray:
+    """Sets ``plant_context`` to a standing posture at ``com_height`` with zero velocity.
+
+    Keyword arguments go to `SolveStandingPosture`. Returns the positions set.
+    """
+    q = SolveStandingPosture(plant, com_height, **kwargs)
+    plant.SetPositions(plant_context, q)
+    plant.SetVelocities(plant_context, np.zeros(plant.num_velocities()))
+    return q

@@ -1,0 +1,320 @@
+"""The paper's robot, mighty, in a Drake `MultibodyPlant` with contact.
+
+`AddMightyPlant(builder, config, meshcat=None)` adds the plant, its `SceneGraph`, the ground and
+(optionally) a Meshcat visualizer to a `DiagramBuilder`, and returns `MightyHandles` with the
+plant, the model instance and the names the rest of the package uses.
+
+Decisions (see also ``docs/robot.md``):
+
+- **Arms**: the default model keeps all eight arm joints actuated; the `JointServo` holds them at
+  the nominal (zero) posture, so their motors and their inertia act as on the real robot.
+  ``arms: "fixed"`` loads ``mighty_fixed_arms.sdf``, which welds them at the same posture (8 fewer
+  degrees of freedom, the same mass distribution).
+- **Contact**: point contact between four small spheres per sole and a ground half-space; every
+  other link has a box, so a fall shows up as a non-sole contact. Contact inside the robot is
+  filtered (the paper ignores self-collision too).
+- **Floating base**: the root body ``body`` is a free body; its quaternion is part of q.
+"""
+
+
+import dataclasses as dc
+import os
+from pathlib import Path
+
+import numpy as np
+from pydrake.geometry import (
+    AddContactMaterial,
+    Box,
+    CollisionFilterDeclaration,
+    GeometrySet,
+    Meshcat,
+    MeshcatVisualizer,
+    MeshcatVisualizerParams,
+    ProximityProperties,
+    Role,
+    RoleAssign,
+    SceneGraph,
+)
+from pydrake.math import RigidTransform
+from pydrake.multibody.parsing import Parser
+from pydrake.multibody.plant import (
+    AddMultibodyPlant,
+    CoulombFriction,
+    MultibodyPlant,
+    MultibodyPlantConfig,
+)
+from pydrake.multibody.tree import ModelInstanceIndex
+from pydrake.systems.framework import DiagramBuilder
+
+SIDES = ("left", "right")
+LEG_JOINTS = (
+    "hip_flexion",
+    "hip_abduction",
+    "knee_rotation",
+    "knee_flexion",
+    "ankle_flexion",
+    "ankle_abduction",
+)
+ARM_JOINTS = ("shoulder_flexion", "shoulder_abduction", "elbow_rotation", "elbow_flexion")
+CORNERS = ("fl", "fr", "bl", "br")
+ROOT_BODY = "body"
+# Ground box: side and thickness [m]; its top face is z = 0.
+GROUND_SIZE = 20.0
+GROUND_THICKNESS = 1.0
+# Lateral distance between the two sole frames in the model's zero posture [m].
+FOOT_SPACING = 0.084
+
+
+def leg_joint_names(side: str) -> list[str]:
+    """Names of a leg's six joints in chain order (hip pitch, roll, yaw, knee, ankle pitch, roll)."""
+    return [f"{side}_{j}_joint" for j in LEG_JOINTS]
+
+
+def arm_joint_names(side: str) -> list[str]:
+    return [f"{side}_{j}_joint" for j in ARM_JOINTS]
+
+
+def sole_frame_name(side: str) -> str:
+    return f"{side}_sole"
+
+
+def corner_frame_names(side: str) -> list[str]:
+    """The four sole-corner frames of one foot: front-left, front-right, back-left, back-right."""
+    return [f"{side}_sole_corner_{c}" for c in CORNERS]
+
+
+def models_dir() -> Path:
+    """Folder holding the generated models (``models/`` of the repository, or an override).
+
+    ``DRAKE_LIMIT_WALK_MODELS`` overrides it; otherwise the copy installed beside the package
+    (a wheel) or the repository's ``models/`` (an editable install) is used.
+    """
+    env = os.environ.get("DRAKE_LIMIT_WALK_MODELS")
+    if env:
+        return Path(env)
+    here = Path(__file__).resolve().parent
+    for candidate in (here / "models", here.parent / "models"):
+        if (candidate / "mighty" / "mighty.sdf").is_file():
+            return candidate
+    return here.parent / "models"
+
+
+@dc.dataclass
+class ContactConfig:
+    """Contact parameters of the sole spheres (and every other robot box) against the ground."""
+
+    # Coulomb friction coefficient, static and dynamic [-].
+    friction: float = 1.0
+    # Point-contact stiffness of each geometry [N/m].
+    point_stiffness: float = 5.0e4
+    # Hunt-Crossley dissipation [s/m] (used by the "lagged" and "similar" approximations).
+    hunt_crossley_dissipation: float = 20.0
+    # SAP relaxation time [s] (used by the "sap" approximation).
+    relaxation_time: float = 0.01
+
+
+def _default_plant_config() -> MultibodyPlantConfig:
+    return MultibodyPlantConfig(
+        time_step=1e-3, discrete_contact_approximation="lagged", contact_model="point"
+    )
+
+
+@dc.dataclass
+class RobotConfig:
+    """How the robot is built. Loaded from YAML as part of a scenario."""
+
+    # SDF file of the robot; empty means the bundled ``models/mighty`` model.
+    model_file: str = ""
+    # "servoed": arm joints actuated, held at the nominal posture by the servo (default);
+    # "fixed": the arm joints are welded at the same posture.
+    arms: str = "servoed"
+    # Drake's plant settings: time step [s], contact approximation ("sap" | "similar" | "lagged").
+    plant: MultibodyPlantConfig = dc.field(default_factory=_default_plant_config)
+    contact: ContactConfig = dc.field(default_factory=ContactConfig)
+    # Height [m] at which to weld the torso to the world (a robot hanging in a test rig, for
+    # servo bench tests); None (default) leaves the floating base free.
+    welded_base_height: float | None = None
+
+    def validate(self) -> None:
+        """Raises ValueError naming the field and what is allowed."""
+        if self.arms not in ("servoed", "fixed"):
+            raise ValueError(f"robot.arms={self.arms!r} is not one of 'servoed', 'fixed'")
+        ts = self.plant.time_step
+        if not np.isfinite(ts) or ts <= 0:
+            raise ValueError(
+                f"robot.plant.time_step={ts!r} must be a positive number of seconds "
+                "(a discrete plant: the continuous one ignores joint limits)"
+            )
+        if ts > 0.01:
+            raise ValueError(f"robot.plant.time_step={ts!r} s is too coarse for contact; use <= 0.01")
+        allowed = ("sap", "similar", "lagged")
+        if self.plant.discrete_contact_approximation not in allowed:
+            raise ValueError(
+                "robot.plant.discrete_contact_approximation="
+                f"{self.plant.discrete_contact_approximation!r} is not one of {allowed}"
+            )
+        if self.plant.contact_model != "point":
+            raise ValueError(
+                f"robot.plant.contact_model={self.plant.contact_model!r}: only 'point' is "
+                "supported (the sole-corner spheres are point-contact geometry)"
+            )
+        h = self.welded_base_height
+        if h is not None and (not np.isfinite(h) or h <= 0):
+            raise ValueError(f"robot.welded_base_height={h!r} must be a positive height or null")
+        c = self.contact
+        for name in ("friction", "point_stiffness"):
+            value = getattr(c, name)
+            if not np.isfinite(value) or value <= 0:
+                raise ValueError(f"robot.contact.{name}={value!r} must be positive")
+        for name in ("hunt_crossley_dissipation", "relaxation_time"):
+            value = getattr(c, name)
+            if not np.isfinite(value) or value < 0:
+                raise ValueError(f"robot.contact.{name}={value!r} must be >= 0")
+
+    def resolved_model_file(self) -> Path:
+        if self.model_file:
+            return Path(self.model_file)
+        name = "mighty.sdf" if self.arms == "servoed" else "mighty_fixed_arms.sdf"
+        return models_dir() / "mighty" / name
+
+
+@dc.dataclass
+class MightyHandles:
+    """What `AddMightyPlant` returns."""
+
+    plant: MultibodyPlant
+    scene_graph: SceneGraph
+    model_instance: ModelInstanceIndex
+    visualizer: MeshcatVisualizer | None
+    config: RobotConfig
+
+
+def load_model(plant: MultibodyPlant, model_file: Path) -> ModelInstanceIndex:
+    """Parses the robot SDF into ``plant`` with a clear error if it is missing or malformed."""
+    if not model_file.is_file():
+        raise FileNotFoundError(
+            f"robot model file {str(model_file)!r} does not exist "
+            "(regenerate it with `python -m drake_limit_walk.model_generator`)"
+        )
+    parser = Parser(plant)
+    package_xml = model_file.parent / "package.xml"
+    if package_xml.is_file():
+        parser.package_map().AddPackageXml(str(package_xml))
+    try:
+        (instance,) = parser.AddModels(str(model_file))
+    except Exception as e:  # Drake raises RuntimeError/SyntaxError with the parser's text
+        raise ValueError(f"robot model file {str(model_file)!r} could not be parsed: {e}") from e
+    if not plant.HasBodyNamed(ROOT_BODY, instance):
+        raise ValueError(f"robot model file {str(model_file)!r} has no body named {ROOT_BODY!r}")
+    return instance
+
+
+def _assign_contact_properties(
+    plant: MultibodyPlant, scene_graph: SceneGraph, instance: ModelInstanceIndex, c: ContactConfig
+) -> None:
+    for body_index in plant.GetBodyIndices(instance):
+        for gid in plant.GetCollisionGeometriesForBody(plant.get_body(body_index)):
+            props = ProximityProperties()
+            AddContactMaterial(
+                dissipation=c.hunt_crossley_dissipation,
+                point_stiffness=c.point_stiffness,
+                friction=CoulombFriction(c.friction, c.friction),
+                properties=props,
+            )
+            props.AddProperty("material", "relaxation_time", c.relaxation_time)
+            scene_graph.AssignRole(plant.get_source_id(), gid, props, RoleAssign.kReplace)
+
+
+def AddMightyPlant(
+    builder: DiagramBuilder,
+    config: RobotConfig | None = None,
+    *,
+    meshcat: Meshcat | None = None,
+    visualizer_publish_period: float = 1.0 / 32,
+) -> MightyHandles:
+    """Adds mighty + ground to ``builder`` (plant and scene graph named "plant", "scene_graph").
+
+    Args:
+        builder: the diagram builder.
+        config: robot, plant and contact settings (validated here).
+        meshcat: a Meshcat to draw the robot in (illustration geometry), or None.
+        visualizer_publish_period: Meshcat publish period [s].
+
+    Returns:
+        MightyHandles with the finalized plant.
+    """
+    config = config or RobotConfig()
+    config.validate()
+    plant, scene_graph = AddMultibodyPlant(config.plant, builder)
+    instance = load_model(plant, config.resolved_model_file())
+    _assign_contact_properties(plant, scene_graph, instance, config.contact)
+
+    # Ground: a half-space for contact and a thin box to see.
+    ground_props = ProximityProperties()
+    AddContactMaterial(
+        dissipation=config.contact.hunt_crossley_dissipation,
+        point_stiffness=config.contact.point_stiffness,
+        friction=CoulombFriction(config.contact.friction, config.contact.friction),
+        properties=ground_props,
+    )
+    ground_props.AddProperty("material", "relaxation_time", config.contact.relaxation_time)
+    world = plant.world_body()
+    # A large box rather than a HalfSpace: Drake warns that half-spaces do not support
+    # deformable contact, and the box is as good a floor for point contact.
+    X_ground = RigidTransform([0, 0, -0.5 * GROUND_THICKNESS])
+    ground_box = Box(GROUND_SIZE, GROUND_SIZE, GROUND_THICKNESS)
+    plant.RegisterCollisionGeometry(world, X_ground, ground_box, "ground", ground_props)
+    plant.RegisterVisualGeometry(
+        world, X_ground, ground_box, "ground_visual", np.array([0.85, 0.85, 0.8, 1.0])
+    )
+
+    # The paper does not model self-collision: filter all contact inside the robot.
+    robot_geometries = GeometrySet(
+        [
+            gid
+            for b in plant.GetBodyIndices(instance)
+            for gid in plant.GetCollisionGeometriesForBody(plant.get_body(b))
+        ]
+    )
+    scene_graph.collision_filter_manager().Apply(
+        CollisionFilterDeclaration().ExcludeWithin(robot_geometries)
+    )
+
+    if config.welded_base_height is not None:
+        plant.WeldFrames(
+            plant.world_frame(),
+            plant.GetBodyByName(ROOT_BODY, instance).body_frame(),
+            RigidTransform([0.0, 0.0, config.welded_base_height]),
+        )
+    plant.Finalize()
+    visualizer = None
+    if meshcat is not None:
+        params = MeshcatVisualizerParams(role=Role.kIllustration, publish_period=visualizer_publish_period)
+        visualizer = MeshcatVisualizer.AddToBuilder(builder, scene_graph, meshcat, params)
+    return MightyHandles(plant, scene_graph, instance, visualizer, config)
+
+
+def MakeMightyPlant(config: RobotConfig | None = None) -> MultibodyPlant:
+    """A stand-alone finalized plant (no scene graph) for kinematics: IK, tests, benchmarks."""
+    config = config or RobotConfig()
+    config.validate()
+    plant = MultibodyPlant(config.plant.time_step)
+    load_model(plant, config.resolved_model_file())
+    plant.Finalize()
+    return plant
+
+
+def actuated_joint_names(plant: MultibodyPlant) -> list[str]:
+    """Joint names in actuator (= actuation vector) order."""
+    return [
+        plant.get_joint_actuator(a).joint().name() for a in plant.GetJointActuatorIndices()
+    ]
+
+
+def nominal_joint_positions(plant: MultibodyPlant) -> np.ndarray:
+    """Nominal posture, actuation order: every joint at zero, clipped into its limits [rad]."""
+    out = []
+    for a in plant.GetJointActuatorIndices():
+        joint = plant.get_joint_actuator(a).joint()
+        out.append(np.clip(0.0, joint.position_lower_limits()[0], joint.position_upper_limits()[0]))
+    return np.array(out)

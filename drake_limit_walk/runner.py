@@ -1,0 +1,159 @@
+"""Runs a scenario end to end: build, initialise, simulate, measure, write the results folder.
+
+`run_scenario(scenario, out_dir)` is what ``drake-limit-walk run`` calls. The Meshcat used for
+the replay is created here only when a replay is wanted and the caller did not pass one; it binds
+to localhost.
+"""
+
+from __future__ import annotations
+
+import dataclasses as dc
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+from pydrake.common.yaml import yaml_dump_typed
+from pydrake.geometry import Meshcat, MeshcatParams
+from pydrake.systems.analysis import Simulator
+
+from drake_limit_walk.diagrams import BuiltDiagram, MakeHoldDiagram, read_logs
+from drake_limit_walk.metrics import compute_metrics, derived_series
+from drake_limit_walk.plots import plot_com_and_corners
+from drake_limit_walk.results import check_writable, write_results
+from drake_limit_walk.scenario import Scenario
+
+# Runs longer than this (simulated seconds) show a progress bar.
+PROGRESS_MIN_DURATION = 2.0
+
+
+@dc.dataclass
+class RunResult:
+    metrics: dict
+    logs: dict[str, np.ndarray]
+    series: dict[str, np.ndarray]
+    out_dir: Path | None
+    built: BuiltDiagram
+
+
+def make_meshcat(host: str = "localhost") -> Meshcat:
+    """A Meshcat server bound to ``host`` (localhost unless the user asks otherwise)."""
+    return Meshcat(MeshcatParams(host=host))
+
+
+def build_diagram(scenario: Scenario, meshcat: Meshcat | None = None) -> BuiltDiagram:
+    if scenario.controller == "hold":
+        return MakeHoldDiagram(scenario, meshcat)
+    raise ValueError(f"controller={scenario.controller!r} has no diagram builder")
+
+
+class _Progress:
+    def __init__(self, total: float, enabled: bool, stream=sys.stderr, width: int = 30):
+        self.total, self.enabled, self.stream, self.width = total, enabled, stream, width
+        self.start = time.perf_counter()
+
+        # On a terminal the bar redraws in place; otherwise it prints a line every 10 %.
+        self.tty = bool(getattr(stream, "isatty", lambda: False)())
+        self.next_report = 0.1
+
+    def update(self, t: float) -> None:
+        if not self.enabled:
+            return
+        if not self.tty and t < self.next_report * self.total - 1e-9:
+            return
+        self.next_report += 0.1
+        frac = min(1.0, t / self.total)
+        done = int(frac * self.width)
+        elapsed = time.perf_counter() - self.start
+        self.stream.write(
+            ("\r" if self.tty else "")
+            + f"[{'#' * done}{'.' * (self.width - done)}] {t:6.2f}/{self.total:.2f} s sim, "
+            f"{elapsed:6.1f} s wall"
+            + ("" if self.tty else "\n")
+        )
+        self.stream.flush()
+
+    def close(self) -> None:
+        if self.enabled and self.tty:
+            self.stream.write("\n")
+            self.stream.flush()
+
+
+def simulate(built: BuiltDiagram, duration: float, *, progress: bool = False, chunk: float = 0.1):
+    """Simulates from the initial standing state; returns (root context, wall time [s])."""
+    simulator = Simulator(built.diagram)
+    context = simulator.get_mutable_context()
+    built.set_initial_state(context)
+    simulator.Initialize()
+    bar = _Progress(duration, progress)
+    start = time.perf_counter()
+    t = 0.0
+    while t < duration - 1e-12:
+        t = min(duration, t + chunk)
+        simulator.AdvanceTo(t)
+        bar.update(t)
+    wall = time.perf_counter() - start
+    bar.close()
+    return context, wall
+
+
+def run_scenario(
+    scenario: Scenario,
+    out_dir: str | Path | None = None,
+    *,
+    meshcat: Meshcat | None = None,
+    replay: bool | None = None,
+    progress: bool | None = None,
+) -> RunResult:
+    """Runs ``scenario``; writes the results folder if ``out_dir`` is given.
+
+    Args:
+        scenario: a validated scenario.
+        out_dir: results folder, or None to only return the results.
+        meshcat: a Meshcat to draw in (live); one is created for the replay if needed.
+        replay: record ``replay.html`` (default: ``scenario.record.replay`` when writing results).
+        progress: show a progress bar (default: when the run is longer than a few seconds).
+    """
+    scenario.validate()
+    if out_dir is not None:
+        check_writable(out_dir)
+    if replay is None:
+        replay = scenario.record.replay and out_dir is not None
+    if replay and meshcat is None:
+        meshcat = make_meshcat()
+    built = build_diagram(scenario, meshcat)
+    visualizer = built.robot.visualizer
+    if replay and visualizer is not None:
+        visualizer.StartRecording(False)
+    if progress is None:
+        progress = scenario.duration > PROGRESS_MIN_DURATION
+    context, wall = simulate(built, scenario.duration, progress=progress)
+    replay_html = None
+    if replay and visualizer is not None:
+        visualizer.StopRecording()
+        visualizer.PublishRecording()
+        replay_html = meshcat.StaticHtml()
+    logs = read_logs(built, context)
+    series = derived_series(built.plant, logs)
+    metrics = compute_metrics(
+        logs, series, evaluation_fraction=scenario.evaluation_fraction, wall_time_s=wall,
+        duration_s=context.get_time(),
+    )
+    metrics = {"scenario": scenario.name, **metrics}
+    written = None
+    if out_dir is not None:
+        import matplotlib.pyplot as plt
+
+        fig = plot_com_and_corners(logs, series, title=f"{scenario.name}: {scenario.description}")
+        try:
+            written = write_results(
+                out_dir,
+                metrics=metrics,
+                logs={**logs, **series},
+                figures={"com_and_corners.png": fig},
+                replay_html=replay_html,
+                extra_files={"scenario.yaml": yaml_dump_typed(scenario)},
+            )
+        finally:
+            plt.close(fig)
+    return RunResult(metrics, logs, series, written, built)

@@ -1,0 +1,172 @@
+"""`Scenario`: everything one run needs, as one dataclass loaded from YAML.
+
+A scenario gathers the robot (plant, contact), the servo, the controller and what to record. It is
+loaded with Drake's `yaml_load_typed`, so a YAML file names only the fields it changes; unknown
+keys, wrong types and out-of-range values are rejected at load with one message naming the field.
+
+Built-in scenarios live in ``drake_limit_walk/scenarios/*.yaml``; `load_scenario(name_or_path)`
+takes either a built-in name or a path to a user's YAML file.
+"""
+
+
+import dataclasses as dc
+import typing
+from pathlib import Path
+
+import numpy as np
+import yaml
+from pydrake.common.yaml import yaml_load_typed
+
+from drake_limit_walk.joint_servo import JointServoConfig
+from drake_limit_walk.robot import RobotConfig
+
+SCENARIO_DIR = Path(__file__).resolve().parent / "scenarios"
+
+
+class ScenarioError(ValueError):
+    """A scenario could not be loaded: the message says what is wrong and what is allowed."""
+
+
+@dc.dataclass
+class RecordConfig:
+    """What a run records."""
+
+    # Period of the time-series log [s].
+    log_period: float = 0.005
+    # Write a Meshcat replay (replay.html).
+    replay: bool = True
+    # Frame rate of the replay [1/s]; lower keeps replay.html small.
+    replay_fps: float = 30.0
+
+
+@dc.dataclass
+class Scenario:
+    """One run: robot, servo, controller, duration, recording."""
+
+    # Name used in results and listings.
+    name: str = "stand"
+    # One-line description.
+    description: str = ""
+    # Simulated time [s].
+    duration: float = 5.0
+    # COM height of the initial standing posture [m] (soles flat, torso upright).
+    initial_com_height: float = 0.27
+    # "hold": the servo holds the initial posture (no walking controller).
+    controller: str = "hold"
+    robot: RobotConfig = dc.field(default_factory=RobotConfig)
+    servo: JointServoConfig = dc.field(default_factory=JointServoConfig)
+    record: RecordConfig = dc.field(default_factory=RecordConfig)
+    # Evaluation window: the last fraction of the run over which mean velocities are taken.
+    evaluation_fraction: float = 0.6
+
+    def validate(self) -> None:
+        """Raises ScenarioError naming the field, the value and what is allowed."""
+        try:
+            self.robot.validate()
+            self.servo.validate()
+        except ValueError as e:
+            raise ScenarioError(str(e)) from e
+        if not np.isfinite(self.duration) or self.duration <= 0:
+            raise ScenarioError(f"duration={self.duration!r} must be a positive number of seconds")
+        if not np.isfinite(self.initial_com_height) or not 0.1 < self.initial_com_height < 0.4:
+            raise ScenarioError(
+                f"initial_com_height={self.initial_com_height!r} must be in (0.1, 0.4) m"
+            )
+        if self.controller not in CONTROLLERS:
+            raise ScenarioError(f"controller={self.controller!r} is not one of {CONTROLLERS}")
+        r = self.record
+        if not np.isfinite(r.log_period) or r.log_period <= 0:
+            raise ScenarioError(f"record.log_period={r.log_period!r} must be positive")
+        if r.log_period < self.robot.plant.time_step:
+            raise ScenarioError(
+                f"record.log_period={r.log_period!r} must be >= robot.plant.time_step="
+                f"{self.robot.plant.time_step!r}"
+            )
+        if not np.isfinite(r.replay_fps) or not 1 <= r.replay_fps <= 120:
+            raise ScenarioError(f"record.replay_fps={r.replay_fps!r} must be in [1, 120]")
+        if not 0 < self.evaluation_fraction <= 1:
+            raise ScenarioError(
+                f"evaluation_fraction={self.evaluation_fraction!r} must be in (0, 1]"
+            )
+
+
+CONTROLLERS = ("hold",)
+
+
+def builtin_scenarios() -> list[str]:
+    """Names of the bundled scenarios."""
+    return sorted(p.stem for p in SCENARIO_DIR.glob("*.yaml"))
+
+
+def _check_keys(data: object, schema: type, prefix: str = "") -> None:
+    """Rejects a key that is not a field of the (nested) dataclass, naming its full path."""
+    fields = _schema_fields(schema)
+    if not isinstance(data, dict) or fields is None:
+        return
+    for key, value in data.items():
+        if key not in fields:
+            where = f" in {prefix[:-1]!r}" if prefix else ""
+            raise ScenarioError(
+                f"unknown key {prefix + str(key)!r}; allowed keys{where} are {sorted(fields)}"
+            )
+        ftype = fields[key]
+        if _schema_fields(ftype) is not None:
+            _check_keys(value, ftype, prefix=f"{prefix}{key}.")
+        elif typing.get_origin(ftype) is list and isinstance(value, list):
+            (item_type,) = typing.get_args(ftype)
+            for i, item in enumerate(value):
+                _check_keys(item, item_type, prefix=f"{prefix}{key}[{i}].")
+
+
+def _schema_fields(schema: object) -> dict[str, object] | None:
+    """Field name -> type of a dataclass or of a Drake struct bound with ``__fields__``."""
+    if isinstance(schema, type) and dc.is_dataclass(schema):
+        return {f.name: f.type for f in dc.fields(schema)}
+    if isinstance(schema, type) and hasattr(schema, "__fields__"):
+        return {f.name: f.type for f in schema.__fields__}
+    return None
+
+
+def load_scenario_text(text: str, *, source: str = "<string>") -> Scenario:
+    """Parses and validates scenario YAML text (fields not given keep their defaults)."""
+    try:
+        raw = yaml.safe_load(text)
+    except yaml.YAMLError as e:
+        msg = " ".join(str(e).split())
+        raise ScenarioError(f"{source}: malformed YAML: {msg}") from e
+    if raw is not None and not isinstance(raw, dict):
+        raise ScenarioError(f"{source}: a scenario must be a mapping of keys to values")
+    try:
+        _check_keys(raw or {}, Scenario)
+    except ScenarioError as e:
+        raise ScenarioError(f"{source}: {e}") from e
+    try:
+        scenario = yaml_load_typed(schema=Scenario, data=text)
+    except Exception as e:  # yaml errors, unknown fields (RuntimeError), bad types (ValueError)
+        msg = " ".join(str(e).split())
+        raise ScenarioError(f"{source}: {msg}") from e
+    try:
+        scenario.validate()
+    except ScenarioError as e:
+        raise ScenarioError(f"{source}: {e}") from e
+    return scenario
+
+
+def load_scenario(name_or_path: str) -> Scenario:
+    """Loads a built-in scenario by name, or a YAML file by path.
+
+    Raises:
+        ScenarioError: unknown name, missing file, malformed YAML, unknown key or bad value.
+    """
+    path = Path(name_or_path)
+    if path.suffix in (".yaml", ".yml") or path.exists():
+        if not path.is_file():
+            raise ScenarioError(f"scenario file {name_or_path!r} does not exist")
+    else:
+        path = SCENARIO_DIR / f"{name_or_path}.yaml"
+        if not path.is_file():
+            raise ScenarioError(
+                f"unknown scenario {name_or_path!r}; built-in scenarios are "
+                f"{builtin_scenarios()}, or give a path to a .yaml file"
+            )
+    return load_scenario_text(path.read_text(encoding="utf-8"), source=str(name_or_path))

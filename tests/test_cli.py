@@ -1,0 +1,49 @@
+"""The command line: a short run writes results; bad input exits 2 with one line."""
+
+import json
+
+import pytest
+
+from drake_limit_walk.cli import main
+
+
+@pytest.mark.physics
+def test_run_stand_short(tmp_path, capsys):
+    out = tmp_path / "stand"
+    assert main(["run", "stand", "--duration", "0.3", "--out", str(out), "--no-replay"]) == 0
+    metrics = json.loads((out / "metrics.json").read_text())
+    assert metrics["duration_s"] == pytest.approx(0.3, abs=1e-9)
+    assert not (out / "replay.html").exists()
+    assert "no fall" in capsys.readouterr().out
+
+
+def test_list(capsys):
+    assert main(["list"]) == 0
+    assert "stand" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize(
+    "argv,message",
+    [
+        (["run", "no_such_scenario"], "unknown scenario 'no_such_scenario'; built-in scenarios are"),
+        (["run", "stand", "--duration", "-1"], "argument --duration: '-1' must be a positive"),
+        (["run", "stand", "--duration", "abc"], "argument --duration: 'abc' is not a number"),
+        (["run", "missing.yaml"], "scenario file 'missing.yaml' does not exist"),
+        (["run", "stand", "--out", "/proc/forbidden"], "--out '/proc/forbidden': cannot write"),
+        (["frobnicate"], "invalid choice: 'frobnicate'"),
+    ],
+)
+def test_bad_input_exits_2_with_one_line(argv, message, capsys):
+    with pytest.raises(SystemExit) as info:
+        raise SystemExit(main(argv))
+    assert info.value.code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("drake-limit-walk: error: ")
+    assert message in err[0]
+
+
+def test_bad_yaml_file_exits_2(tmp_path, capsys):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("duration: 5\nrobot:\n  plant:\n    time_step: -0.001\n")
+    assert main(["run", str(bad)]) == 2
+    assert "robot.plant.time_step=-0.001 must be a positive" in capsys.readouterr().err
