@@ -162,12 +162,13 @@ def FindComHeightLimits(
     sole_poses: dict[str, RigidTransform] | None = None,
     torso_tolerance: float = 1e-4,
     com_over_support: bool = True,
+    com_xy: np.ndarray | None = None,
 ) -> tuple[tuple[float, np.ndarray], tuple[float, np.ndarray]]:
     """Lowest and highest COM height with the soles flat and the torso upright.
 
     With ``com_over_support`` (default) the COM's ground projection must lie in the support
     rectangle spanned by the sole corners (static balance: a posture the robot can stand in);
-    otherwise x and y are free (then the lowest "posture" folds the hips to 90 degrees with the
+    With ``com_xy`` the COM's x, y are fixed there instead. Otherwise x and y are free (then the lowest "posture" folds the hips to 90 degrees with the
     COM far behind the heels: reachable kinematically, not standable). Solved as two nonlinear programs (minimise / maximise z_Cm)
     from a few initial guesses; the best feasible solution of each is returned.
 
@@ -182,14 +183,20 @@ def FindComHeightLimits(
             problem = _standing_problem(plant, sole_poses, torso_tolerance)
             prog = problem.ik.get_mutable_prog()
             prog.AddLinearCost([0.0, 0.0, sign], 0.0, problem.com)
-            if com_over_support:
+            if com_xy is not None:
+                prog.AddBoundingBoxConstraint(
+                    [com_xy[0], com_xy[1], -np.inf], [com_xy[0], com_xy[1], np.inf], problem.com
+                )
+            elif com_over_support:
                 lo, hi = _support_box(plant, sole_poses)
                 prog.AddBoundingBoxConstraint(
                     [lo[0], lo[1], -np.inf], [hi[0], hi[1], np.inf], problem.com
                 )
             guess = _initial_guess(plant, knee=knee, base_height=0.30)
             prog.SetInitialGuess(problem.q, guess)
-            prog.SetInitialGuess(problem.com, [0.03, 0.0, 0.25])
+            prog.SetInitialGuess(
+                problem.com, [0.03, 0.0, 0.25] if com_xy is None else [com_xy[0], com_xy[1], 0.25]
+            )
             result = Solve(prog)
             if not result.is_success():
                 continue

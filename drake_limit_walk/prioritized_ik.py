@@ -1,0 +1,156 @@
+"""`PrioritizedIK`: the robust prioritized IK of `ik_solver` as a discrete-time LeafSystem.
+
+    desired_com_position ───►┌───────────────┐──► desired_joint_positions
+    desired_foot_poses ─────►│ PrioritizedIK │──► ik_positions
+    desired_torso_rpy ──────►│ (LM, warm     │──► achieved_com_position
+    task_weights ───────────►│  started)     │──► task_residuals, ik_iterations
+                             └───────────────┘
+
+Every period the block solves the IK warm-started from its previous solution, which lives in the
+Context as discrete state (so resets, several contexts and Monte Carlo work). All outputs read
+the state only, so the block can sit in a feedback loop without an algebraic loop: an output
+computed at tick k is visible from tick k on (Drake applies the update, then evaluates outputs).
+
+At initialization (``DeclareInitializationDiscreteUpdateEvent``) the block solves once from the
+initial positions with many iterations, so the outputs agree with the inputs from t = 0.
+
+`achieved_com_position` is the COM of the solution, i.e. of the saturated configuration: it is
+the "actual COM" of the paper's eq. 7 when the robot is read as IK + perfect servo.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from pydrake.multibody.plant import MultibodyPlant
+from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
+
+from drake_limit_walk.ik_solver import TASKS, IkConfig, IkTargets, PrioritizedIkSolver
+
+# Iterations of the initialization solve (cold start).
+INITIAL_ITERATIONS = 200
+
+
+class PrioritizedIK(LeafSystem):
+    """Prioritized LM IK, warm-started every tick from the previous solution.
+
+    Input ports:
+        desired_com_position: COM target [m], world.
+        desired_foot_poses: [x y z roll pitch yaw] of the left then right sole frame (12) [m, rad].
+        desired_torso_rpy: torso attitude target (roll, pitch, yaw) [rad]; optional, default 0.
+        task_weights: weights of (left_foot, right_foot, com, torso, posture); optional, default
+            from the config. May change continuously (weight manipulation).
+    Output ports:
+        desired_joint_positions: joint targets in the actuator order of ``actuated_joint_names``
+            [rad] (joints the IK does not solve, e.g. the arms, at their nominal angle).
+        ik_positions: the full plant positions of the solution (quaternion floating base).
+        achieved_com_position: COM of the solution [m] (the kinematically saturated COM).
+        task_residuals: residual norm per task in `ik_solver.TASKS` order [m or rad].
+        ik_iterations: LM iterations used by the last solve.
+    """
+
+    def __init__(
+        self,
+        plant: MultibodyPlant,
+        config: IkConfig | None = None,
+        *,
+        period: float,
+        initial_positions: np.ndarray,
+        actuated_joint_names: list[str],
+    ):
+        super().__init__()
+        if not np.isfinite(period) or period <= 0:
+            raise ValueError(f"IK period={period!r} must be a positive number of seconds")
+        self._period = period
+        self._solver = PrioritizedIkSolver(plant, config)
+        self._config = self._solver.config
+        q0 = self._solver.sanitize(initial_positions)
+        self._q_index = np.array(
+            [plant.GetJointByName(n).position_start() for n in actuated_joint_names], dtype=int
+        )
+        n_act = len(actuated_joint_names)
+        self._com = self.DeclareVectorInputPort("desired_com_position", 3)
+        self._feet = self.DeclareVectorInputPort("desired_foot_poses", 12)
+        self._torso = self.DeclareVectorInputPort("desired_torso_rpy", 3)
+        self._weights = self.DeclareVectorInputPort("task_weights", len(TASKS))
+        self._q_state = self.DeclareDiscreteState(q0)
+        # [iterations, residuals (5), achieved COM (3)]
+        stats0 = np.concatenate([[0.0], np.zeros(len(TASKS)), self._solver.com_from_q(q0)])
+        self._stats_state = self.DeclareDiscreteState(stats0)
+        # Multiplier-mode accumulators of the foot rows (warm-started across ticks).
+        self._multiplier_state = self.DeclareDiscreteState(np.zeros(self._solver.num_multipliers))
+        self.DeclarePeriodicDiscreteUpdateEvent(period, 0.0, self._update)
+        self.DeclareInitializationDiscreteUpdateEvent(self._initialize)
+        self.DeclareVectorOutputPort(
+            "desired_joint_positions", n_act, self._calc_joint_positions,
+            prerequisites_of_calc={self.discrete_state_ticket(self._q_state)},
+        )
+        self.DeclareStateOutputPort("ik_positions", self._q_state)
+        self.DeclareVectorOutputPort(
+            "achieved_com_position", 3, lambda c, o: o.SetFromVector(self._stats(c)[6:9]),
+            prerequisites_of_calc={self.discrete_state_ticket(self._stats_state)},
+        )
+        self.DeclareVectorOutputPort(
+            "task_residuals", len(TASKS), lambda c, o: o.SetFromVector(self._stats(c)[1:6]),
+            prerequisites_of_calc={self.discrete_state_ticket(self._stats_state)},
+        )
+        self.DeclareVectorOutputPort(
+            "ik_iterations", 1, lambda c, o: o.SetFromVector(self._stats(c)[0:1]),
+            prerequisites_of_calc={self.discrete_state_ticket(self._stats_state)},
+        )
+
+    @property
+    def solver(self) -> PrioritizedIkSolver:
+        return self._solver
+
+    def _stats(self, context: Context) -> np.ndarray:
+        return context.get_discrete_state(self._stats_state).value()
+
+    def _targets(self, context: Context) -> tuple[IkTargets, np.ndarray]:
+        com = self._com.Eval(context)
+        feet = self._feet.Eval(context)
+        torso = self._torso.Eval(context) if self._torso.HasValue(context) else np.zeros(3)
+        weights = (
+            self._weights.Eval(context)
+            if self._weights.HasValue(context)
+            else self._config.default_weights()
+        )
+        for name, value in (("desired_com_position", com), ("desired_foot_poses", feet),
+                            ("desired_torso_rpy", torso), ("task_weights", weights)):
+            if not np.all(np.isfinite(value)):
+                raise ValueError(f"PrioritizedIK input {name}={np.asarray(value).tolist()} is not finite")
+        if np.any(weights < 0):
+            raise ValueError(f"PrioritizedIK input task_weights={weights.tolist()} must be >= 0 ({TASKS})")
+        return IkTargets.from_vectors(feet, com, torso), weights
+
+    def _solve(
+        self, context: Context, discrete_state: DiscreteValues, iterations: int | None, dt: float | None
+    ) -> None:
+        targets, weights = self._targets(context)
+        q_prev = context.get_discrete_state(self._q_state).value()
+        multipliers = None
+        if self._config.warm_start_multipliers:
+            multipliers = context.get_discrete_state(self._multiplier_state).value()
+        result = self._solver.solve(
+            q_prev, targets, weights, max_iterations=iterations, dt=dt, multipliers=multipliers
+        )
+        discrete_state.set_value(self._q_state, result.q)
+        if result.multipliers.size == self._solver.num_multipliers:
+            discrete_state.set_value(self._multiplier_state, result.multipliers)
+        discrete_state.set_value(
+            self._stats_state, np.concatenate([[result.iterations], result.residuals, result.com])
+        )
+
+    def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
+        self._solve(context, discrete_state, None, self._period)
+
+    def _initialize(self, context: Context, discrete_state: DiscreteValues) -> None:
+        discrete_state.set_value(self._multiplier_state, np.zeros(self._solver.num_multipliers))
+        self._solve(context, discrete_state, INITIAL_ITERATIONS, None)
+
+    def _calc_joint_positions(self, context: Context, output: BasicVector) -> None:
+        q = context.get_discrete_state(self._q_state).value()
+        output.SetFromVector(q[self._q_index])
+
+    def SetInitialPositions(self, context: Context, q: np.ndarray) -> None:
+        """Sets the warm start (the state) in ``context``; the initialization solve starts there."""
+        context.get_mutable_discrete_state(self._q_state).SetFromVector(self._solver.sanitize(q))
