@@ -28,10 +28,13 @@ Priority modes:
 
 - ``weighted``: W block-diagonal, feet weight >> COM weight. Soft: at the fixed point
   J_H^T W_H e_H = -J_L^T W_L e_L, so an unreachable COM target leaks into the feet.
-- ``multiplier``: each high-priority (foot) task row keeps an accumulator a (reset each solve);
-  a <- a + e every iteration, and e + a replaces e for those rows (gradient and E). Like an
-  integral term, it drives the foot residual to zero whenever the feet are reachable, whatever the
-  COM asks, with one linear solve per iteration.
+- ``multiplier``: each high-priority (foot) task row keeps an accumulator a; e + a replaces e
+  for those rows (gradient and E), and after each step a <- clip(a + g e_new, +-a_max) with
+  g = 0.5. Like an integral term, it drives the foot residual to zero whenever the feet are
+  reachable, whatever the COM asks, with one linear solve per iteration. RoKi resets a every
+  solve; here the accumulators are carried from tick to tick (``warm_start_multipliers``), which
+  cuts a tick from ~15 to ~3 iterations, and clamped (anti-windup for a foot target beyond the
+  workspace).
 
 Joint limits: an active set, then projection. A joint at a limit whose step points outward is
 removed from the linear solve (its column dropped), then every joint is clipped into its range.
