@@ -45,7 +45,6 @@ The floating base is updated on the manifold: R <- Exp(dw) R (world-frame angula
 quaternion stays unit-norm by construction (and is renormalised against round-off).
 """
 
-from __future__ import annotations
 
 import dataclasses as dc
 import math
@@ -96,6 +95,11 @@ class IkConfig:
     com_weight: float = 0.1
     torso_weight: float = 0.1
     posture_weight: float = 1e-8
+    # Weight of the COM's vertical row relative to its horizontal rows [-]. Below 1, a COM
+    # height out of reach pulls less on the COM's horizontal position, which the walking
+    # dynamics need (at the stretched knee the height can only be gained by moving the COM
+    # sideways or forwards).
+    com_vertical_weight_ratio: float = 1.0
     # Attitude rows' weight relative to the foot weight in "attitude" mode [m^2/rad^2]. The
     # default makes small rotations cost what they cost in "corners" mode (sum of the squared
     # corner distances from the sole origin), so the two modes compare at equal stiffness.
@@ -106,8 +110,16 @@ class IkConfig:
     # most max_joint_speed * dt from the warm start (handled like a joint limit, so the feet
     # stay exact and the COM lags). Near the stretched knee dz/dq -> 0, so without it the knee
     # would leave or reach 0 deg at any speed; 6 rad/s is just below the knee motor's no-load
-    # speed (6.6 rad/s). 0 disables it.
-    max_joint_speed: float = 6.0
+    # speed (6.6 rad/s). 0 (default) disables it: in the walking loop a bound makes the achieved
+    # COM lag the model's at the stretched knee, and the bounded integrator then feeds that lag
+    # back (measured: the ideal robot walks at refz 0.30 without it and falls into an irregular
+    # gait with 6 rad/s).
+    max_joint_speed: float = 0.0
+    # The baseline of the paper's Tanaka et al. [6] ("recompute" mitigation, used by the
+    # PrioritizedIK block): if a tick's solution moves the torso faster than this [m/s], the COM
+    # target is pulled back towards the previous achieved COM and the IK is solved again.
+    # 0 disables it.
+    recompute_body_speed: float = 0.0
 
     def validate(self) -> None:
         if self.priority not in PRIORITY_MODES:
@@ -117,11 +129,11 @@ class IkConfig:
         if not isinstance(self.max_iterations, int) or self.max_iterations < 1:
             raise ValueError(f"ik.max_iterations={self.max_iterations!r} must be an integer >= 1")
         for name in ("energy_tolerance", "step_tolerance", "posture_weight",
-                     "attitude_weight_scale", "max_joint_speed"):
+                     "attitude_weight_scale", "max_joint_speed", "recompute_body_speed"):
             v = getattr(self, name)
             if not np.isfinite(v) or v < 0:
                 raise ValueError(f"ik.{name}={v!r} must be a finite number >= 0")
-        for name in ("multiplier_gain", "multiplier_limit", "foot_tolerance", "damping", "foot_weight", "com_weight", "torso_weight", "max_step"):
+        for name in ("com_vertical_weight_ratio", "multiplier_gain", "multiplier_limit", "foot_tolerance", "damping", "foot_weight", "com_weight", "torso_weight", "max_step"):
             v = getattr(self, name)
             if not np.isfinite(v) or v <= 0:
                 raise ValueError(f"ik.{name}={v!r} must be a positive number")
@@ -374,6 +386,8 @@ class PrioritizedIkSolver:
         for (task, rows), tw in zip(self.task_rows(), task_weights):
             if task in ("left_foot", "right_foot") and self.config.foot_task == "attitude":
                 w.append(tw * self._attitude_row_scale)
+            elif task == "com":
+                w.append(tw * np.array([1.0, 1.0, self.config.com_vertical_weight_ratio]))
             else:
                 w.append(np.full(rows, tw))
         out = np.concatenate(w)
@@ -549,6 +563,10 @@ class PrioritizedIkSolver:
     def com_from_q(self, q: np.ndarray) -> np.ndarray:
         self.plant.SetPositions(self._context, q)
         return self.plant.CalcCenterOfMassPositionInWorld(self._context)
+
+    def base_position(self, q: np.ndarray) -> np.ndarray:
+        """Torso (floating base) position in q [m]."""
+        return np.asarray(q)[self._qb + 4 : self._qb + 7]
 
     def leg_positions(self, q: np.ndarray) -> np.ndarray:
         return np.asarray(q)[self._leg_q]

@@ -36,9 +36,9 @@ class JointServoConfig:
     """PD gains. Leg and arm joints share them unless overridden by joint name."""
 
     # Proportional gain [N m / rad].
-    kp: float = 150.0
+    kp: float = 400.0
     # Derivative gain [N m s / rad].
-    kd: float = 3.0
+    kd: float = 4.0
     # Per-joint overrides, joint name -> [kp, kd].
     overrides: dict[str, list[float]] = dc.field(default_factory=dict)
     # Apply the motors' torque limits (stall and back-EMF). Off only for diagnosis.

@@ -20,6 +20,8 @@ the "actual COM" of the paper's eq. 7 when the robot is read as IK + perfect ser
 
 from __future__ import annotations
 
+import time
+
 import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
@@ -44,6 +46,9 @@ class PrioritizedIK(LeafSystem):
             [rad] (joints the IK does not solve, e.g. the arms, at their nominal angle).
         ik_positions: the full plant positions of the solution (quaternion floating base).
         achieved_com_position: COM of the solution [m] (the kinematically saturated COM).
+        achieved_com_velocity: its change over the last period [m/s].
+        ik_solves: IK solves this tick (2 when the ``recompute`` baseline solved again).
+        ik_wall_time: wall time of this tick's solves [s] (a diagnostic; not used in control).
         task_residuals: residual norm per task in `ik_solver.TASKS` order [m or rad].
         ik_iterations: LM iterations used by the last solve.
     """
@@ -56,6 +61,7 @@ class PrioritizedIK(LeafSystem):
         period: float,
         initial_positions: np.ndarray,
         actuated_joint_names: list[str],
+        offset: float = 0.0,
     ):
         super().__init__()
         if not np.isfinite(period) or period <= 0:
@@ -73,12 +79,13 @@ class PrioritizedIK(LeafSystem):
         self._torso = self.DeclareVectorInputPort("desired_torso_rpy", 3)
         self._weights = self.DeclareVectorInputPort("task_weights", len(TASKS))
         self._q_state = self.DeclareDiscreteState(q0)
-        # [iterations, residuals (5), achieved COM (3)]
-        stats0 = np.concatenate([[0.0], np.zeros(len(TASKS)), self._solver.com_from_q(q0)])
+        # [iterations, residuals (5), achieved COM (3), previous achieved COM (3), solves, wall [s]]
+        com0 = self._solver.com_from_q(q0)
+        stats0 = np.concatenate([[0.0], np.zeros(len(TASKS)), com0, com0, [0.0, 0.0]])
         self._stats_state = self.DeclareDiscreteState(stats0)
         # Multiplier-mode accumulators of the foot rows (warm-started across ticks).
         self._multiplier_state = self.DeclareDiscreteState(np.zeros(self._solver.num_multipliers))
-        self.DeclarePeriodicDiscreteUpdateEvent(period, 0.0, self._update)
+        self.DeclarePeriodicDiscreteUpdateEvent(period, offset, self._update)
         self.DeclareInitializationDiscreteUpdateEvent(self._initialize)
         self.DeclareVectorOutputPort(
             "desired_joint_positions", n_act, self._calc_joint_positions,
@@ -87,6 +94,19 @@ class PrioritizedIK(LeafSystem):
         self.DeclareStateOutputPort("ik_positions", self._q_state)
         self.DeclareVectorOutputPort(
             "achieved_com_position", 3, lambda c, o: o.SetFromVector(self._stats(c)[6:9]),
+            prerequisites_of_calc={self.discrete_state_ticket(self._stats_state)},
+        )
+        self.DeclareVectorOutputPort(
+            "achieved_com_velocity", 3,
+            lambda c, o: o.SetFromVector((self._stats(c)[6:9] - self._stats(c)[9:12]) / self._period),
+            prerequisites_of_calc={self.discrete_state_ticket(self._stats_state)},
+        )
+        self.DeclareVectorOutputPort(
+            "ik_solves", 1, lambda c, o: o.SetFromVector(self._stats(c)[12:13]),
+            prerequisites_of_calc={self.discrete_state_ticket(self._stats_state)},
+        )
+        self.DeclareVectorOutputPort(
+            "ik_wall_time", 1, lambda c, o: o.SetFromVector(self._stats(c)[13:14]),
             prerequisites_of_calc={self.discrete_state_ticket(self._stats_state)},
         )
         self.DeclareVectorOutputPort(
@@ -127,17 +147,39 @@ class PrioritizedIK(LeafSystem):
     ) -> None:
         targets, weights = self._targets(context)
         q_prev = context.get_discrete_state(self._q_state).value()
+        stats = self._stats(context)
+        com_prev = stats[6:9]
         multipliers = None
         if self._config.warm_start_multipliers:
             multipliers = context.get_discrete_state(self._multiplier_state).value()
+        start = time.perf_counter()
         result = self._solver.solve(
             q_prev, targets, weights, max_iterations=iterations, dt=dt, multipliers=multipliers
         )
+        solves, iterations_used = 1, result.iterations
+        limit = self._config.recompute_body_speed
+        if dt is not None and limit > 0:
+            # Tanaka et al.'s baseline: too fast a torso -> an intermediate COM target, solve again.
+            solver = self._solver
+            speed = np.linalg.norm(solver.base_position(result.q) - solver.base_position(q_prev)) / dt
+            if speed > limit:
+                s = limit / speed
+                targets = IkTargets(targets.foot_poses, com_prev + s * (targets.com - com_prev),
+                                    targets.torso)
+                result = self._solver.solve(
+                    q_prev, targets, weights, max_iterations=iterations, dt=dt,
+                    multipliers=multipliers,
+                )
+                solves += 1
+                iterations_used += result.iterations
+        wall = time.perf_counter() - start
         discrete_state.set_value(self._q_state, result.q)
         if result.multipliers.size == self._solver.num_multipliers:
             discrete_state.set_value(self._multiplier_state, result.multipliers)
+        previous = com_prev if dt is not None else result.com
         discrete_state.set_value(
-            self._stats_state, np.concatenate([[result.iterations], result.residuals, result.com])
+            self._stats_state,
+            np.concatenate([[iterations_used], result.residuals, result.com, previous, [solves, wall]]),
         )
 
     def _update(self, context: Context, discrete_state: DiscreteValues) -> None:

@@ -17,8 +17,13 @@ import numpy as np
 import yaml
 from pydrake.common.yaml import yaml_load_typed
 
+from drake_limit_walk.command_schedule import CommandSegment, validate_schedule
+from drake_limit_walk.ik_solver import IkConfig
 from drake_limit_walk.joint_servo import JointServoConfig
 from drake_limit_walk.robot import RobotConfig
+from drake_limit_walk.velocity_mitigation import MITIGATION_MODES
+from drake_limit_walk.reference_com_integrator import INTEGRATOR_MODES
+from drake_limit_walk.walking_controller import WalkingControllerConfig
 
 SCENARIO_DIR = Path(__file__).resolve().parent / "scenarios"
 
@@ -39,6 +44,64 @@ class RecordConfig:
     replay_fps: float = 30.0
 
 
+ACTUAL_COM_MODES = ("ik", "measured")
+ROBOT_MODES = ("physics", "ideal")
+
+
+@dc.dataclass
+class WalkingConfig:
+    """The loop of the paper's Fig. 2: every mode is a field (see docs/walking.md)."""
+
+    # Control period of the controller, integrator, mitigation and IK [s].
+    period: float = 0.005
+    # Reference COM integrator: "naive" (integrates its own state) | "bounded" (eqs. 8-9).
+    integrator: str = "bounded"
+    # Velocity mitigation: "none" | "gap" (eqs. 10-12) | "recompute" (IK solved again: baseline).
+    mitigation: str = "gap"
+    # Gap threshold eps_e of eqs. 11-12 [m] (about 0.4 m/s times the period).
+    mitigation_epsilon: float = 0.002
+    # What dp[k-1] of eq. 10 is: "mitigated" (the target the IK got) | "raw" (the integrator's).
+    mitigation_previous: str = "mitigated"
+    # Torso speed above which "recompute" solves the IK again [m/s].
+    recompute_body_speed: float = 0.4
+    # Which COM is the "actual" one for the integrator, mitigation and weights: "ik" (the IK's
+    # achieved COM: the kinematic saturation of eq. 7) | "measured" (the simulated robot's).
+    actual_com: str = "ik"
+    # Robot: "physics" (MultibodyPlant with contact, servo) | "ideal" (state = IK solution).
+    robot: str = "physics"
+    # Low-priority weight manipulation: gap-scaled COM weight, and its gap threshold [m].
+    gap_scaled_com_weight: bool = True
+    gap_epsilon: float = 0.005
+    ik: IkConfig = dc.field(default_factory=IkConfig)
+    controller: WalkingControllerConfig = dc.field(default_factory=WalkingControllerConfig)
+    # The command: piecewise-constant segments (start [s], vx, vy [m/s], yaw_rate [rad/s], refz [m]).
+    schedule: list[CommandSegment] = dc.field(default_factory=lambda: [CommandSegment()])
+
+    def validate(self) -> None:
+        if not np.isfinite(self.period) or not 0.001 <= self.period <= 0.02:
+            raise ScenarioError(f"walking.period={self.period!r} must be in [0.001, 0.02] s")
+        for name, value, allowed in (
+            ("integrator", self.integrator, INTEGRATOR_MODES),
+            ("mitigation", self.mitigation, MITIGATION_MODES),
+            ("mitigation_previous", self.mitigation_previous, ("mitigated", "raw")),
+            ("actual_com", self.actual_com, ACTUAL_COM_MODES),
+            ("robot", self.robot, ROBOT_MODES),
+        ):
+            if value not in allowed:
+                raise ScenarioError(f"walking.{name}={value!r} is not one of {allowed}")
+        for name in ("mitigation_epsilon", "recompute_body_speed", "gap_epsilon"):
+            value = getattr(self, name)
+            if not np.isfinite(value) or value <= 0:
+                raise ScenarioError(f"walking.{name}={value!r} must be a positive number")
+        try:
+            self.ik.validate()
+            self.controller.validate()
+            validate_schedule(self.schedule, "walking.schedule")
+        except ValueError as e:
+            raise ScenarioError(str(e).replace("ik.", "walking.ik.").replace(
+                "controller.", "walking.controller.")) from e
+
+
 @dc.dataclass
 class Scenario:
     """One run: robot, servo, controller, duration, recording."""
@@ -51,9 +114,11 @@ class Scenario:
     duration: float = 5.0
     # COM height of the initial standing posture [m] (soles flat, torso upright).
     initial_com_height: float = 0.27
-    # "hold": the servo holds the initial posture (no walking controller).
+    # "hold": the servo holds the initial posture (no walking controller);
+    # "walking": the loop of the paper's Fig. 2 (see `walking`).
     controller: str = "hold"
     robot: RobotConfig = dc.field(default_factory=RobotConfig)
+    walking: WalkingConfig = dc.field(default_factory=WalkingConfig)
     servo: JointServoConfig = dc.field(default_factory=JointServoConfig)
     record: RecordConfig = dc.field(default_factory=RecordConfig)
     # Evaluation window: the last fraction of the run over which mean velocities are taken.
@@ -74,6 +139,11 @@ class Scenario:
             )
         if self.controller not in CONTROLLERS:
             raise ScenarioError(f"controller={self.controller!r} is not one of {CONTROLLERS}")
+        self.walking.validate()
+        if self.walking.schedule[-1].start >= self.duration and len(self.walking.schedule) > 1:
+            raise ScenarioError(
+                f"walking.schedule[{len(self.walking.schedule) - 1}].start="
+                f"{self.walking.schedule[-1].start!r} is not before duration={self.duration!r}")
         r = self.record
         if not np.isfinite(r.log_period) or r.log_period <= 0:
             raise ScenarioError(f"record.log_period={r.log_period!r} must be positive")
@@ -90,7 +160,7 @@ class Scenario:
             )
 
 
-CONTROLLERS = ("hold",)
+CONTROLLERS = ("hold", "walking")
 
 
 def builtin_scenarios() -> list[str]:

@@ -262,7 +262,7 @@ def test_com_path_across_the_boundary_without_speed_bound(plant, q_stand, centre
 
 
 def test_com_path_across_the_boundary_is_smooth(plant, q_stand, centre):
-    """Default joint-speed bound (6 rad/s, i.e. 0.03 rad per 5 ms tick), same sweep.
+    """Joint-speed bound of 6 rad/s (0.03 rad per 5 ms tick; off by default), same sweep.
 
     The bound acts like a joint limit: the knee takes at most 0.03 rad per tick while the feet
     stay put (multiplier <= 2e-5 m: twice the per-tick stopping tolerance of 1e-5 m; weighted
@@ -271,7 +271,7 @@ def test_com_path_across_the_boundary_is_smooth(plant, q_stand, centre):
     (within 0.1 mm at the end): smooth, and no worse at tracking.
     """
     for priority, feet_bound in (("weighted", 0.5e-3), ("multiplier", 2e-5)):
-        solver = _solver(plant, priority=priority)
+        solver = _solver(plant, priority=priority, max_joint_speed=6.0)
         z, steps, feet_err, heights = _sweep(solver, q_stand, centre, 0.005)
         assert steps.max() <= 6.0 * 0.005 + 1e-12, priority
         assert feet_err.max() <= feet_bound, priority

@@ -1,0 +1,96 @@
+"""`VelocityMitigation`: limit the low-priority (COM) target by the desired/actual gap.
+
+    desired_com_position ──►┌────────────────────┐──► mitigated_com_position  dp*[k]
+    actual_com_position ───►│ VelocityMitigation │──► mitigation_active
+                            └────────────────────┘
+
+Paper eqs. 10-12, computed before the IK of tick k from the gap of tick k-1:
+
+    de[k-1] = dp[k-1] - p[k-1]                                           (10)
+    if |de[k-1] + (dp[k] - dp[k-1])| > eps_e:                            (11)
+        dp*[k] = p[k-1] + (dp[k] - dp[k-1]) + eps_e de[k-1] / |de[k-1]|  (12)
+    else: dp*[k] = dp[k]
+
+The condition is |dp[k] - p[k-1]| > eps_e: the target may lead the actual COM by eps_e plus the
+current increment, no more. **Guard**: when |de[k-1]| < ``guard`` the direction of eq. 12 is
+undefined; the gap term is dropped (dp*[k] = p[k-1] + dp[k] - dp[k-1]).
+
+``previous`` says what dp[k-1] is: ``mitigated`` (default: the target the IK was actually given
+at k-1, so de is the gap the robot really had) or ``raw`` (the integrator's output).
+
+Modes: ``gap`` (the above) and ``none`` (dp* = dp). The baseline that solves the IK again
+(``recompute``) lives in the IK block (`PrioritizedIK`), since it needs the IK; this block is
+then ``none``.
+
+The output is direct feedthrough of the current desired COM (from the integrator's state) and of
+this block's state; the state update stores dp[k-1] for the next tick.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
+
+MITIGATION_MODES = ("none", "gap", "recompute")
+
+
+def mitigate(dp: np.ndarray, dp_prev: np.ndarray, p_prev: np.ndarray, eps: float,
+             guard: float) -> tuple[np.ndarray, bool]:
+    """Eqs. 10-12 with the guard; returns (dp*, whether mitigation acted)."""
+    gap = dp_prev - p_prev
+    increment = dp - dp_prev
+    if np.linalg.norm(gap + increment) <= eps:
+        return dp.copy(), False
+    n = np.linalg.norm(gap)
+    if n < guard:
+        return p_prev + increment, True
+    return p_prev + increment + eps * gap / n, True
+
+
+class VelocityMitigation(LeafSystem):
+    """Gap-based velocity mitigation (eqs. 10-12).
+
+    Input ports:
+        desired_com_position: dp[k] from the integrator [m].
+        actual_com_position: p[k-1] [m].
+    Output ports:
+        mitigated_com_position: dp*[k] [m] (the IK's COM target).
+        mitigation_active: 1 when eq. 11 triggered this tick, else 0.
+    """
+
+    def __init__(self, mode: str, *, period: float, epsilon: float, guard: float = 1e-9,
+                 previous: str = "mitigated", offset: float = 0.0, initial_com=None):
+        super().__init__()
+        if mode not in MITIGATION_MODES:
+            raise ValueError(f"mitigation={mode!r} is not one of {MITIGATION_MODES}")
+        if previous not in ("mitigated", "raw"):
+            raise ValueError(f"mitigation previous={previous!r} is not one of ('mitigated', 'raw')")
+        if not epsilon > 0:
+            raise ValueError(f"mitigation epsilon={epsilon!r} must be positive [m]")
+        self.mode, self.epsilon, self.guard, self.previous = mode, epsilon, guard, previous
+        self._dp = self.DeclareVectorInputPort("desired_com_position", 3)
+        self._p = self.DeclareVectorInputPort("actual_com_position", 3)
+        init = np.zeros(3) if initial_com is None else np.asarray(initial_com, float)
+        self._state = self.DeclareDiscreteState(init)  # dp[k-1]
+        self.DeclarePeriodicDiscreteUpdateEvent(period, offset, self._update)
+        self.DeclareInitializationDiscreteUpdateEvent(self._initialize)
+        self.DeclareVectorOutputPort("mitigated_com_position", 3, self._calc_output)
+        self.DeclareVectorOutputPort(
+            "mitigation_active", 1, lambda c, o: o.SetFromVector([float(self._compute(c)[1])]))
+
+    def _compute(self, context: Context) -> tuple[np.ndarray, bool]:
+        dp = np.array(self._dp.Eval(context))
+        if self.mode != "gap":
+            return dp, False
+        dp_prev = context.get_discrete_state(self._state).value()
+        return mitigate(dp, dp_prev, np.array(self._p.Eval(context)), self.epsilon, self.guard)
+
+    def _calc_output(self, context: Context, output: BasicVector) -> None:
+        output.SetFromVector(self._compute(context)[0])
+
+    def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
+        value = self._compute(context)[0] if self.previous == "mitigated" else self._dp.Eval(context)
+        discrete_state.set_value(self._state, value)
+
+    def _initialize(self, context: Context, discrete_state: DiscreteValues) -> None:
+        discrete_state.set_value(self._state, self._dp.Eval(context))

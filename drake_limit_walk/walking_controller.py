@@ -1,0 +1,409 @@
+"""`WalkingController`: trajectory-free input design and stepping on the COM-ZMP model.
+
+    walking_command ────────►┌───────────────────┐──► zmp, designed_zmp, vertical_force
+    feedback_com_position ──►│ WalkingController │──► desired_foot_poses, desired_torso_rpy
+    feedback_com_velocity ──►│ (input design +   │──► foot_contact_weights
+    sole_corner_positions ──►│  stepping)        │──► support_bounds, zmp_outside_support
+    sole_corner_contact ────►└───────────────────┘──► stepping_state
+
+Desired velocity and referential height in, steps out: no footstep plan, no COM trajectory.
+Every evaluation designs the vertical force and the ZMP from the feedback COM state (paper eqs.
+1-6 with the laws of `com_zmp`), projects the ZMP into the support region S (the convex hull of
+the sole corners in contact, eq. 5) and clamps f_z >= 0 (eq. 6). The stepping follows the
+lateral oscillation (design note §1.3): a foot lifts when the ZMP crosses the other foot's inner
+edge moving outward, swings while the phase runs 0 -> 1, and lands at the capture point predicted
+for touchdown, x* = x + x' t_rem + x' / zeta (§1.4). All four corners of the swing foot move
+together (the sole stays flat), up to ``step_height``.
+
+Frames: commands are in the heading frame H (world rotated by the heading psi, which integrates
+the yaw-rate command). The lateral centre (the reference point c) is re-anchored to the middle of
+the two soles at every touchdown; while walking it moves with the commanded velocity.
+
+Sideward walking [choice]: the lateral centre drifts at v_y and the oscillator regulates y' - v_y;
+each touchdown re-centres c between the feet. Turning [choice]: the swing foot lands with the yaw
+the heading will have at touchdown; the torso follows the heading.
+
+Stopping: when the command returns to zero the sagittal law switches to q_x1 = 1 (regulate to c),
+the oscillator to rho = 0 (a regulator); a swing in progress finishes, then c is the middle of the
+soles, so the robot stops over its feet.
+
+The outputs are direct feedthrough of the inputs and the stepping state (discrete state, updated
+every period). Which COM state is fed back is the integrator's choice (`feedback_com_*`).
+"""
+
+
+import dataclasses as dc
+import math
+
+import numpy as np
+from pydrake.common.value import AbstractValue
+from pydrake.multibody.plant import MultibodyPlant
+from pydrake.systems.framework import Context, DiscreteValues, LeafSystem, ValueProducer
+
+from drake_limit_walk import com_zmp
+from drake_limit_walk.robot import SIDES, corner_frame_names, sole_frame_name
+
+# Discrete-state layout.
+S_SUPPORT = 0  # +1: left foot supports (right swings); -1: right supports; 0: double support
+S_SWING = 1  # 1 while a foot swings
+S_PHASE = 2  # swing phase of the last update
+S_STEPS = 3  # completed swings
+S_CX, S_CY = 4, 5  # reference point c (world): lateral centre and standing x reference
+S_HEADING = 6  # psi [rad]
+S_WALKING = 7  # 1 while the command asks to walk
+S_T_SWITCH = 8  # time of the last lift-off or touchdown [s]
+S_SWING0 = 9  # 9..11: swing start (x, y, yaw) of the swing foot, world
+S_FEET = 12  # 12..19: landed foot targets (x, y, z, yaw) left then right, world (sole frames)
+S_RAMP = 20  # 20..23: per foot (weight at the switch, switch time)
+S_KICK = 24  # 1: apply the lateral start-up kick on the next update
+S_TARGET = 25  # 25..27: the swing foot's landing target (x, y, yaw), world, rate-limited
+STATE_SIZE = 28
+
+
+@dc.dataclass
+class WalkingControllerConfig:
+    """Gains and stepping parameters (defaults: design note §1.5, for a 0.3 m COM robot)."""
+
+    # Sagittal gains: q_x1 standing, q_x1 walking (0: velocity regulation only), q_x2 [-].
+    q_x1_stand: float = 1.0
+    q_x1_walk: float = 0.0
+    q_x2: float = 1.0
+    # Lateral gains q_y1, q_y2 and the morphing sharpness k_r [-].
+    q_y1: float = 1.0
+    q_y2: float = 1.0
+    k_r: float = 1.0
+    # Vertical gains q_z1, q_z2 [-].
+    q_z1: float = 1.0
+    q_z2: float = 1.0
+    # Lateral distance between the sole centres while walking [m] (the model's 0.084).
+    foot_distance: float = 0.084
+    # Swing apex height of all four corners [m].
+    step_height: float = 0.015
+    # Longest step from the support foot, along the heading [m] (a sanity cap).
+    max_step_length: float = 0.10
+    # Foot-task weight factor of a swinging foot (stance = 1) [-].
+    swing_foot_weight: float = 0.3
+    # Raised-cosine ramp of the foot weights at lift-off and touchdown (False: switch at once).
+    contact_ramp: bool = True
+    # Ramp duration [s].
+    contact_ramp_duration: float = 0.08
+    # Lateral ZMP offset of the first walking tick, starting the oscillation [m].
+    start_kick: float = 2e-3
+    # Shortest swing and shortest double support [s] (debounce). The swing phase never runs
+    # faster than 1 / min_swing_time, and only forward.
+    min_swing_time: float = 0.15
+    min_double_support_time: float = 0.02
+    # Corner height below which a corner is in contact [m] (for S).
+    contact_height: float = 1e-3
+    # Fastest change of the landing target during a swing [m/s] (the capture point moves with
+    # the COM state; this keeps the swing foot's path smooth).
+    max_target_speed: float = 0.5
+
+    def validate(self) -> None:
+        for f in dc.fields(self):
+            v = getattr(self, f.name)
+            if isinstance(v, bool):
+                continue
+            if not np.isfinite(v):
+                raise ValueError(f"controller.{f.name}={v!r} must be finite")
+        for name in ("q_x2", "q_y1", "q_y2", "q_z1", "q_z2", "foot_distance", "max_step_length",
+                     "contact_height", "contact_ramp_duration", "max_target_speed"):
+            if not getattr(self, name) > 0:
+                raise ValueError(f"controller.{name}={getattr(self, name)!r} must be positive")
+        for name in ("q_x1_stand", "q_x1_walk", "k_r", "step_height", "start_kick",
+                     "min_swing_time", "min_double_support_time"):
+            if getattr(self, name) < 0:
+                raise ValueError(f"controller.{name}={getattr(self, name)!r} must be >= 0")
+        if not 0 <= self.swing_foot_weight <= 1:
+            raise ValueError(f"controller.swing_foot_weight={self.swing_foot_weight!r} must be in [0, 1]")
+
+
+def _rot(psi: float) -> np.ndarray:
+    c, s = math.cos(psi), math.sin(psi)
+    return np.array([[c, -s], [s, c]])
+
+
+def swing_profile(phase: float) -> tuple[float, float]:
+    """(horizontal fraction, height fraction) of the swing at phase in [0, 1] (design note §1.3)."""
+    phase = min(max(phase, 0.0), 1.0)
+    return phase - math.sin(2 * math.pi * phase) / (2 * math.pi), (1 - math.cos(2 * math.pi * phase)) / 2
+
+
+def ramp(w_from: float, w_to: float, elapsed: float, duration: float) -> float:
+    """Raised-cosine ramp from w_from to w_to over duration."""
+    s = min(max(elapsed / duration, 0.0), 1.0) if duration > 0 else 1.0
+    return w_from + (w_to - w_from) * (1 - math.cos(math.pi * s)) / 2
+
+
+class WalkingController(LeafSystem):
+    """COM-ZMP input design and trajectory-free stepping (see the module docstring).
+
+    Input ports:
+        walking_command: [vx, vy, yaw_rate, refz] (heading frame) [m/s, m/s, rad/s, m].
+        feedback_com_position, feedback_com_velocity: the COM state the laws feed back [m, m/s].
+        sole_corner_positions: the robot's 8 sole corners (x, y, z), `corner_order()` [m].
+        sole_corner_contact: 8 contact flags.
+    Output ports:
+        zmp: designed ZMP projected into S [m] (world; z = ground).
+        designed_zmp: the ZMP of the laws before projection [m].
+        vertical_force: f_z >= 0 [N].
+        zmp_outside_support: 1 when the designed ZMP was outside S (saturation), else 0.
+        support_bounds: [x_min, x_max, y_min, y_max] of S [m] (world).
+        desired_foot_poses: [x y z roll pitch yaw] of the left and right sole frames [m, rad].
+        desired_torso_rpy: [0, 0, heading] [rad].
+        foot_contact_weights: per-foot weight factors (stance 1, swing ``swing_foot_weight``).
+        stepping_state: [support side, swing, phase, steps, heading, c_x, c_y, walking].
+    """
+
+    def __init__(self, plant: MultibodyPlant, config: WalkingControllerConfig | None = None, *,
+                 mass: float, period: float, initial_foot_poses: np.ndarray, offset: float = 0.0):
+        super().__init__()
+        self.config = config or WalkingControllerConfig()
+        self.config.validate()
+        if not period > 0:
+            raise ValueError(f"controller period={period!r} must be positive")
+        self.mass, self.period = mass, period
+        # Sole geometry from the model: corner offsets in the sole frame, the sole centre, and
+        # the half-width (inner edge offset from the centre, laterally).
+        context = plant.CreateDefaultContext()
+        corners = []
+        for side in SIDES:
+            sole = plant.GetFrameByName(sole_frame_name(side))
+            corners.append(np.array([plant.GetFrameByName(n).CalcPose(context, sole).translation()
+                                     for n in corner_frame_names(side)]))
+        self._corner_offsets = corners
+        self.sole_center = corners[0].mean(axis=0)[:2]  # in the sole frame (same for both)
+        self.sole_half_width = float(np.ptp(corners[0][:, 1]) / 2)
+        feet = np.asarray(initial_foot_poses, float).reshape(2, 6)
+        x0 = np.zeros(STATE_SIZE)
+        for i in range(2):
+            x0[S_FEET + 4 * i : S_FEET + 4 * i + 4] = [feet[i, 0], feet[i, 1], feet[i, 2], feet[i, 5]]
+            x0[S_RAMP + 2 * i] = 1.0
+        x0[S_T_SWITCH] = -1.0
+        x0[S_HEADING] = 0.5 * (feet[0, 5] + feet[1, 5])
+        c = self._feet_centre(x0)
+        x0[S_CX], x0[S_CY] = c
+        self._x0 = x0
+        self._command = self.DeclareVectorInputPort("walking_command", 4)
+        self._p = self.DeclareVectorInputPort("feedback_com_position", 3)
+        self._v = self.DeclareVectorInputPort("feedback_com_velocity", 3)
+        self._corners = self.DeclareVectorInputPort("sole_corner_positions", 24)
+        self._contact = self.DeclareVectorInputPort("sole_corner_contact", 8)
+        self._state = self.DeclareDiscreteState(x0)
+        self.DeclarePeriodicDiscreteUpdateEvent(period, offset, self._update)
+        self._plan = self.DeclareCacheEntry(
+            "plan", ValueProducer(allocate=lambda: AbstractValue.Make(dict()), calc=self._calc_plan),
+            {self.all_sources_ticket()})
+        t = {self._plan.ticket()}
+        self.DeclareVectorOutputPort("zmp", 3, lambda c, o: o.SetFromVector(self._get(c, "zmp")), t)
+        self.DeclareVectorOutputPort("designed_zmp", 3, lambda c, o: o.SetFromVector(self._get(c, "designed_zmp")), t)
+        self.DeclareVectorOutputPort("vertical_force", 1, lambda c, o: o.SetFromVector([self._get(c, "fz")]), t)
+        self.DeclareVectorOutputPort(
+            "zmp_outside_support", 1, lambda c, o: o.SetFromVector([float(self._get(c, "outside"))]), t)
+        self.DeclareVectorOutputPort("support_bounds", 4, lambda c, o: o.SetFromVector(self._get(c, "bounds")), t)
+        self.DeclareVectorOutputPort("desired_foot_poses", 12, lambda c, o: o.SetFromVector(self._get(c, "feet")), t)
+        self.DeclareVectorOutputPort("desired_torso_rpy", 3, lambda c, o: o.SetFromVector(self._get(c, "torso")), t)
+        self.DeclareVectorOutputPort(
+            "foot_contact_weights", 2, lambda c, o: o.SetFromVector(self._get(c, "weights")), t)
+        self.DeclareVectorOutputPort(
+            "stepping_state", 8, lambda c, o: o.SetFromVector(self._get(c, "stepping")), t)
+
+    # ---------------------------------------------------------------------------------
+    def _feet_centre(self, x: np.ndarray) -> np.ndarray:
+        """Middle of the two sole centres (world xy) for the landed foot targets in x."""
+        pts = []
+        for i in range(2):
+            fx, fy, _, yaw = x[S_FEET + 4 * i : S_FEET + 4 * i + 4]
+            pts.append(np.array([fx, fy]) + _rot(yaw) @ self.sole_center)
+        return 0.5 * (pts[0] + pts[1])
+
+    def _get(self, context: Context, key: str):
+        return self._plan.Eval(context)[key]
+
+    def _calc_plan(self, context: Context, value: AbstractValue) -> None:
+        value.set_value(self.plan(
+            context.get_time(),
+            context.get_discrete_state(self._state).value(),
+            np.array(self._command.Eval(context)),
+            np.array(self._p.Eval(context)),
+            np.array(self._v.Eval(context)),
+            np.array(self._corners.Eval(context)).reshape(8, 3),
+            np.array(self._contact.Eval(context)) > 0.5,
+        ))
+
+    def plan(self, t: float, x: np.ndarray, command: np.ndarray, p: np.ndarray, v: np.ndarray,
+             corners: np.ndarray, contact: np.ndarray) -> dict:
+        """Everything the controller outputs at time t, and what the state update needs."""
+        cfg = self.config
+        vx, vy, yaw_rate, refz = command
+        if not (np.all(np.isfinite(command)) and refz > 0):
+            raise ValueError(f"walking_command={command.tolist()}: must be finite with refz > 0")
+        walking = abs(vx) > 1e-9 or abs(vy) > 1e-9 or abs(yaw_rate) > 1e-9
+        psi = x[S_HEADING]
+        R = _rot(psi)
+        p_H, v_H = R.T @ p[:2], R.T @ v[:2]
+        c_H = R.T @ x[S_CX : S_CY + 1]
+        # Ground height under the robot: the mean height of the corners in contact.
+        z_ground = float(corners[contact, 2].mean()) if contact.any() else 0.0
+        fz = com_zmp.vertical_force(self.mass, p[2], v[2], refz, cfg.q_z1, cfg.q_z2)
+        zeta = math.sqrt(max(com_zmp.zeta_squared(self.mass, fz, p[2], z_ground), 1e-2))
+        q_x1 = cfg.q_x1_walk if walking else cfg.q_x1_stand
+        x_zmp = com_zmp.sagittal_zmp(p_H[0], v_H[0], c_H[0], vx if walking else 0.0, zeta, q_x1, cfg.q_x2)
+        v_yd = vy if walking else 0.0
+        rho = 1.0 if walking else 0.0
+        y_zmp, eta = com_zmp.lateral_zmp(p_H[1], v_H[1], c_H[1], v_yd, zeta, cfg.q_y1, cfg.q_y2, rho,
+                                         cfg.k_r, cfg.foot_distance)
+        if walking and x[S_KICK] > 0.5:
+            y_zmp -= cfg.start_kick
+        designed_H = np.array([x_zmp, y_zmp])
+        designed = np.array([*(R @ designed_H), z_ground])
+        # Support region S: hull of the corners in contact; with none, of all corners.
+        pts = corners[contact, :2] if contact.any() else corners[:, :2]
+        hull = com_zmp.convex_hull(pts)
+        zmp_xy = com_zmp.project_to_polygon(designed[:2], hull)
+        outside = bool(np.linalg.norm(zmp_xy - designed[:2]) > 1e-9) or not contact.any()
+        bounds = np.array([pts[:, 0].min(), pts[:, 0].max(), pts[:, 1].min(), pts[:, 1].max()])
+        # Stepping: the phase of single support from the lateral state (heading frame).
+        omega = zeta * math.sqrt(cfg.q_y1 * cfg.q_y2)
+        u = y_zmp - c_H[1]
+        w = (1 + cfg.q_y1 * cfg.q_y2) * (v_H[1] - v_yd) / omega
+        feet = x[S_FEET : S_FEET + 8].reshape(2, 4).copy()
+        feet_H_y = [(R.T @ (feet[i, :2] + _rot(feet[i, 3]) @ self.sole_center))[1] for i in range(2)]
+        support = int(x[S_SUPPORT])
+        swinging = x[S_SWING] > 0.5
+        phase_info = {}
+        for i, side in enumerate((+1, -1)):
+            # Offset of this foot's inner edge from the lateral centre, positive.
+            u_in = side * (feet_H_y[i] - c_H[1]) - self.sole_half_width
+            phase_info[side] = com_zmp.step_phase(u, w, max(u_in, 1e-4), side)
+        plan = dict(fz=fz, zeta=zeta, designed_zmp=designed, zmp=np.array([*zmp_xy, z_ground]),
+                    outside=outside, bounds=bounds, walking=walking, eta=eta, phase_info=phase_info,
+                    omega=omega, R=R, p_H=p_H, v_H=v_H, c_H=c_H, command=command)
+        # Foot targets: landed feet, and the swing foot along its profile. The swing uses the
+        # phase and the landing target of the state (advanced once per tick by next_state); the
+        # estimates here feed that update.
+        phase = x[S_PHASE]
+        if swinging:
+            info = phase_info[support]
+            t_rem = info[1] / omega if info is not None else 0.0
+            plan["landing_estimate"] = self._landing_target(
+                x, support, p_H, v_H, c_H, zeta, t_rem, vy if walking else 0.0,
+                yaw_rate if walking else 0.0, R)
+        plan["phase"] = phase
+        poses = np.zeros((2, 6))
+        for i in range(2):
+            poses[i] = [feet[i, 0], feet[i, 1], feet[i, 2], 0.0, 0.0, feet[i, 3]]
+        if swinging:
+            j = 0 if support == -1 else 1  # the swinging foot
+            x0 = x[S_SWING0 : S_SWING0 + 3]
+            target = x[S_TARGET : S_TARGET + 3]
+            fh, fz_frac = swing_profile(phase)
+            xy = x0[:2] + (target[:2] - x0[:2]) * fh
+            yaw = x0[2] + (target[2] - x0[2]) * fh
+            poses[j] = [xy[0], xy[1], cfg.step_height * fz_frac, 0.0, 0.0, yaw]
+        plan["feet"] = poses.reshape(-1)
+        plan["torso"] = np.array([0.0, 0.0, psi])
+        weights = np.zeros(2)
+        for i in range(2):
+            stance = not (swinging and i == (0 if support == -1 else 1))
+            target = 1.0 if stance else cfg.swing_foot_weight
+            w_from, t_switch = x[S_RAMP + 2 * i], x[S_RAMP + 2 * i + 1]
+            duration = cfg.contact_ramp_duration if cfg.contact_ramp else 0.0
+            weights[i] = ramp(w_from, target, t - t_switch, duration) if t_switch > -1e9 else target
+        plan["weights"] = weights
+        plan["stepping"] = np.array([support, float(swinging), phase, x[S_STEPS], psi,
+                                     x[S_CX], x[S_CY], float(walking)])
+        return plan
+
+    def _landing_target(self, x, support, p_H, v_H, c_H, zeta, t_rem, vy, yaw_rate, R) -> np.ndarray:
+        """Where the swing foot's sole frame lands: (x, y, yaw), world (design note §1.4)."""
+        cfg = self.config
+        # Capture point at touchdown, along the heading.
+        x_star = p_H[0] + v_H[0] * t_rem + v_H[0] / zeta
+        i_sup = 0 if support == 1 else 1
+        sup = x[S_FEET + 4 * i_sup : S_FEET + 4 * i_sup + 4]
+        sup_H = R.T @ (sup[:2] + _rot(sup[3]) @ self.sole_center)
+        x_star = float(np.clip(x_star, sup_H[0] - cfg.max_step_length, sup_H[0] + cfg.max_step_length))
+        # Lateral: the swing foot lands on its side of the centre, where the centre will be.
+        y_star = c_H[1] + vy * t_rem - support * cfg.foot_distance / 2
+        yaw = x[S_HEADING] + yaw_rate * t_rem
+        centre_W = R @ np.array([x_star, y_star])
+        # Sole frame origin = sole centre minus the centre's offset (rotated by the foot yaw).
+        origin = centre_W - _rot(yaw) @ self.sole_center
+        return np.array([origin[0], origin[1], yaw])
+
+    # ---------------------------------------------------------------------------------
+    def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
+        x = context.get_discrete_state(self._state).value().copy()
+        t = context.get_time()
+        plan = self._plan.Eval(context)
+        discrete_state.set_value(self._state, self.next_state(t, x, plan,
+                                                              np.array(self._contact.Eval(context)) > 0.5))
+
+    def next_state(self, t: float, x: np.ndarray, plan: dict, contact: np.ndarray) -> np.ndarray:
+        """The stepping state after this tick (lift-off, touchdown, heading, centre)."""
+        cfg = self.config
+        x = x.copy()
+        vx, vy, yaw_rate, _ = plan["command"]
+        walking = plan["walking"]
+        was_walking = x[S_WALKING] > 0.5
+        x[S_KICK] = 1.0 if (walking and not was_walking) else 0.0
+        x[S_WALKING] = float(walking)
+        R = plan["R"]
+        if walking:
+            x[S_HEADING] += yaw_rate * self.period
+            x[S_CX : S_CY + 1] += R @ np.array([vx, vy]) * self.period
+        elif was_walking:
+            # The command stopped: hold x at the current COM, then re-centre at touchdown.
+            c_H = R.T @ x[S_CX : S_CY + 1]
+            x[S_CX : S_CY + 1] = R @ np.array([plan["p_H"][0], c_H[1]])
+        support = int(x[S_SUPPORT])
+        swinging = x[S_SWING] > 0.5
+        since = t - x[S_T_SWITCH]
+        if swinging:
+            info = plan["phase_info"][support]
+            # Monotone, rate-limited phase: the estimate when single support goes on; once the
+            # ZMP has left it, run out at the fastest rate so the foot still lands smoothly.
+            rate = self.period / cfg.min_swing_time
+            estimate = info[0] if info is not None else 1.0
+            x[S_PHASE] = min(max(estimate, x[S_PHASE]), x[S_PHASE] + rate, 1.0)
+            # Landing target: towards the capture-point estimate at a bounded speed.
+            step = cfg.max_target_speed * self.period
+            target = x[S_TARGET : S_TARGET + 3]
+            target += np.clip(plan["landing_estimate"] - target, -step, step)
+            x[S_TARGET : S_TARGET + 3] = target
+            if x[S_PHASE] >= 1.0 - 1e-9:
+                j = 0 if support == -1 else 1
+                x[S_FEET + 4 * j : S_FEET + 4 * j + 4] = [target[0], target[1], 0.0, target[2]]
+                x[S_SWING], x[S_SUPPORT], x[S_STEPS] = 0.0, 0.0, x[S_STEPS] + 1
+                x[S_PHASE] = 1.0
+                self._switch_ramp(x, j, plan["weights"][j], t)
+                x[S_T_SWITCH] = t
+                centre = self._feet_centre(x)
+                # Re-anchor the lateral centre between the feet; the standing x too if stopped.
+                c_H = R.T @ centre
+                old_H = R.T @ x[S_CX : S_CY + 1]
+                x[S_CX : S_CY + 1] = R @ np.array([c_H[0] if not walking else old_H[0], c_H[1]])
+        elif walking and since >= cfg.min_double_support_time:
+            for side in (+1, -1):
+                info = plan["phase_info"][side]
+                i_sup, j = (0, 1) if side == 1 else (1, 0)
+                sup_contact = contact[4 * i_sup : 4 * i_sup + 4].any()
+                if info is not None and info[0] < 0.5 and sup_contact:
+                    x[S_SWING], x[S_SUPPORT], x[S_PHASE] = 1.0, float(side), 0.0
+                    foot = x[S_FEET + 4 * j : S_FEET + 4 * j + 4]
+                    x[S_SWING0 : S_SWING0 + 3] = [foot[0], foot[1], foot[3]]
+                    # The landing target starts where the foot is and moves to the estimate.
+                    x[S_TARGET : S_TARGET + 3] = [foot[0], foot[1], foot[3]]
+                    self._switch_ramp(x, j, plan["weights"][j], t)
+                    x[S_T_SWITCH] = t
+                    break
+        if not walking and not swinging:
+            # Standing: regulate to the middle of the soles.
+            x[S_CX : S_CY + 1] = self._feet_centre(x)
+        return x
+
+    @staticmethod
+    def _switch_ramp(x: np.ndarray, foot: int, current_weight: float, t: float) -> None:
+        x[S_RAMP + 2 * foot] = current_weight
+        x[S_RAMP + 2 * foot + 1] = t
