@@ -109,7 +109,7 @@ def MakeHoldDiagram(scenario: Scenario, meshcat: Meshcat | None = None) -> Built
     return BuiltDiagram(diagram, robot, loggers, q0)
 
 
-def read_logs(built: BuiltDiagram, root_context: Context) -> dict[str, np.ndarray]:
+def read_logs(built, root_context: Context) -> dict[str, np.ndarray]:
     """Arrays of every named logger: "t" [s] and one (samples, size) array per logger."""
     out: dict[str, np.ndarray] = {}
     for name, logger in built.loggers.items():

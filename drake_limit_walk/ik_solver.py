@@ -85,6 +85,15 @@ class IkConfig:
     # keeps them in its state). False resets them every solve (RoKi's forced cells); then a
     # tick needs ~15 iterations instead of ~3 to bring the feet back within foot_tolerance.
     warm_start_multipliers: bool = True
+    # Multiplier mode: a foot whose weight is below this fraction of the larger foot weight
+    # (the swing foot, see the contact weights of the walking controller) has no accumulator.
+    multiplier_weight_fraction: float = 0.99
+    # Multiplier mode: also give the COM's horizontal rows an accumulator (clamped at
+    # com_multiplier_limit). The COM's height then cannot buy itself a horizontal error: at the
+    # stretched knee (or the knee limit, crouched) a height out of reach would otherwise pull the
+    # COM forward or sideways, tick after tick, and the bounded integrator would adopt the drift.
+    com_horizontal_multiplier: bool = True
+    com_multiplier_limit: float = 0.005
     # Multiplier mode: each accumulator is clamped to +- this [m]. Anti-windup of the IK's own
     # integrator: a foot target beyond the workspace cannot wind the accumulators up.
     multiplier_limit: float = 0.02
@@ -284,8 +293,9 @@ class PrioritizedIkSolver:
 
     @property
     def num_multipliers(self) -> int:
-        """Number of foot-task rows (= accumulators in multiplier mode)."""
-        return 24 if self.config.foot_task == "corners" else 12
+        """Accumulators in multiplier mode: every foot-task row, then COM x and y if enabled."""
+        feet = 24 if self.config.foot_task == "corners" else 12
+        return feet + (2 if self.config.com_horizontal_multiplier else 0)
 
     def task_rows(self) -> list[tuple[str, int]]:
         """(task, row count) in stacking order."""
@@ -479,13 +489,29 @@ class PrioritizedIkSolver:
         rows = self.task_rows()
         n_high = rows[0][1] + rows[1][1]
         multiplier = cfg.priority == "multiplier"
+        # Rows with an accumulator: the feet, then (optionally) the COM's x and y rows.
+        acc_rows = np.arange(n_high)
+        limit = np.full(n_high, cfg.multiplier_limit)
+        if multiplier and cfg.com_horizontal_multiplier:
+            acc_rows = np.concatenate([acc_rows, [n_high, n_high + 1]])
+            limit = np.concatenate([limit, [cfg.com_multiplier_limit] * 2])
+        # A foot whose weight is below its full weight (a swinging foot) is a trajectory to
+        # follow, not a contact: its rows get no accumulator (and any left over decays), so an
+        # unreachable swing target yields instead of dragging the base with it.
+        gains = np.full(len(acc_rows), cfg.multiplier_gain)
+        if multiplier:
+            foot_w = weights[:2]
+            full = foot_w.max()
+            per_foot = rows[0][1]
+            for i in range(2):
+                if full > 0 and foot_w[i] < cfg.multiplier_weight_fraction * full:
+                    gains[i * per_foot : (i + 1) * per_foot] = 0.0
         if multipliers is None:
-            acc = np.zeros(n_high)
+            acc = np.zeros(len(acc_rows))
         else:
             acc = np.asarray(multipliers, float)
-            if acc.shape != (n_high,) or not np.all(np.isfinite(acc)):
-                acc = np.zeros(n_high)
-        limit = cfg.multiplier_limit
+            if acc.shape != (len(acc_rows),) or not np.all(np.isfinite(acc)):
+                acc = np.zeros(len(acc_rows))
         prep = self._prepare(targets)
         e, com, tilt = self._errors(q, prep)
         iterations = 0
@@ -494,7 +520,7 @@ class PrioritizedIkSolver:
             e_eff = e
             if multiplier:
                 e_eff = e.copy()
-                e_eff[:n_high] += acc
+                e_eff[acc_rows] += acc
             E = 0.5 * float(e_eff @ (w * e_eff))
             if E < cfg.energy_tolerance:
                 iterations -= 1
@@ -512,7 +538,8 @@ class PrioritizedIkSolver:
             if multiplier:
                 # The accumulator integrates what the step left of the feet error: at a fixed
                 # point the feet error is zero and acc balances the low-priority pull.
-                acc = np.clip(acc + cfg.multiplier_gain * e[:n_high], -limit, limit)
+                acc = np.where(gains > 0, acc + gains * e[acc_rows], 0.5 * acc)
+                acc = np.clip(acc, -limit, limit)
             # Converged: the step became negligible and (multiplier) the feet are met.
             if step <= cfg.step_tolerance and (
                 not multiplier or np.abs(e[:n_high]).max() <= cfg.foot_tolerance

@@ -37,6 +37,8 @@ METRIC_KEYS = (
     "com_max_displacement_m",
     "stance_knee_min_deg",
     "stretched_knee_fraction",
+    "stretched_knee_min_stance_fraction",
+    "torso_tilt_max_deg",
     "corners_in_contact_min",
     "max_com_gap_m",
     "max_com_gap_z_m",
@@ -78,6 +80,54 @@ def _window_start(t: np.ndarray, fraction: float) -> int:
     return int(np.searchsorted(t, t0))
 
 
+def _stance_intervals(stance: np.ndarray) -> list[tuple[int, int]]:
+    """[start, end) index ranges where a boolean series is True."""
+    out, start = [], None
+    for k, s in enumerate(stance):
+        if s and start is None:
+            start = k
+        elif not s and start is not None:
+            out.append((start, k))
+            start = None
+    if start is not None:
+        out.append((start, len(stance)))
+    return out
+
+
+# Shortest single support counted as a stance by `stretched_knee_min_stance_fraction` [s]:
+# shorter intervals are contact flickers (a corner bouncing at touchdown), not stances.
+MIN_STANCE_DURATION = 0.2
+
+
+def stretched_knee_min_stance_fraction(t: np.ndarray, stance: np.ndarray,
+                                       knees: np.ndarray) -> float | None:
+    """Smallest, over the complete single-support stances of either leg (both ends inside the
+    log, at least MIN_STANCE_DURATION long), of the fraction of that stance's ticks with the
+    stance knee <= 3 deg."""
+    fractions = []
+    for leg in range(2):
+        single = stance[:, leg] & ~stance[:, 1 - leg]
+        for a, b in _stance_intervals(single):
+            if a == 0 or b == len(single) or t[b - 1] - t[a] < MIN_STANCE_DURATION:
+                continue  # incomplete at the ends, or a flicker
+            fractions.append(float(np.mean(knees[a:b, leg] <= STRETCHED_KNEE)))
+    return min(fractions) if fractions else None
+
+
+def controller_metrics(logs: dict[str, np.ndarray]) -> dict[str, object]:
+    """Keys that only the walking loop has (integrator gap, IK cost, ZMP saturation, steps)."""
+    gap = logs["desired_com"] - logs["actual_com"]
+    return {
+        "max_com_gap_m": float(np.linalg.norm(gap, axis=1).max()),
+        "max_com_gap_z_m": float(np.abs(gap[:, 2]).max()),
+        "max_foot_task_error_m": float(logs["ik_residuals"][:, :2].max()),
+        "zmp_outside_support_fraction": float(logs["zmp_outside_support"][1:, 0].mean()),
+        "steps_taken": int(logs["stepping_state"][-1, 3]),
+        "ik_solves_per_tick_mean": float(logs["ik_solves"][1:, 0].mean()),
+        "ik_time_per_tick_median_ms": float(np.median(logs["ik_wall_time"][1:, 0]) * 1e3),
+    }
+
+
 def compute_metrics(
     logs: dict[str, np.ndarray],
     series: dict[str, np.ndarray],
@@ -87,18 +137,26 @@ def compute_metrics(
     duration_s: float | None = None,
     controller: dict[str, object] | None = None,
 ) -> dict[str, object]:
-    """The run's metrics (see the module docstring); ``controller`` adds controller keys."""
+    """The run's metrics (see the module docstring); ``controller`` adds controller keys.
+
+    Physics runs have contact forces (``corner_forces``, ``non_sole_force``); the ideal robot has
+    none, so its corner contact comes from the kinematic flags (``corner_contact``) and a fall is
+    a torso tilt beyond 30 degrees only.
+    """
     t = logs["t"]
     com = logs["com_position"]
-    forces = logs["corner_forces"]
-    other = logs["non_sole_force"][:, 0]
     tilt = series["torso_tilt"]
+    if "corner_forces" in logs:
+        in_contact = logs["corner_forces"] > CONTACT_FORCE_THRESHOLD
+        other = logs["non_sole_force"][:, 0]
+    else:
+        in_contact = logs["corner_contact"] > 0.5
+        other = np.zeros(len(t))
     fallen = (other > CONTACT_FORCE_THRESHOLD) | (tilt > FALL_TILT)
     fall_index = int(np.argmax(fallen)) if fallen.any() else None
     yaw = np.unwrap(series["torso_yaw"])
     k0 = _window_start(t, evaluation_fraction)
     window = max(t[-1] - t[k0], 1e-9)
-    in_contact = forces > CONTACT_FORCE_THRESHOLD
     # A foot is in stance when all four of its corners carry load.
     stance = np.stack([in_contact[:, 4 * i : 4 * i + 4].all(axis=1) for i in range(2)], axis=1)
     knees = series["knee_angles"]
@@ -122,6 +180,8 @@ def compute_metrics(
         stretched_knee_fraction=(
             float(np.mean(stance_knees <= STRETCHED_KNEE)) if stance_knees.size else None
         ),
+        stretched_knee_min_stance_fraction=stretched_knee_min_stance_fraction(t, stance, knees),
+        torso_tilt_max_deg=float(np.rad2deg(tilt.max())),
         corners_in_contact_min=int(in_contact[1:].sum(axis=1).min()) if len(t) > 1 else None,
         wall_time_s=float(wall_time_s),
         real_time_factor=(

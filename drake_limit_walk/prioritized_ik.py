@@ -44,6 +44,7 @@ class PrioritizedIK(LeafSystem):
     Output ports:
         desired_joint_positions: joint targets in the actuator order of ``actuated_joint_names``
             [rad] (joints the IK does not solve, e.g. the arms, at their nominal angle).
+        desired_joint_velocities: their change over the last period [rad/s] (servo feed-forward).
         ik_positions: the full plant positions of the solution (quaternion floating base).
         achieved_com_position: COM of the solution [m] (the kinematically saturated COM).
         achieved_com_velocity: its change over the last period [m/s].
@@ -79,6 +80,8 @@ class PrioritizedIK(LeafSystem):
         self._torso = self.DeclareVectorInputPort("desired_torso_rpy", 3)
         self._weights = self.DeclareVectorInputPort("task_weights", len(TASKS))
         self._q_state = self.DeclareDiscreteState(q0)
+        # The previous tick's solution, for the joint-velocity feed-forward.
+        self._q_prev_state = self.DeclareDiscreteState(q0)
         # [iterations, residuals (5), achieved COM (3), previous achieved COM (3), solves, wall [s]]
         com0 = self._solver.com_from_q(q0)
         stats0 = np.concatenate([[0.0], np.zeros(len(TASKS)), com0, com0, [0.0, 0.0]])
@@ -90,6 +93,11 @@ class PrioritizedIK(LeafSystem):
         self.DeclareVectorOutputPort(
             "desired_joint_positions", n_act, self._calc_joint_positions,
             prerequisites_of_calc={self.discrete_state_ticket(self._q_state)},
+        )
+        self.DeclareVectorOutputPort(
+            "desired_joint_velocities", n_act, self._calc_joint_velocities,
+            prerequisites_of_calc={self.discrete_state_ticket(self._q_state),
+                                   self.discrete_state_ticket(self._q_prev_state)},
         )
         self.DeclareStateOutputPort("ik_positions", self._q_state)
         self.DeclareVectorOutputPort(
@@ -173,6 +181,7 @@ class PrioritizedIK(LeafSystem):
                 solves += 1
                 iterations_used += result.iterations
         wall = time.perf_counter() - start
+        discrete_state.set_value(self._q_prev_state, q_prev if dt is not None else result.q)
         discrete_state.set_value(self._q_state, result.q)
         if result.multipliers.size == self._solver.num_multipliers:
             discrete_state.set_value(self._multiplier_state, result.multipliers)
@@ -188,6 +197,11 @@ class PrioritizedIK(LeafSystem):
     def _initialize(self, context: Context, discrete_state: DiscreteValues) -> None:
         discrete_state.set_value(self._multiplier_state, np.zeros(self._solver.num_multipliers))
         self._solve(context, discrete_state, INITIAL_ITERATIONS, None)
+
+    def _calc_joint_velocities(self, context: Context, output: BasicVector) -> None:
+        q = context.get_discrete_state(self._q_state).value()
+        q_prev = context.get_discrete_state(self._q_prev_state).value()
+        output.SetFromVector((q[self._q_index] - q_prev[self._q_index]) / self._period)
 
     def _calc_joint_positions(self, context: Context, output: BasicVector) -> None:
         q = context.get_discrete_state(self._q_state).value()

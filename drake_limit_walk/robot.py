@@ -106,7 +106,7 @@ class ContactConfig:
     # Coulomb friction coefficient, static and dynamic [-].
     friction: float = 1.0
     # Point-contact stiffness of each geometry [N/m].
-    point_stiffness: float = 5.0e4
+    point_stiffness: float = 5.0e5
     # Hunt-Crossley dissipation [s/m] (used by the "lagged" and "similar" approximations).
     hunt_crossley_dissipation: float = 20.0
     # SAP relaxation time [s] (used by the "sap" approximation).

@@ -18,8 +18,9 @@ from pydrake.geometry import Meshcat, MeshcatParams
 from pydrake.systems.analysis import Simulator
 
 from drake_limit_walk.diagrams import BuiltDiagram, MakeHoldDiagram, read_logs
-from drake_limit_walk.metrics import compute_metrics, derived_series
-from drake_limit_walk.plots import plot_com_and_corners
+from drake_limit_walk.metrics import compute_metrics, controller_metrics, derived_series
+from drake_limit_walk.plots import plot_com_and_corners, plot_height, plot_support_com_zmp_feet
+from drake_limit_walk.replay import make_replay_html
 from drake_limit_walk.results import check_writable, write_results
 from drake_limit_walk.scenario import Scenario
 
@@ -41,10 +42,13 @@ def make_meshcat(host: str = "localhost") -> Meshcat:
     return Meshcat(MeshcatParams(host=host))
 
 
-def build_diagram(scenario: Scenario, meshcat: Meshcat | None = None) -> BuiltDiagram:
+def build_diagram(scenario: Scenario, meshcat: Meshcat | None = None):
+    """The diagram for the scenario's controller ("hold" or "walking")."""
     if scenario.controller == "hold":
         return MakeHoldDiagram(scenario, meshcat)
-    raise ValueError(f"controller={scenario.controller!r} has no diagram builder")
+    from drake_limit_walk.walking_diagram import MakeWalkingDiagram
+
+    return MakeWalkingDiagram(scenario, meshcat)
 
 
 class _Progress:
@@ -79,7 +83,7 @@ class _Progress:
             self.stream.flush()
 
 
-def simulate(built: BuiltDiagram, duration: float, *, progress: bool = False, chunk: float = 0.1):
+def simulate(built, duration: float, *, progress: bool = False, chunk: float = 0.1):
     """Simulates from the initial standing state; returns (root context, wall time [s])."""
     simulator = Simulator(built.diagram)
     context = simulator.get_mutable_context()
@@ -119,41 +123,44 @@ def run_scenario(
         check_writable(out_dir)
     if replay is None:
         replay = scenario.record.replay and out_dir is not None
-    if replay and meshcat is None:
-        meshcat = make_meshcat()
+    # A live Meshcat draws while simulating (physics robot); the replay is made afterwards from
+    # the logged positions, so it costs nothing during the simulation.
     built = build_diagram(scenario, meshcat)
-    visualizer = built.robot.visualizer
-    if replay and visualizer is not None:
-        visualizer.StartRecording(False)
     if progress is None:
         progress = scenario.duration > PROGRESS_MIN_DURATION
     context, wall = simulate(built, scenario.duration, progress=progress)
-    replay_html = None
-    if replay and visualizer is not None:
-        visualizer.StopRecording()
-        visualizer.PublishRecording()
-        replay_html = meshcat.StaticHtml()
     logs = read_logs(built, context)
     series = derived_series(built.plant, logs)
     metrics = compute_metrics(
         logs, series, evaluation_fraction=scenario.evaluation_fraction, wall_time_s=wall,
         duration_s=context.get_time(),
+        controller=controller_metrics(logs) if scenario.controller == "walking" else None,
     )
     metrics = {"scenario": scenario.name, **metrics}
     written = None
     if out_dir is not None:
         import matplotlib.pyplot as plt
 
-        fig = plot_com_and_corners(logs, series, title=f"{scenario.name}: {scenario.description}")
+        replay_html = None
+        if replay:
+            replay_html = make_replay_html(
+                scenario.robot, logs["t"], logs["state"], fps=scenario.record.replay_fps,
+                meshcat=meshcat or make_meshcat())
+        title = f"{scenario.name}: {scenario.description}"
+        figures = {"com_and_corners.png": plot_com_and_corners(logs, series, title=title)}
+        if scenario.controller == "walking":
+            figures["height.png"] = plot_height(logs, title=title)
+            figures["support_com_zmp_feet.png"] = plot_support_com_zmp_feet(logs, title=title)
         try:
             written = write_results(
                 out_dir,
                 metrics=metrics,
                 logs={**logs, **series},
-                figures={"com_and_corners.png": fig},
+                figures=figures,
                 replay_html=replay_html,
                 extra_files={"scenario.yaml": yaml_dump_typed(scenario)},
             )
         finally:
-            plt.close(fig)
+            for fig in figures.values():
+                plt.close(fig)
     return RunResult(metrics, logs, series, written, built)

@@ -23,6 +23,7 @@ from drake_limit_walk.joint_servo import JointServoConfig
 from drake_limit_walk.robot import RobotConfig
 from drake_limit_walk.velocity_mitigation import MITIGATION_MODES
 from drake_limit_walk.reference_com_integrator import INTEGRATOR_MODES
+from drake_limit_walk.torso_stabilizer import TorsoStabilizerConfig
 from drake_limit_walk.walking_controller import WalkingControllerConfig
 
 SCENARIO_DIR = Path(__file__).resolve().parent / "scenarios"
@@ -67,12 +68,24 @@ class WalkingConfig:
     # Which COM is the "actual" one for the integrator, mitigation and weights: "ik" (the IK's
     # achieved COM: the kinematic saturation of eq. 7) | "measured" (the simulated robot's).
     actual_com: str = "ik"
+    # Which COM state the walking controller designs its ZMP, force and steps from: "actual"
+    # (the same as the integrator's, the paper's single loop) | "measured" (the simulated
+    # robot's, while the integrator keeps the IK's kinematic saturation).
+    controller_feedback: str = "actual"
+    # Which COM state the landing point (capture point) is predicted from: "actual" | "measured"
+    # (the simulated robot's: the steps catch the real robot when it drifts from the plan).
+    step_feedback: str = "actual"
     # Robot: "physics" (MultibodyPlant with contact, servo) | "ideal" (state = IK solution).
     robot: str = "physics"
+    # Feed the IK's joint velocities (q_d change per period) to the servo's D term, so the
+    # damping does not resist the commanded motion (physics robot).
+    servo_velocity_feedforward: bool = True
     # Low-priority weight manipulation: gap-scaled COM weight, and its gap threshold [m].
     gap_scaled_com_weight: bool = True
     gap_epsilon: float = 0.005
     ik: IkConfig = dc.field(default_factory=IkConfig)
+    # Ankle strategy between the IK and the servo (physics robot; beyond the paper).
+    stabilizer: TorsoStabilizerConfig = dc.field(default_factory=TorsoStabilizerConfig)
     controller: WalkingControllerConfig = dc.field(default_factory=WalkingControllerConfig)
     # The command: piecewise-constant segments (start [s], vx, vy [m/s], yaw_rate [rad/s], refz [m]).
     schedule: list[CommandSegment] = dc.field(default_factory=lambda: [CommandSegment()])
@@ -85,6 +98,8 @@ class WalkingConfig:
             ("mitigation", self.mitigation, MITIGATION_MODES),
             ("mitigation_previous", self.mitigation_previous, ("mitigated", "raw")),
             ("actual_com", self.actual_com, ACTUAL_COM_MODES),
+            ("controller_feedback", self.controller_feedback, ("actual", "measured")),
+            ("step_feedback", self.step_feedback, ("actual", "measured")),
             ("robot", self.robot, ROBOT_MODES),
         ):
             if value not in allowed:
@@ -96,6 +111,7 @@ class WalkingConfig:
         try:
             self.ik.validate()
             self.controller.validate()
+            self.stabilizer.validate()
             validate_schedule(self.schedule, "walking.schedule")
         except ValueError as e:
             raise ScenarioError(str(e).replace("ik.", "walking.ik.").replace(

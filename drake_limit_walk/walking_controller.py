@@ -1,13 +1,13 @@
 """`WalkingController`: trajectory-free input design and stepping on the COM-ZMP model.
 
     walking_command ────────►┌───────────────────┐──► zmp, designed_zmp, vertical_force
-    feedback_com_position ──►│ WalkingController │──► desired_foot_poses, desired_torso_rpy
-    feedback_com_velocity ──►│ (input design +   │──► foot_contact_weights
+    actual_com_position ────►│ WalkingController │──► desired_foot_poses, desired_torso_rpy
+    actual_com_velocity ────►│ (input design +   │──► foot_contact_weights
     sole_corner_positions ──►│  stepping)        │──► support_bounds, zmp_outside_support
     sole_corner_contact ────►└───────────────────┘──► stepping_state
 
 Desired velocity and referential height in, steps out: no footstep plan, no COM trajectory.
-Every evaluation designs the vertical force and the ZMP from the feedback COM state (paper eqs.
+Every evaluation designs the vertical force and the ZMP from the actual COM state (paper eqs.
 1-6 with the laws of `com_zmp`), projects the ZMP into the support region S (the convex hull of
 the sole corners in contact, eq. 5) and clamps f_z >= 0 (eq. 6). The stepping follows the
 lateral oscillation (design note §1.3): a foot lifts when the ZMP crosses the other foot's inner
@@ -28,7 +28,8 @@ the oscillator to rho = 0 (a regulator); a swing in progress finishes, then c is
 soles, so the robot stops over its feet.
 
 The outputs are direct feedthrough of the inputs and the stepping state (discrete state, updated
-every period). Which COM state is fed back is the integrator's choice (`feedback_com_*`).
+every period). Which COM is "actual" (the IK's achieved COM or the measured one) is the diagram's
+choice; the integrator receives the same one (paper Fig. 2: one feedback loop).
 """
 
 
@@ -140,9 +141,11 @@ class WalkingController(LeafSystem):
 
     Input ports:
         walking_command: [vx, vy, yaw_rate, refz] (heading frame) [m/s, m/s, rad/s, m].
-        feedback_com_position, feedback_com_velocity: the COM state the laws feed back [m, m/s].
+        actual_com_position, actual_com_velocity: the COM state the laws feed back [m, m/s].
         sole_corner_positions: the robot's 8 sole corners (x, y, z), `corner_order()` [m].
         sole_corner_contact: 8 contact flags.
+        stepping_com_position, stepping_com_velocity: optional; the COM state the capture point
+            (landing target) is predicted from (default: the actual COM) [m, m/s].
     Output ports:
         zmp: designed ZMP projected into S [m] (world; z = ground).
         designed_zmp: the ZMP of the laws before projection [m].
@@ -185,8 +188,12 @@ class WalkingController(LeafSystem):
         x0[S_CX], x0[S_CY] = c
         self._x0 = x0
         self._command = self.DeclareVectorInputPort("walking_command", 4)
-        self._p = self.DeclareVectorInputPort("feedback_com_position", 3)
-        self._v = self.DeclareVectorInputPort("feedback_com_velocity", 3)
+        self._p = self.DeclareVectorInputPort("actual_com_position", 3)
+        self._v = self.DeclareVectorInputPort("actual_com_velocity", 3)
+        # Optional: the COM state the landing point (capture point) is predicted from; when
+        # unconnected, the actual COM above.
+        self._p_step = self.DeclareVectorInputPort("stepping_com_position", 3)
+        self._v_step = self.DeclareVectorInputPort("stepping_com_velocity", 3)
         self._corners = self.DeclareVectorInputPort("sole_corner_positions", 24)
         self._contact = self.DeclareVectorInputPort("sole_corner_contact", 8)
         self._state = self.DeclareDiscreteState(x0)
@@ -229,10 +236,13 @@ class WalkingController(LeafSystem):
             np.array(self._v.Eval(context)),
             np.array(self._corners.Eval(context)).reshape(8, 3),
             np.array(self._contact.Eval(context)) > 0.5,
+            np.array(self._p_step.Eval(context)) if self._p_step.HasValue(context) else None,
+            np.array(self._v_step.Eval(context)) if self._v_step.HasValue(context) else None,
         ))
 
     def plan(self, t: float, x: np.ndarray, command: np.ndarray, p: np.ndarray, v: np.ndarray,
-             corners: np.ndarray, contact: np.ndarray) -> dict:
+             corners: np.ndarray, contact: np.ndarray, p_step: np.ndarray | None = None,
+             v_step: np.ndarray | None = None) -> dict:
         """Everything the controller outputs at time t, and what the state update needs."""
         cfg = self.config
         vx, vy, yaw_rate, refz = command
@@ -286,8 +296,10 @@ class WalkingController(LeafSystem):
         if swinging:
             info = phase_info[support]
             t_rem = info[1] / omega if info is not None else 0.0
+            ps_H = p_H if p_step is None else R.T @ p_step[:2]
+            vs_H = v_H if v_step is None else R.T @ v_step[:2]
             plan["landing_estimate"] = self._landing_target(
-                x, support, p_H, v_H, c_H, zeta, t_rem, vy if walking else 0.0,
+                x, support, ps_H, vs_H, c_H, zeta, t_rem, vy if walking else 0.0,
                 yaw_rate if walking else 0.0, R)
         plan["phase"] = phase
         poses = np.zeros((2, 6))

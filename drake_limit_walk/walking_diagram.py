@@ -3,12 +3,12 @@
     command_schedule ─► walking_controller ──zmp, f_z──► reference_com_integrator
                           ▲   │ foot poses, torso,        │ dp (state)
                           │   │ contact weights           ▼
-      feedback COM state ─┘   │                      velocity_mitigation ─ dp* ─┐
-      (from the integrator)   ▼                                                 ▼
+       actual COM state ──┘   │                      velocity_mitigation ─ dp* ─┐
+                              ▼                                                 ▼
                         task_weights ─────────────────────────────────► prioritized_ik
                                                                            │ q_d (state)
           achieved COM (the saturated p, v) ◄──────────────────────────────┤
-          ─► integrator, mitigation, weights   (actual_com: "ik")          ▼
+          ─► controller, integrator, mitigation, weights (actual_com: "ik") ▼
                                                            joint_servo ─► plant (physics)
                                                            or ideal_robot (state = IK)
           measured COM ◄─ com_state_estimator ◄─ robot state   (actual_com: "measured")
@@ -51,6 +51,7 @@ from drake_limit_walk.robot import (
 from drake_limit_walk.scenario import Scenario
 from drake_limit_walk.sole_corner_estimator import SoleCornerEstimator
 from drake_limit_walk.task_weights import TaskWeightScheduler
+from drake_limit_walk.torso_stabilizer import TorsoStabilizer
 from drake_limit_walk.velocity_mitigation import VelocityMitigation
 from drake_limit_walk.walking_controller import WalkingController
 
@@ -141,7 +142,16 @@ def MakeWalkingDiagram(scenario: Scenario, meshcat: Meshcat | None = None) -> Wa
 
     if robot is not None:
         servo = add("joint_servo", JointServo(plant, scenario.servo))
-        builder.Connect(ik.GetOutputPort("desired_joint_positions"), servo.GetInputPort("desired_joint_positions"))
+        stabilizer = add("torso_stabilizer", TorsoStabilizer(plant, kin_plant, w.stabilizer))
+        builder.Connect(ik.GetOutputPort("desired_joint_positions"), stabilizer.GetInputPort("desired_joint_positions"))
+        builder.Connect(ik.GetOutputPort("ik_positions"), stabilizer.GetInputPort("ik_positions"))
+        builder.Connect(plant.get_state_output_port(), stabilizer.GetInputPort("measured_state"))
+        builder.Connect(controller.GetOutputPort("stepping_state"), stabilizer.GetInputPort("stepping_state"))
+        builder.Connect(stabilizer.GetOutputPort("stabilized_joint_positions"),
+                        servo.GetInputPort("desired_joint_positions"))
+        if w.servo_velocity_feedforward:
+            builder.Connect(ik.GetOutputPort("desired_joint_velocities"),
+                            servo.GetInputPort("desired_joint_velocities"))
         builder.Connect(plant.get_state_output_port(), servo.GetInputPort("measured_state"))
         builder.Connect(servo.GetOutputPort("actuation"), plant.get_actuation_input_port())
         state_port = plant.get_state_output_port()
@@ -156,6 +166,11 @@ def MakeWalkingDiagram(scenario: Scenario, meshcat: Meshcat | None = None) -> Wa
 
     estimator = add("com_state_estimator", ComStateEstimator(plant))
     builder.Connect(state_port, estimator.GetInputPort("measured_state"))
+    if robot is not None:
+        for name in ("measured_com_position", "measured_com_velocity"):
+            builder.Connect(estimator.GetOutputPort(name), stabilizer.GetInputPort(name))
+        for name in ("achieved_com_position", "achieved_com_velocity"):
+            builder.Connect(ik.GetOutputPort(name), stabilizer.GetInputPort(name))
     corners = add("sole_corner_estimator", SoleCornerEstimator(
         plant, contact_height=w.controller.contact_height))
     builder.Connect(state_port, corners.GetInputPort("measured_state"))
@@ -169,8 +184,15 @@ def MakeWalkingDiagram(scenario: Scenario, meshcat: Meshcat | None = None) -> Wa
 
     c = builder.Connect
     c(schedule.GetOutputPort("walking_command"), controller.GetInputPort("walking_command"))
-    c(integrator.GetOutputPort("feedback_com_position"), controller.GetInputPort("feedback_com_position"))
-    c(integrator.GetOutputPort("feedback_com_velocity"), controller.GetInputPort("feedback_com_velocity"))
+    if w.step_feedback == "measured":
+        c(estimator.GetOutputPort("measured_com_position"), controller.GetInputPort("stepping_com_position"))
+        c(estimator.GetOutputPort("measured_com_velocity"), controller.GetInputPort("stepping_com_velocity"))
+    if w.controller_feedback == "measured":
+        c(estimator.GetOutputPort("measured_com_position"), controller.GetInputPort("actual_com_position"))
+        c(estimator.GetOutputPort("measured_com_velocity"), controller.GetInputPort("actual_com_velocity"))
+    else:
+        c(actual_p, controller.GetInputPort("actual_com_position"))
+        c(actual_v, controller.GetInputPort("actual_com_velocity"))
     c(corners.GetOutputPort("sole_corner_positions"), controller.GetInputPort("sole_corner_positions"))
     c(corners.GetOutputPort("sole_corner_contact"), controller.GetInputPort("sole_corner_contact"))
     c(controller.GetOutputPort("zmp"), integrator.GetInputPort("zmp"))
@@ -198,6 +220,7 @@ def MakeWalkingDiagram(scenario: Scenario, meshcat: Meshcat | None = None) -> Wa
         "mitigated_com": mitigation.GetOutputPort("mitigated_com_position"),
         "mitigation_active": mitigation.GetOutputPort("mitigation_active"),
         "achieved_com": ik.GetOutputPort("achieved_com_position"),
+        "actual_com": actual_p,
         "ik_positions": ik.GetOutputPort("ik_positions"),
         "zmp": controller.GetOutputPort("zmp"),
         "designed_zmp": controller.GetOutputPort("designed_zmp"),

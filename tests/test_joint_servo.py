@@ -88,10 +88,10 @@ def test_unknown_override_joint_is_clear_error(plant):
 def test_knee_step_response_on_a_hanging_robot():
     """Knee target steps 20 -> 50 deg on the robot hung in the air (torso welded at 0.6 m).
 
-    Measured with the default gains (kp 150 N m/rad, kd 3 N m s/rad) at the 1 ms plant step:
-    10-90 % rise time 79 ms (the knee motor saturates at its 6.62 N m stall torque during the
-    step), overshoot below 0.1 %, steady error 0.22 deg (the shin's weight over kp). Bounds
-    below leave room for integrator noise, not for a different behaviour.
+    Measured with the default gains (kp 400 N m/rad, kd 4 N m s/rad) at the 1 ms plant step:
+    10-90 % rise time 77 ms (the knee motor saturates at its 6.62 N m stall torque during the
+    step), overshoot 0.8 %, steady error 0.08 deg (the shin's weight over kp). Bounds below
+    leave room for integration details, not for a different behaviour.
     """
     builder = DiagramBuilder()
     robot = AddMightyPlant(builder, RobotConfig(welded_base_height=0.6))
@@ -122,7 +122,7 @@ def test_knee_step_response_on_a_hanging_robot():
     overshoot = (r.max() - 1.0) * 100
     tau = tau_log.FindLog(context).data()[i]
     assert 0.05 < rise < 0.10
-    assert overshoot < 1.0
-    assert abs(q[-1] - 50.0) < 0.5
+    assert overshoot < 1.5
+    assert abs(q[-1] - 50.0) < 0.3
     # The motor saturated: the servo never asked more than the stall torque.
     assert np.abs(tau).max() == pytest.approx(servo.stall_torque[i], rel=1e-9)

@@ -1,0 +1,12 @@
+# Paper Fig. 3(a, c): the same stand with the naive integrator (integrates its own state): wind-up.
+name: stand_limit_naive
+description: "stand, refz 0.30 m, naive integrator (wind-up), 5 s"
+controller: walking
+duration: 5.0
+initial_com_height: 0.27
+walking:
+  integrator: naive
+  mitigation: none
+  gap_scaled_com_weight: false
+  schedule:
+  - {start: 0.0, refz: 0.30}

@@ -1,0 +1,168 @@
+"""`TorsoStabilizer`: an ankle strategy that keeps the real torso on the IK's plan.
+
+    desired_joint_positions ──►┌────────────────┐
+    ik_positions ─────────────►│ TorsoStabilizer│──► stabilized_joint_positions
+    measured_state ───────────►│ (ankles of the │
+    stepping_state ───────────►│  stance feet)  │
+                               └────────────────┘
+
+Beyond the paper (which was validated in a simplified dynamics environment): in MultibodyPlant
+the robot follows the IK's joint angles, but the COM-ZMP model ignores the limbs' momentum and the
+servo and the contact are compliant, so the real torso slowly pitches or rolls away from the
+plan; the real ZMP then reaches a sole edge, the foot rotates and the robot falls (measured:
+walking backward, the real COM ran 1 cm behind the heel of the stance foot in 0.6 s). This block
+closes that loop at the ankles, the classic ankle strategy, without touching the kinematic plan
+(so the IK's achieved COM stays the saturation the integrator needs):
+
+    e      = rotation vector of R_torso,measured R_torso,plan^T, in the heading frame
+    w      = measured torso angular velocity, in the heading frame
+    pitch: every stance foot's ankle_flexion  -= k_pitch e_y + d_pitch w_y
+    roll:  the single stance foot's ankle_abduction += (k_roll e_x + d_roll w_x) (left), -= (right)
+
+(signs checked in the tests: with the sole fixed, +d of ankle flexion turns the torso by +d about
++y; +d of the left ankle abduction turns it by -d about +x, of the right by +d). Roll is corrected in single support only: with both feet down, rolling both
+ankles alone would fight the closed chain. Corrections are clipped to ``max_correction``.
+Stateless, direct feedthrough. Disabled, it passes q_d through.
+"""
+
+from __future__ import annotations
+
+import dataclasses as dc
+import math
+
+import numpy as np
+from pydrake.multibody.plant import MultibodyPlant
+from pydrake.systems.framework import BasicVector, Context, LeafSystem
+
+from drake_limit_walk.ik_solver import rotation_error
+from drake_limit_walk.robot import ROOT_BODY, SIDES
+
+
+@dc.dataclass
+class TorsoStabilizerConfig:
+    """Gains of the ankle strategy (see the module docstring)."""
+
+    # On/off (off: q_d passes through).
+    enabled: bool = True
+    # Error signal: "torso" (attitude of the measured torso against the IK's) | "com" (the
+    # measured COM's offset from the IK's achieved COM, divided by the COM height: the tilt of
+    # the whole robot that would explain it).
+    signal: str = "torso"
+    # Proportional gains [rad of ankle per rad of torso error].
+    k_pitch: float = 0.5
+    k_roll: float = 0.5
+    # Derivative gains [rad per rad/s].
+    d_pitch: float = 0.02
+    d_roll: float = 0.02
+    # Largest correction of one ankle joint [rad].
+    max_correction: float = 0.2
+
+    def validate(self) -> None:
+        if self.signal not in ("torso", "com"):
+            raise ValueError(f"stabilizer.signal={self.signal!r} is not one of ('torso', 'com')")
+        for f in dc.fields(self):
+            v = getattr(self, f.name)
+            if isinstance(v, (bool, str)):
+                continue
+            if not np.isfinite(v) or v < 0:
+                raise ValueError(f"stabilizer.{f.name}={v!r} must be a finite number >= 0")
+
+
+class TorsoStabilizer(LeafSystem):
+    """Ankle corrections from the torso's attitude error against the IK's plan.
+
+    Input ports:
+        desired_joint_positions: the IK's joint targets, actuator order of ``plant`` [rad].
+        ik_positions: the IK solution's full positions (of ``ik_plant``), for the planned torso.
+        measured_state: the simulated plant's state [q; v].
+        stepping_state: the walking controller's [support side, swing, ...].
+        measured_com_position, measured_com_velocity: the simulated robot's COM [m, m/s].
+        achieved_com_position, achieved_com_velocity: the IK's [m, m/s] (the "com" signal).
+    Output ports:
+        stabilized_joint_positions: q_d with the ankle corrections [rad].
+    """
+
+    def __init__(self, plant: MultibodyPlant, ik_plant: MultibodyPlant,
+                 config: TorsoStabilizerConfig | None = None):
+        super().__init__()
+        self.config = config or TorsoStabilizerConfig()
+        self.config.validate()
+        names = [plant.get_joint_actuator(a).joint().name() for a in plant.GetJointActuatorIndices()]
+        n = len(names)
+        self._pitch = [names.index(f"{s}_ankle_flexion_joint") for s in SIDES]
+        self._roll = [names.index(f"{s}_ankle_abduction_joint") for s in SIDES]
+        body = plant.GetBodyByName(ROOT_BODY)
+        self._qb = body.floating_positions_start()
+        self._vb = plant.num_positions() + body.floating_velocities_start_in_v()
+        self._qb_ik = ik_plant.GetBodyByName(ROOT_BODY).floating_positions_start()
+        self._q_d = self.DeclareVectorInputPort("desired_joint_positions", n)
+        self._q_ik = self.DeclareVectorInputPort("ik_positions", ik_plant.num_positions())
+        self._state = self.DeclareVectorInputPort(
+            "measured_state", plant.num_positions() + plant.num_velocities())
+        self._stepping = self.DeclareVectorInputPort("stepping_state", 8)
+        self._com_meas = self.DeclareVectorInputPort("measured_com_position", 3)
+        self._vcom_meas = self.DeclareVectorInputPort("measured_com_velocity", 3)
+        self._com_ik = self.DeclareVectorInputPort("achieved_com_position", 3)
+        self._vcom_ik = self.DeclareVectorInputPort("achieved_com_velocity", 3)
+        self.DeclareVectorOutputPort("stabilized_joint_positions", n, self._calc)
+
+    @staticmethod
+    def _rotation(quat_wxyz: np.ndarray) -> np.ndarray:
+        w, x, y, z = quat_wxyz / np.linalg.norm(quat_wxyz)
+        return np.array([
+            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+        ])
+
+    def corrections(self, x: np.ndarray, q_ik: np.ndarray, stepping: np.ndarray,
+                    com: tuple | None = None) -> np.ndarray:
+        """(pitch, roll) corrections per foot: array [[dp_left, dr_left], [dp_right, dr_right]].
+
+        ``com`` = (measured p, measured v, IK p, IK v) for the "com" signal.
+        """
+        cfg = self.config
+        out = np.zeros((2, 2))
+        if not cfg.enabled:
+            return out
+        R_plan = self._rotation(q_ik[self._qb_ik : self._qb_ik + 4])
+        psi = math.atan2(R_plan[1, 0], R_plan[0, 0])
+        c, s = math.cos(psi), math.sin(psi)
+        to_heading = np.array([[c, s, 0.0], [-s, c, 0.0], [0.0, 0.0, 1.0]])
+        if cfg.signal == "torso":
+            R_meas = self._rotation(x[self._qb : self._qb + 4])
+            e = to_heading @ rotation_error(R_meas, R_plan)
+            w = to_heading @ x[self._vb : self._vb + 3]
+        else:
+            p_m, v_m, p_ik, v_ik = com
+            h = max(p_ik[2], 0.05)
+            dp, dv = to_heading @ (p_m - p_ik), to_heading @ (v_m - v_ik)
+            # A whole-body rotation theta about +y moves the COM by +h theta in x; about +x by -h theta in y.
+            e = np.array([-dp[1] / h, dp[0] / h, 0.0])
+            w = np.array([-dv[1] / h, dv[0] / h, 0.0])
+        support, swinging = int(stepping[0]), stepping[1] > 0.5
+        pitch = cfg.k_pitch * e[1] + cfg.d_pitch * w[1]
+        roll = cfg.k_roll * e[0] + cfg.d_roll * w[0]
+        m = cfg.max_correction
+        for i, side in enumerate((+1, -1)):
+            stance = not swinging or support == side
+            if not stance:
+                continue
+            out[i, 0] = np.clip(-pitch, -m, m)
+            if swinging:
+                out[i, 1] = np.clip(roll if side > 0 else -roll, -m, m)
+        return out
+
+    def _calc(self, context: Context, output: BasicVector) -> None:
+        q_d = np.array(self._q_d.Eval(context))
+        com = None
+        if self.config.signal == "com":
+            com = tuple(np.asarray(port.Eval(context)) for port in
+                        (self._com_meas, self._vcom_meas, self._com_ik, self._vcom_ik))
+        corr = self.corrections(np.asarray(self._state.Eval(context)),
+                                np.asarray(self._q_ik.Eval(context)),
+                                np.asarray(self._stepping.Eval(context)), com)
+        for i in range(2):
+            q_d[self._pitch[i]] += corr[i, 0]
+            q_d[self._roll[i]] += corr[i, 1]
+        output.SetFromVector(q_d)
