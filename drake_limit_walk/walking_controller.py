@@ -58,7 +58,8 @@ S_FEET = 12  # 12..19: landed foot targets (x, y, z, yaw) left then right, world
 S_RAMP = 20  # 20..23: per foot (weight at the switch, switch time)
 S_KICK = 24  # 1: apply the lateral start-up kick on the next update
 S_TARGET = 25  # 25..27: the swing foot's landing target (x, y, yaw), world, rate-limited
-STATE_SIZE = 28
+S_STOPPING = 28  # 1 from a stop command until the next touchdown
+STATE_SIZE = 29
 
 
 @dc.dataclass
@@ -248,7 +249,14 @@ class WalkingController(LeafSystem):
         vx, vy, yaw_rate, refz = command
         if not (np.all(np.isfinite(command)) and refz > 0):
             raise ValueError(f"walking_command={command.tolist()}: must be finite with refz > 0")
-        walking = abs(vx) > 1e-9 or abs(vy) > 1e-9 or abs(yaw_rate) > 1e-9
+        commanded = abs(vx) > 1e-9 or abs(vy) > 1e-9 or abs(yaw_rate) > 1e-9
+        stopping = not commanded and x[S_STOPPING] > 0.5
+        # Stopping keeps the walking laws with zero velocities until the next touchdown: the
+        # ZMP sits at the capture point and the last step lands there, so the robot comes to
+        # rest over its feet instead of braking against the toes.
+        walking = commanded or stopping
+        if stopping:
+            vx = vy = yaw_rate = 0.0
         psi = x[S_HEADING]
         R = _rot(psi)
         p_H, v_H = R.T @ p[:2], R.T @ v[:2]
@@ -288,7 +296,9 @@ class WalkingController(LeafSystem):
             phase_info[side] = com_zmp.step_phase(u, w, max(u_in, 1e-4), side)
         plan = dict(fz=fz, zeta=zeta, designed_zmp=designed, zmp=np.array([*zmp_xy, z_ground]),
                     outside=outside, bounds=bounds, walking=walking, eta=eta, phase_info=phase_info,
-                    omega=omega, R=R, p_H=p_H, v_H=v_H, c_H=c_H, command=command)
+                    omega=omega, R=R, p_H=p_H, v_H=v_H, c_H=c_H,
+                    command=np.array([vx, vy, yaw_rate, refz]), commanded=commanded,
+                    stopping=stopping)
         # Foot targets: landed feet, and the swing foot along its profile. The swing uses the
         # phase and the landing target of the state (advanced once per tick by next_state); the
         # estimates here feed that update.
@@ -361,14 +371,15 @@ class WalkingController(LeafSystem):
         was_walking = x[S_WALKING] > 0.5
         x[S_KICK] = 1.0 if (walking and not was_walking) else 0.0
         x[S_WALKING] = float(walking)
+        if plan["commanded"]:
+            x[S_STOPPING] = 0.0
+        elif was_walking and not plan["stopping"]:
+            x[S_STOPPING] = 1.0  # the command just stopped: one more touchdown, then stand
+            walking = True
         R = plan["R"]
         if walking:
             x[S_HEADING] += yaw_rate * self.period
             x[S_CX : S_CY + 1] += R @ np.array([vx, vy]) * self.period
-        elif was_walking:
-            # The command stopped: hold x at the current COM, then re-centre at touchdown.
-            c_H = R.T @ x[S_CX : S_CY + 1]
-            x[S_CX : S_CY + 1] = R @ np.array([plan["p_H"][0], c_H[1]])
         support = int(x[S_SUPPORT])
         swinging = x[S_SWING] > 0.5
         since = t - x[S_T_SWITCH]
@@ -395,7 +406,11 @@ class WalkingController(LeafSystem):
                 # Re-anchor the lateral centre between the feet; the standing x too if stopped.
                 c_H = R.T @ centre
                 old_H = R.T @ x[S_CX : S_CY + 1]
-                x[S_CX : S_CY + 1] = R @ np.array([c_H[0] if not walking else old_H[0], c_H[1]])
+                stop_now = x[S_STOPPING] > 0.5
+                x[S_CX : S_CY + 1] = R @ np.array([c_H[0] if stop_now else old_H[0], c_H[1]])
+                if stop_now:
+                    x[S_STOPPING] = 0.0
+                    x[S_WALKING] = 0.0
         elif walking and since >= cfg.min_double_support_time:
             for side in (+1, -1):
                 info = plan["phase_info"][side]
@@ -410,7 +425,7 @@ class WalkingController(LeafSystem):
                     self._switch_ramp(x, j, plan["weights"][j], t)
                     x[S_T_SWITCH] = t
                     break
-        if not walking and not swinging:
+        if x[S_WALKING] < 0.5 and x[S_STOPPING] < 0.5 and x[S_SWING] < 0.5:
             # Standing: regulate to the middle of the soles.
             x[S_CX : S_CY + 1] = self._feet_centre(x)
         return x
