@@ -1,0 +1,60 @@
+"""VelocityMitigation: eqs. 10-12 exactly, the guard at |de| ~ 0, the stored dp[k-1]."""
+
+import numpy as np
+import pytest
+
+from drake_limit_walk.velocity_mitigation import VelocityMitigation, mitigate
+
+EPS = 0.002
+
+
+def test_eqs_10_12():
+    """dp* = p[k-1] + (dp[k] - dp[k-1]) + eps de/|de| when |de + (dp[k] - dp[k-1])| > eps."""
+    dp_prev, p_prev = np.array([0.0, 0.0, 0.30]), np.array([0.0, 0.0, 0.292])
+    dp = np.array([0.001, 0.0, 0.3005])
+    de = dp_prev - p_prev
+    expected = p_prev + (dp - dp_prev) + EPS * de / np.linalg.norm(de)
+    out, active = mitigate(dp, dp_prev, p_prev, EPS, 1e-9)
+    assert active and np.allclose(out, expected, atol=1e-15)
+    # Small gap: untouched.
+    out, active = mitigate(np.array([0.0, 0.0, 0.2921]), np.array([0.0, 0.0, 0.292]), p_prev, EPS, 1e-9)
+    assert not active and np.allclose(out, [0.0, 0.0, 0.2921])
+
+
+def test_guard_when_the_gap_vanishes():
+    """|de| < guard: the direction of eq. 12 is undefined; the gap term is dropped."""
+    p_prev = np.array([0.0, 0.0, 0.29])
+    dp_prev = p_prev.copy()  # no gap
+    dp = p_prev + [0.005, 0.0, 0.0]  # a fast desired step, > eps
+    out, active = mitigate(dp, dp_prev, p_prev, EPS, 1e-9)
+    assert active and np.all(np.isfinite(out))
+    assert np.allclose(out, p_prev + (dp - dp_prev))
+
+
+@pytest.mark.parametrize("previous", ["mitigated", "raw"])
+def test_block_stores_previous_and_outputs(previous):
+    dut = VelocityMitigation("gap", period=0.005, epsilon=EPS, previous=previous)
+    context = dut.CreateDefaultContext()
+    dp_prev, p_prev = np.array([0.0, 0.0, 0.30]), np.array([0.0, 0.0, 0.292])
+    dp = np.array([0.0, 0.0, 0.3003])
+    context.SetDiscreteState(0, dp_prev)
+    dut.GetInputPort("desired_com_position").FixValue(context, dp)
+    dut.GetInputPort("actual_com_position").FixValue(context, p_prev)
+    out = dut.GetOutputPort("mitigated_com_position").Eval(context)
+    expected, _ = mitigate(dp, dp_prev, p_prev, EPS, 1e-9)
+    assert np.allclose(out, expected)
+    assert dut.GetOutputPort("mitigation_active").Eval(context)[0] == 1.0
+    stored = dut.EvalUniquePeriodicDiscreteUpdate(context).get_vector(0).value()
+    assert np.allclose(stored, expected if previous == "mitigated" else dp)
+
+
+def test_none_passes_through_and_bad_modes():
+    dut = VelocityMitigation("none", period=0.005, epsilon=EPS)
+    context = dut.CreateDefaultContext()
+    dut.GetInputPort("desired_com_position").FixValue(context, [1.0, 2.0, 3.0])
+    dut.GetInputPort("actual_com_position").FixValue(context, [0.0, 0.0, 0.0])
+    assert np.allclose(dut.GetOutputPort("mitigated_com_position").Eval(context), [1, 2, 3])
+    with pytest.raises(ValueError, match="mitigation='fast' is not one of"):
+        VelocityMitigation("fast", period=0.005, epsilon=EPS)
+    with pytest.raises(ValueError, match="epsilon=0 must be positive"):
+        VelocityMitigation("gap", period=0.005, epsilon=0)

@@ -1,0 +1,89 @@
+"""WalkingController's stepping, checked on the closed loop with the ideal robot (3 s of
+walk_forward): lift-off at the inner-edge crossing, the swing profile, touchdown at phase 1,
+the contact-weight ramps, and the ZMP kept in S."""
+
+import math
+
+import numpy as np
+import pytest
+
+from drake_limit_walk.runner import run_scenario
+from drake_limit_walk.scenario import load_scenario
+from drake_limit_walk.walking_controller import ramp, swing_profile
+
+
+@pytest.fixture(scope="module")
+def walk():
+    sc = load_scenario("walk_forward")
+    sc.walking.robot = "ideal"
+    sc.duration = 3.0
+    return run_scenario(sc, progress=False)
+
+
+def test_swing_profile_formula():
+    """x(phi) = phi - sin(2 pi phi) / 2 pi, z(phi) = (1 - cos 2 pi phi) / 2."""
+    for phi in (0.0, 0.1, 0.5, 0.9, 1.0):
+        h, z = swing_profile(phi)
+        assert h == pytest.approx(phi - math.sin(2 * math.pi * phi) / (2 * math.pi))
+        assert z == pytest.approx((1 - math.cos(2 * math.pi * phi)) / 2)
+
+
+def test_ramp_is_a_raised_cosine():
+    assert ramp(1.0, 0.3, 0.0, 0.08) == 1.0
+    assert ramp(1.0, 0.3, 0.04, 0.08) == pytest.approx(0.65)
+    assert ramp(1.0, 0.3, 0.08, 0.08) == pytest.approx(0.3)
+    assert ramp(1.0, 0.3, 0.01, 0.0) == pytest.approx(0.3, abs=1e-15)  # no ramp: at once
+
+
+def test_swing_foot_height_follows_the_phase(walk):
+    """During every swing the swing sole's target height is step_height (1 - cos 2 pi phi) / 2
+    of the logged phase (to 1e-12), and both soles are on the floor otherwise."""
+    L = walk.logs
+    feet = L["foot_targets"].reshape(-1, 2, 6)
+    st = L["stepping_state"]
+    h = load_scenario("walk_forward").walking.controller.step_height
+    swinging = st[:, 1] > 0.5
+    assert swinging.any()
+    for k in np.flatnonzero(swinging):
+        j = 0 if st[k, 0] == -1 else 1
+        assert feet[k, j, 2] == pytest.approx(h * swing_profile(st[k, 2])[1], abs=1e-12)
+        assert abs(feet[k, 1 - j, 2]) < 1e-9  # the initial soles come from FK (~1e-12)
+    assert np.abs(feet[~swinging, :, 2]).max() < 1e-9
+
+
+def test_lift_off_when_the_zmp_crosses_the_inner_edge(walk):
+    """At each lift-off the designed ZMP is beyond the support sole's inner edge, on its side."""
+    L = walk.logs
+    st, zmp, feet = L["stepping_state"], L["designed_zmp"], L["foot_targets"].reshape(-1, 2, 6)
+    lifts = [k for k in range(1, len(st)) if st[k, 1] > 0.5 and st[k - 1, 1] < 0.5]
+    assert len(lifts) >= 4
+    for k in lifts:
+        side = st[k, 0]
+        i = 0 if side == 1 else 1
+        inner_edge = feet[k, i, 1] - side * 0.036  # sole half-width 36 mm
+        assert side * (zmp[k - 1, 1] - inner_edge) > -1e-3
+
+
+def test_phase_is_monotone_and_touchdown_at_phase_one(walk):
+    st = walk.logs["stepping_state"]
+    for k in range(1, len(st)):
+        if st[k, 1] > 0.5 and st[k - 1, 1] > 0.5:
+            assert st[k, 2] >= st[k - 1, 2] - 1e-12
+        if st[k, 3] > st[k - 1, 3]:  # a touchdown
+            assert st[k, 2] == 1.0
+
+
+def test_contact_weights_ramp_between_stance_and_swing(walk):
+    w = walk.logs["task_weights"][:, :2]
+    assert w.max() == pytest.approx(1.0) and w.min() == pytest.approx(0.3)
+    # The change per 5 ms tick is bounded by the raised cosine's slope (pi / 2 * 0.7 / 0.08 * dt).
+    assert np.abs(np.diff(w, axis=0)).max() <= math.pi / 2 * 0.7 / 0.08 * 0.005 + 1e-9
+
+
+def test_zmp_kept_in_support(walk):
+    """The ZMP given to the integrator is inside S whenever the designed one was outside."""
+    L = walk.logs
+    b, z = L["support_bounds"], L["zmp"]
+    inside = (z[:, 0] >= b[:, 0] - 1e-9) & (z[:, 0] <= b[:, 1] + 1e-9) & (z[:, 1] >= b[:, 2] - 1e-9) & (z[:, 1] <= b[:, 3] + 1e-9)
+    assert inside.all()
+    assert L["zmp_outside_support"][:, 0].mean() < 0.05
