@@ -18,6 +18,7 @@ Decisions (see also ``docs/robot.md``):
 
 
 import dataclasses as dc
+import typing
 import os
 from pathlib import Path
 
@@ -133,7 +134,7 @@ class RobotConfig:
     contact: ContactConfig = dc.field(default_factory=ContactConfig)
     # Height [m] at which to weld the torso to the world (a robot hanging in a test rig, for
     # servo bench tests); None (default) leaves the floating base free.
-    welded_base_height: float | None = None
+    welded_base_height: typing.Optional[float] = None  # (typing.Optional: Drake's YAML needs it)
 
     def validate(self) -> None:
         """Raises ValueError naming the field and what is allowed."""

@@ -22,10 +22,14 @@ closes that loop at the ankles, the classic ankle strategy, without touching the
 (signs checked in the tests: with the sole fixed, +d of ankle flexion turns the torso by +d about
 +y; +d of the left ankle abduction turns it by -d about +x, of the right by +d). Roll is corrected in single support only: with both feet down, rolling both
 ankles alone would fight the closed chain. Corrections are clipped to ``max_correction``.
-Stateless, direct feedthrough. Disabled, it passes q_d through.
+Disabled, it passes q_d through.
+
+It runs at the control rate: every period (after the IK's update) it stores the corrected q_d in
+its discrete state, which the output reads; the servo, at the plant rate, reads that. (As a
+direct-feedthrough block it was evaluated at every 1 ms plant step and pulled the controller and
+the estimators with it: 40 % of the run time.)
 """
 
-from __future__ import annotations
 
 import dataclasses as dc
 import math
@@ -83,7 +87,8 @@ class TorsoStabilizer(LeafSystem):
     """
 
     def __init__(self, plant: MultibodyPlant, ik_plant: MultibodyPlant,
-                 config: TorsoStabilizerConfig | None = None):
+                 config: TorsoStabilizerConfig | None = None, *, period: float, offset: float,
+                 initial_joint_positions: np.ndarray):
         super().__init__()
         self.config = config or TorsoStabilizerConfig()
         self.config.validate()
@@ -104,7 +109,10 @@ class TorsoStabilizer(LeafSystem):
         self._vcom_meas = self.DeclareVectorInputPort("measured_com_velocity", 3)
         self._com_ik = self.DeclareVectorInputPort("achieved_com_position", 3)
         self._vcom_ik = self.DeclareVectorInputPort("achieved_com_velocity", 3)
-        self.DeclareVectorOutputPort("stabilized_joint_positions", n, self._calc)
+        self._out = self.DeclareDiscreteState(np.asarray(initial_joint_positions, float))
+        self.DeclarePeriodicDiscreteUpdateEvent(period, offset, self._update)
+        self.DeclareInitializationDiscreteUpdateEvent(self._update)
+        self.DeclareStateOutputPort("stabilized_joint_positions", self._out)
 
     @staticmethod
     def _rotation(quat_wxyz: np.ndarray) -> np.ndarray:
@@ -153,7 +161,7 @@ class TorsoStabilizer(LeafSystem):
                 out[i, 1] = np.clip(roll if side > 0 else -roll, -m, m)
         return out
 
-    def _calc(self, context: Context, output: BasicVector) -> None:
+    def _update(self, context: Context, discrete_state) -> None:
         q_d = np.array(self._q_d.Eval(context))
         com = None
         if self.config.signal == "com":
@@ -165,4 +173,4 @@ class TorsoStabilizer(LeafSystem):
         for i in range(2):
             q_d[self._pitch[i]] += corr[i, 0]
             q_d[self._roll[i]] += corr[i, 1]
-        output.SetFromVector(q_d)
+        discrete_state.set_value(self._out, q_d)

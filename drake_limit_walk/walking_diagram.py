@@ -36,6 +36,7 @@ from pydrake.systems.primitives import LogVectorOutput, VectorLogSink
 from drake_limit_walk.com_estimator import ComStateEstimator
 from drake_limit_walk.command_schedule import CommandSchedule
 from drake_limit_walk.contact_monitor import ContactMonitor
+from drake_limit_walk.diagrams import joint_positions_from_q
 from drake_limit_walk.ideal_robot import IdealRobot
 from drake_limit_walk.ik_solver import IkConfig
 from drake_limit_walk.joint_servo import JointServo
@@ -142,7 +143,9 @@ def MakeWalkingDiagram(scenario: Scenario, meshcat: Meshcat | None = None) -> Wa
 
     if robot is not None:
         servo = add("joint_servo", JointServo(plant, scenario.servo))
-        stabilizer = add("torso_stabilizer", TorsoStabilizer(plant, kin_plant, w.stabilizer))
+        stabilizer = add("torso_stabilizer", TorsoStabilizer(
+            plant, kin_plant, w.stabilizer, period=dt, offset=2 * STAGE_OFFSET,
+            initial_joint_positions=joint_positions_from_q(plant, q0)))
         builder.Connect(ik.GetOutputPort("desired_joint_positions"), stabilizer.GetInputPort("desired_joint_positions"))
         builder.Connect(ik.GetOutputPort("ik_positions"), stabilizer.GetInputPort("ik_positions"))
         builder.Connect(plant.get_state_output_port(), stabilizer.GetInputPort("measured_state"))

@@ -76,7 +76,8 @@ def test_stabilizer_signs_turn_the_torso_back(kin):
     joints, the foot held fixed, rotates the torso against the error (pitch and roll)."""
     plant, q = kin
     cfg = TorsoStabilizerConfig(k_pitch=1.0, k_roll=1.0, d_pitch=0.0, d_roll=0.0)
-    dut = TorsoStabilizer(plant, plant, cfg)
+    dut = TorsoStabilizer(plant, plant, cfg, period=0.005, offset=0.0,
+                          initial_joint_positions=np.zeros(plant.num_actuators()))
     stepping = np.array([1.0, 1.0, 0.5, 0, 0, 0, 0, 1])  # left support, right swinging
     ctx = plant.CreateDefaultContext()
     foot, body = plant.GetBodyByName("left_foot"), plant.GetBodyByName("body")

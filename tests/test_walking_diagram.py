@@ -150,3 +150,16 @@ def test_a_push_the_zmp_cannot_absorb_is_logged_not_a_crash():
 def test_bad_walking_input_is_one_clear_error_at_load(text, message):
     with pytest.raises(ScenarioError, match=message):
         load_scenario_text("controller: walking\n" + text)
+
+
+def test_scenario_yaml_round_trip():
+    """Every built-in scenario dumps to YAML (the results folder's scenario.yaml) and loads back
+    to an equal scenario."""
+    from pydrake.common.yaml import yaml_dump_typed
+
+    from drake_limit_walk.scenario import builtin_scenarios
+
+    for name in builtin_scenarios():
+        sc = load_scenario(name)
+        again = load_scenario_text(yaml_dump_typed(sc), source=name)
+        assert yaml_dump_typed(again) == yaml_dump_typed(sc)
