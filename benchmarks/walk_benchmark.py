@@ -37,11 +37,11 @@ BLOCKS = {
 }
 
 
-def timed_run(name: str, duration: float, **overrides) -> float:
+def timed_run(name: str, duration: float, time_step: float | None = None) -> float:
     sc = load_scenario(name)
     sc.duration = duration
-    for key, value in overrides.items():
-        setattr(sc, key, value)
+    if time_step is not None:
+        sc.robot.plant.time_step = time_step
     built = build_diagram(sc)
     _, wall = simulate(built, duration)
     return wall
@@ -72,11 +72,13 @@ def main(argv=None) -> None:
     parser.add_argument("--duration", type=float, default=10.0)
     parser.add_argument("--repeats", type=int, default=3)
     args = parser.parse_args(argv)
-    walks, holds = [], []
+    walks, holds, walks2, holds2 = [], [], [], []
     for _ in range(args.repeats):
         walks.append(timed_run("walk_forward", args.duration))
         holds.append(timed_run("stand", args.duration))
-    walks, holds = np.array(walks), np.array(holds)
+        walks2.append(timed_run("walk_forward", args.duration, time_step=0.002))
+        holds2.append(timed_run("stand", args.duration, time_step=0.002))
+    walks, holds, walks2, holds2 = map(np.array, (walks, holds, walks2, holds2))
     d = args.duration
     print(f"{args.repeats} runs each of {d:g} s simulated, alternating, on this machine\n")
     print("| run | wall time median [s] (min..max) | real-time factor (median) | vs cost floor |")
@@ -85,6 +87,10 @@ def main(argv=None) -> None:
           f"{d / np.median(walks):.2f} | {np.median(walks) / np.median(holds):.2f}x |")
     print(f"| stand (same plant, servo holding a posture) | {np.median(holds):.2f} ({holds.min():.2f}..{holds.max():.2f}) | "
           f"{d / np.median(holds):.2f} | 1x |")
+    print(f"| walk_forward, plant step 2 ms | {np.median(walks2):.2f} ({walks2.min():.2f}..{walks2.max():.2f}) | "
+          f"{d / np.median(walks2):.2f} | {np.median(walks2) / np.median(holds2):.2f}x of its floor |")
+    print(f"| stand, plant step 2 ms | {np.median(holds2):.2f} ({holds2.min():.2f}..{holds2.max():.2f}) | "
+          f"{d / np.median(holds2):.2f} | 1x |")
     split = block_split(min(d, 4.0))
     print("\nTime split of walk_forward by block (cProfile, internal time):\n")
     print("| block | share |")

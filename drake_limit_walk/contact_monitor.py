@@ -13,7 +13,7 @@ from pydrake.common.value import AbstractValue
 from pydrake.geometry import SceneGraph
 from pydrake.multibody.plant import ContactResults, MultibodyPlant
 from pydrake.multibody.tree import ModelInstanceIndex
-from pydrake.systems.framework import BasicVector, Context, LeafSystem
+from pydrake.systems.framework import BasicVector, Context, LeafSystem, ValueProducer
 
 from drake_limit_walk.robot import SIDES, corner_frame_names
 
@@ -53,8 +53,15 @@ class ContactMonitor(LeafSystem):
         self._contact = self.DeclareAbstractInputPort(
             "contact_results", AbstractValue.Make(ContactResults())
         )
-        self.DeclareVectorOutputPort("sole_corner_normal_forces", 8, self._calc_corners)
-        self.DeclareVectorOutputPort("non_sole_normal_force", 1, self._calc_other)
+        # Both outputs come from one pass over the contact results (a cache entry).
+        self._cache = self.DeclareCacheEntry(
+            "forces", ValueProducer(allocate=lambda: AbstractValue.Make((np.zeros(8), 0.0)),
+                                    calc=lambda c, v: v.set_value(self._forces(c))),
+            {self._contact.ticket()})
+        self.DeclareVectorOutputPort("sole_corner_normal_forces", 8, self._calc_corners,
+                                     {self._cache.ticket()})
+        self.DeclareVectorOutputPort("non_sole_normal_force", 1, self._calc_other,
+                                     {self._cache.ticket()})
 
     def _forces(self, context: Context) -> tuple[np.ndarray, float]:
         results: ContactResults = self._contact.Eval(context)
@@ -75,7 +82,7 @@ class ContactMonitor(LeafSystem):
         return corners, other
 
     def _calc_corners(self, context: Context, output: BasicVector) -> None:
-        output.SetFromVector(self._forces(context)[0])
+        output.SetFromVector(self._cache.Eval(context)[0])
 
     def _calc_other(self, context: Context, output: BasicVector) -> None:
-        output.SetFromVector([self._forces(context)[1]])
+        output.SetFromVector([self._cache.Eval(context)[1]])

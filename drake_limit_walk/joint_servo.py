@@ -90,6 +90,11 @@ class JointServo(LeafSystem):
         self.no_load_speed = np.array(
             [abs(a.joint().velocity_upper_limits()[0]) for a in actuators]
         )
+        # Precomputed for the hot path (evaluated every plant step).
+        limited = np.isfinite(self.stall_torque) & np.isfinite(self.no_load_speed) & (self.no_load_speed > 0)
+        self._limited = limited
+        self._stall = np.where(np.isfinite(self.stall_torque), self.stall_torque, np.inf)
+        self._slope = np.where(limited, self.stall_torque / np.where(limited, self.no_load_speed, 1.0), 0.0)
         self._desired_q = self.DeclareVectorInputPort("desired_joint_positions", n)
         self._desired_v = self.DeclareVectorInputPort("desired_joint_velocities", n)
         self._state = self.DeclareVectorInputPort(
@@ -116,5 +121,8 @@ class JointServo(LeafSystem):
         q_d = self._desired_q.Eval(context)
         v_d = self._desired_v.Eval(context) if self._desired_v.HasValue(context) else 0.0
         tau = self.kp * (q_d - q) + self.kd * (v_d - v)
-        lo, hi = self.torque_limits(v)
-        output.SetFromVector(np.clip(tau, lo, hi))
+        # The limits of torque_limits(v), inlined: min(ts, ts - slope v), max(-ts, -ts - slope v).
+        back_emf = self._slope * v
+        hi = np.minimum(self._stall, self._stall - back_emf)
+        lo = np.maximum(-self._stall, -self._stall - back_emf)
+        output.SetFromVector(np.minimum(np.maximum(tau, lo), hi))
