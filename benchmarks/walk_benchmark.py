@@ -62,7 +62,8 @@ def block_split(duration: float) -> dict[str, float]:
         module = filename.rsplit("/", 1)[-1].removesuffix(".py")
         block = BLOCKS.get(module)
         if block is None:
-            block = "plant + simulator (C++) and the rest" if "drake_limit_walk" not in filename else "other package code"
+            block = ("Drake (plant, simulator, bindings), numpy, the rest" if "drake_limit_walk" not in filename
+                     else "other package code")
         split[block] = split.get(block, 0.0) + tottime
     return {k: v / total for k, v in split.items()}
 
