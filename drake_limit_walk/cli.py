@@ -1,10 +1,15 @@
 """The ``drake-limit-walk`` command line.
 
     drake-limit-walk list
-    drake-limit-walk run NAME_OR_YAML [--out DIR] [--duration S] [--no-replay]
+    drake-limit-walk run NAME_OR_YAML [--out DIR] [--duration S] [--set KEY=VALUE ...]
+                         [--no-replay] [--meshcat] [--meshcat-host HOST]
+    drake-limit-walk compare [SCENARIO ...] [--out DIR] [--duration S]
+    drake-limit-walk figures [--out DIR] [--short]
 
-Bad input (an unknown scenario, a bad value, an unwritable ``--out``) prints one line starting
-with ``drake-limit-walk: error:`` and exits with status 2; a failed simulation exits with 1.
+Bad input (an unknown scenario, a bad ``--set`` key or value, an unwritable ``--out``) prints one
+line starting with ``drake-limit-walk: error:`` and exits with status 2; a failed run exits with
+status 1 and leaves no half-written folder (results are written to a temporary folder and moved
+into place when complete). Meshcat binds to localhost unless ``--meshcat-host`` says otherwise.
 """
 
 from __future__ import annotations
@@ -42,7 +47,19 @@ def make_parser() -> argparse.ArgumentParser:
     run.add_argument("scenario", help="a built-in scenario name (see `list`) or a YAML file")
     run.add_argument("--out", default=None, help="results folder (default: results/NAME)")
     run.add_argument("--duration", type=_positive_float, default=None, help="override [s]")
+    run.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+                     help="override a scenario field, e.g. walking.integrator=naive (repeatable)")
     run.add_argument("--no-replay", action="store_true", help="do not write replay.html")
+    run.add_argument("--meshcat", action="store_true", help="draw the robot live in Meshcat")
+    run.add_argument("--meshcat-host", default="localhost",
+                     help="interface Meshcat listens on (default: localhost)")
+    cmp = sub.add_parser("compare", help="proposed vs conventional method, side by side")
+    cmp.add_argument("scenarios", nargs="*", help="walking scenarios (default: the five walks)")
+    cmp.add_argument("--out", default="results/comparison", help="folder for comparison.md/.json")
+    cmp.add_argument("--duration", type=_positive_float, default=None, help="override [s]")
+    fig = sub.add_parser("figures", help="reproduce the paper's figures from fresh runs")
+    fig.add_argument("--out", default="results/figures", help="folder for the figures")
+    fig.add_argument("--short", action="store_true", help="shorter runs (for tests)")
     return parser
 
 
@@ -51,39 +68,124 @@ def _error(message: str) -> int:
     return 2
 
 
-def main(argv: list[str] | None = None) -> int:
-    args = make_parser().parse_args(argv)
-    if args.command == "list":
-        for name in builtin_scenarios():
-            scenario = load_scenario(name)
-            print(f"{name:28s} {scenario.description}")
-        return 0
-    try:
-        scenario = load_scenario(args.scenario)
-        if args.duration is not None:
-            scenario.duration = args.duration
-        scenario.validate()
-    except ScenarioError as e:
-        return _error(str(e))
-    out = Path(args.out) if args.out else Path("results") / scenario.name
+def _check_out(out: Path) -> int | None:
     from drake_limit_walk.results import check_writable
-    from drake_limit_walk.runner import run_scenario
 
     try:
         check_writable(out)
     except OSError as e:
         return _error(str(e))
+    return None
+
+
+def summary(metrics: dict) -> str:
+    """A one-screen summary of a run's metrics."""
+    def f(key, fmt="{:.4f}"):
+        v = metrics.get(key)
+        return "-" if v is None else (fmt.format(v) if isinstance(v, float) else str(v))
+
+    fell = f"FELL at {metrics['fall_time_s']:.2f} s" if metrics["fell"] else "no fall"
+    lines = [
+        f"{metrics.get('scenario', '')}: {fell} over {f('duration_s', '{:.1f}')} s "
+        f"(real-time factor {f('real_time_factor', '{:.2f}')})",
+        f"  distance x, y     {f('distance_x_m')} m, {f('distance_y_m')} m; yaw {f('yaw_change_rad')} rad",
+        f"  mean vx, vy, yaw  {f('mean_velocity_x_mps')} m/s, {f('mean_velocity_y_mps')} m/s, "
+        f"{f('mean_yaw_rate_radps')} rad/s",
+        f"  COM height        {f('com_height_min_m')} .. {f('com_height_max_m')} m",
+        f"  stretched knees   {f('stretched_knee_fraction', '{:.2f}')} of stance ticks "
+        f"(min per stance {f('stretched_knee_min_stance_fraction', '{:.2f}')})",
+        f"  max COM gap       {f('max_com_gap_m')} m (z {f('max_com_gap_z_m')} m)",
+        f"  ZMP outside S     {f('zmp_outside_support_fraction', '{:.3f}')} of ticks; "
+        f"steps {f('steps_taken')}",
+        f"  IK                {f('ik_solves_per_tick_mean', '{:.2f}')} solves/tick, "
+        f"{f('ik_time_per_tick_median_ms', '{:.2f}')} ms median",
+    ]
+    return "\n".join(lines)
+
+
+def _run(args) -> int:
     try:
-        result = run_scenario(scenario, out, replay=not args.no_replay)
+        overrides = list(args.overrides)
+        if args.duration is not None:
+            overrides.append(f"duration={args.duration}")
+        scenario = load_scenario(args.scenario, overrides)
+    except ScenarioError as e:
+        return _error(str(e))
+    out = Path(args.out) if args.out else Path("results") / scenario.name
+    if (code := _check_out(out)) is not None:
+        return code
+    from drake_limit_walk.runner import make_meshcat, run_scenario
+
+    meshcat = None
+    if args.meshcat:
+        meshcat = make_meshcat(args.meshcat_host)
+        print(f"Meshcat: {meshcat.web_url()}")
+    try:
+        result = run_scenario(scenario, out, meshcat=meshcat, replay=not args.no_replay)
     except Exception as e:  # the simulation failed: nothing was written
         sys.stderr.write(f"{PROG}: run failed: {type(e).__name__}: {e}\n")
         return 1
-    m = result.metrics
-    print(f"{scenario.name}: {'FELL at %.2f s' % m['fall_time_s'] if m['fell'] else 'no fall'}; "
-          f"COM height {m['com_height_min_m']:.4f}..{m['com_height_max_m']:.4f} m; "
-          f"real-time factor {m['real_time_factor']:.2f}")
+    print(summary(result.metrics))
     print(f"results in {result.out_dir}")
     return 0
+
+
+def _compare(args) -> int:
+    names = args.scenarios or None
+    from drake_limit_walk.compare import DEFAULT_SCENARIOS, comparison_markdown, run_comparison
+
+    names = names or DEFAULT_SCENARIOS
+    for name in names:
+        try:
+            scenario = load_scenario(name)
+        except ScenarioError as e:
+            return _error(str(e))
+        if scenario.controller != "walking":
+            return _error(f"scenario {name!r} has controller={scenario.controller!r}; compare needs 'walking'")
+    out = Path(args.out)
+    if (code := _check_out(out)) is not None:
+        return code
+    try:
+        rows = run_comparison(names, out, duration=args.duration)
+    except Exception as e:
+        sys.stderr.write(f"{PROG}: compare failed: {type(e).__name__}: {e}\n")
+        return 1
+    print(comparison_markdown(rows))
+    print(f"comparison in {out}")
+    return 0
+
+
+def _figures(args) -> int:
+    out = Path(args.out)
+    if (code := _check_out(out)) is not None:
+        return code
+    from drake_limit_walk.figures import make_figures
+    from drake_limit_walk.posture import FindComHeightLimits
+    from drake_limit_walk.robot import MakeMightyPlant
+
+    try:
+        (z_min, _), _ = FindComHeightLimits(MakeMightyPlant())
+        claims = make_figures(out, short=args.short, z_min_standing=z_min)
+    except Exception as e:
+        sys.stderr.write(f"{PROG}: figures failed: {type(e).__name__}: {e}\n")
+        return 1
+    print(f"figures in {out}; naive gap at the end {list(claims['fig3_naive_gap_m'].values())[-1]:.3f} m, "
+          f"bounded {claims['fig3_bounded_max_gap_m'] * 1000:.2f} mm")
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = make_parser().parse_args(argv)
+    if args.command == "list":
+        for name in builtin_scenarios():
+            scenario = load_scenario(name)
+            print(f"{name:24s} {scenario.description}")
+        return 0
+    if args.command == "run":
+        return _run(args)
+    if args.command == "compare":
+        return _compare(args)
+    return _figures(args)
 
 
 if __name__ == "__main__":

@@ -55,6 +55,33 @@ def _json_ready(value):
     return value
 
 
+def write_folder(out_dir: str | Path, writer) -> Path:
+    """Creates ``out_dir`` atomically: ``writer(tmp)`` fills a temporary folder beside it, which
+    then replaces ``out_dir`` (an existing folder is replaced only once the new one is complete).
+    On any error the temporary folder is removed and ``out_dir`` is left as it was."""
+    out = check_writable(out_dir)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.tmp-", dir=out.parent))
+    try:
+        writer(tmp)
+        if out.exists():
+            old = Path(tempfile.mkdtemp(prefix=f".{out.name}.old-", dir=out.parent))
+            os.replace(out, old / out.name)
+            os.replace(tmp, out)
+            shutil.rmtree(old, ignore_errors=True)
+        else:
+            os.replace(tmp, out)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    return out
+
+
+def json_text(data) -> str:
+    """JSON with non-finite floats as null (a stable, strict interface)."""
+    return json.dumps(_json_ready(data), indent=2) + "\n"
+
+
 def write_results(
     out_dir: str | Path,
     *,
@@ -74,13 +101,9 @@ def write_results(
         replay_html: the Meshcat recording as one HTML text.
         extra_files: file name -> text (e.g. the scenario YAML).
     """
-    out = check_writable(out_dir)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.tmp-", dir=out.parent))
-    try:
-        (tmp / "metrics.json").write_text(
-            json.dumps(_json_ready(metrics), indent=2, sort_keys=False) + "\n", encoding="utf-8"
-        )
+
+    def writer(tmp: Path) -> None:
+        (tmp / "metrics.json").write_text(json_text(metrics), encoding="utf-8")
         np.savez_compressed(tmp / "log.npz", **{k: np.asarray(v) for k, v in logs.items()})
         for name, fig in (figures or {}).items():
             fig.savefig(tmp / name, dpi=110)
@@ -88,14 +111,5 @@ def write_results(
             (tmp / "replay.html").write_text(replay_html, encoding="utf-8")
         for name, text in (extra_files or {}).items():
             (tmp / name).write_text(text, encoding="utf-8")
-        if out.exists():
-            old = Path(tempfile.mkdtemp(prefix=f".{out.name}.old-", dir=out.parent))
-            os.replace(out, old / out.name)
-            os.replace(tmp, out)
-            shutil.rmtree(old, ignore_errors=True)
-        else:
-            os.replace(tmp, out)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
-    return out
+
+    return write_folder(out_dir, writer)

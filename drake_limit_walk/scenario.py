@@ -155,11 +155,8 @@ class Scenario:
             )
         if self.controller not in CONTROLLERS:
             raise ScenarioError(f"controller={self.controller!r} is not one of {CONTROLLERS}")
+        # (A segment starting after the end is allowed: shortened runs never reach it.)
         self.walking.validate()
-        if self.walking.schedule[-1].start >= self.duration and len(self.walking.schedule) > 1:
-            raise ScenarioError(
-                f"walking.schedule[{len(self.walking.schedule) - 1}].start="
-                f"{self.walking.schedule[-1].start!r} is not before duration={self.duration!r}")
         r = self.record
         if not np.isfinite(r.log_period) or r.log_period <= 0:
             raise ScenarioError(f"record.log_period={r.log_period!r} must be positive")
@@ -238,12 +235,67 @@ def load_scenario_text(text: str, *, source: str = "<string>") -> Scenario:
     return scenario
 
 
-def load_scenario(name_or_path: str) -> Scenario:
-    """Loads a built-in scenario by name, or a YAML file by path.
+def _apply_override(raw: dict, override: str) -> None:
+    """Sets ``a.b.c=value`` (value parsed as YAML) in the raw scenario mapping."""
+    if "=" not in override:
+        raise ScenarioError(f"--set {override!r}: expected KEY=VALUE, e.g. walking.integrator=naive")
+    key, text = override.split("=", 1)
+    key = key.strip()
+    if not key:
+        raise ScenarioError(f"--set {override!r}: the key is empty")
+    try:
+        value = yaml.safe_load(text)
+    except yaml.YAMLError as e:
+        raise ScenarioError(f"--set {override!r}: the value is not valid YAML ({' '.join(str(e).split())})") from e
+    parts = key.split(".")
+    schema: object = Scenario
+    node = raw
+    for i, part in enumerate(parts):
+        fields = _schema_fields(schema)
+        where = ".".join(parts[:i]) or "the scenario"
+        if fields is None:
+            raise ScenarioError(f"--set {override!r}: {where!r} has no field {part!r}")
+        if part not in fields:
+            raise ScenarioError(
+                f"--set {override!r}: unknown key {'.'.join(parts[: i + 1])!r}; allowed keys in "
+                f"{where!r} are {sorted(fields)}")
+        if i == len(parts) - 1:
+            node[part] = value
+        else:
+            child = node.get(part)
+            if not isinstance(child, dict):
+                child = {}
+                node[part] = child
+            node = child
+            schema = fields[part]
+
+
+def load_scenario(name_or_path: str, overrides: list[str] | tuple[str, ...] = ()) -> Scenario:
+    """Loads a built-in scenario by name, or a YAML file by path, then applies overrides.
+
+    Args:
+        name_or_path: a built-in name (see `builtin_scenarios`) or a path to a YAML file.
+        overrides: ``KEY=VALUE`` strings (dotted keys, YAML values), e.g.
+            ``walking.ik.priority=weighted`` or ``walking.schedule=[{start: 0, vx: 0.05}]``.
 
     Raises:
         ScenarioError: unknown name, missing file, malformed YAML, unknown key or bad value.
     """
+    path = _scenario_path(name_or_path)
+    text = path.read_text(encoding="utf-8")
+    if not overrides:
+        return load_scenario_text(text, source=str(name_or_path))
+    try:
+        raw = yaml.safe_load(text) or {}
+    except yaml.YAMLError as e:
+        raise ScenarioError(f"{name_or_path}: malformed YAML: {' '.join(str(e).split())}") from e
+    for override in overrides:
+        _apply_override(raw, override)
+    source = f"{name_or_path} with --set {' '.join(overrides)}"
+    return load_scenario_text(yaml.safe_dump(raw, sort_keys=False), source=source)
+
+
+def _scenario_path(name_or_path: str) -> Path:
     path = Path(name_or_path)
     if path.suffix in (".yaml", ".yml") or path.exists():
         if not path.is_file():
@@ -255,4 +307,4 @@ def load_scenario(name_or_path: str) -> Scenario:
                 f"unknown scenario {name_or_path!r}; built-in scenarios are "
                 f"{builtin_scenarios()}, or give a path to a .yaml file"
             )
-    return load_scenario_text(path.read_text(encoding="utf-8"), source=str(name_or_path))
+    return path

@@ -1,0 +1,197 @@
+"""The paper's figures from fresh runs (``drake-limit-walk figures``).
+
+| file | paper | runs |
+|---|---|---|
+| ``fig3ab_snapshots.png`` | Fig. 3(a, b) | stand at refz 0.30, naive and bounded: the robot |
+| ``fig3cd_height.png`` | Fig. 3(c, d) | the same: referential height, desired COM, actual COM |
+| ``fig5ab_snapshots.png`` | Fig. 5(a, b) | forward walk, feet attitude vs corner points: the robot |
+| ``fig6_x.png``, ``fig7_y.png``, ``fig8_z.png`` | Figs. 6-8 | the same: S bounds, COM, ZMP, feet along x, y, z |
+| ``fig9_crouched.png`` | Fig. 9 | crouched walk (refz 0.20): z over time |
+| ``walk_backward.png``, ``walk_sideward.png``, ``walk_turn.png`` | "similar results" | S, COM, ZMP, feet |
+| ``claims.json`` | | the numbers behind each figure's claim |
+
+All runs are physics (the real robot). ``short=True`` shortens every run (for the test suite);
+the claims still show at those durations.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg") if matplotlib.get_backend().lower() not in ("agg", "module://matplotlib_inline.backend_inline") else None
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from drake_limit_walk.plots import plot_support_com_zmp_feet  # noqa: E402
+from drake_limit_walk.results import json_text, write_folder  # noqa: E402
+from drake_limit_walk.runner import RunResult, run_scenario  # noqa: E402
+from drake_limit_walk.scenario import load_scenario  # noqa: E402
+from drake_limit_walk.snapshots import render_frames, snapshot_strip  # noqa: E402
+
+# Scenario -> (full duration, short duration) [s].
+RUNS = {
+    "stand_limit_naive": (5.0, 2.0),
+    "stand_limit": (5.0, 2.0),
+    "walk_forward_attitude": (10.0, 4.0),
+    "walk_forward": (10.0, 4.0),
+    "walk_crouched": (10.0, 4.0),
+    "walk_backward": (10.0, 4.0),
+    "walk_sideward": (10.0, 4.0),
+    "walk_turn": (10.0, 4.0),
+}
+
+
+def _run(name: str, short: bool, progress: bool) -> RunResult:
+    full, brief = RUNS[name]
+    scenario = load_scenario(name, [f"duration={brief if short else full}"])
+    return run_scenario(scenario, progress=progress)
+
+
+def _gap(r: RunResult) -> np.ndarray:
+    return np.linalg.norm(r.logs["desired_com"] - r.logs["actual_com"], axis=1)
+
+
+def fig_height(naive: RunResult, bounded: RunResult):
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=False)
+    for ax, r, title in ((axes[0], naive, "(c) without bounding (naive)"),
+                         (axes[1], bounded, "(d) with bounding")):
+        t = r.logs["t"]
+        ax.plot(t, r.logs["command"][:, 3], color="red", label="referential height")
+        ax.plot(t, r.logs["desired_com"][:, 2], color="green", label="desired COM")
+        ax.plot(t, r.logs["achieved_com"][:, 2], color="blue", label="actual COM")
+        ax.set_title(title)
+        ax.set_xlabel("time [s]")
+        ax.set_ylabel("z [m]")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8)
+    axes[0].set_ylim(0.26, max(0.31, float(naive.logs["desired_com"][:, 2].max()) * 1.05))
+    axes[1].set_ylim(0.26, 0.31)
+    fig.suptitle("Stand at the kinematic limit (refz 0.30 m): Fig. 3(c, d)")
+    fig.tight_layout()
+    return fig
+
+
+def fig_snapshots(runs: list[tuple[str, RunResult]], frames: int, title: str):
+    fig, axes = plt.subplots(len(runs), frames, figsize=(1.9 * frames, 2.6 * len(runs)))
+    for row, (label, r) in zip(np.atleast_2d(axes), runs):
+        t = r.logs["t"]
+        times = np.linspace(0.0, t[-1], frames)
+        idx = [int(np.searchsorted(t, x)) for x in times]
+        idx = [min(i, len(t) - 1) for i in idx]
+        q = r.logs["state"]
+        images = render_frames(r.built.robot.config if r.built.robot else None, [q[i] for i in idx])
+        snapshot_strip(row, images, [t[i] for i in idx], label)
+    fig.suptitle(title)
+    fig.tight_layout()
+    return fig
+
+
+def fig_axis(attitude: RunResult, corners: RunResult, axis: int):
+    name = "xyz"[axis]
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4), sharey=True)
+    for ax, r, title in ((axes[0], attitude, "(a) feet attitude constrained"),
+                         (axes[1], corners, "(b) feet corner points constrained")):
+        L = r.logs
+        t = L["t"]
+        feet = L["foot_targets"].reshape(len(t), 2, 6)
+        if axis < 2:
+            ax.fill_between(t, L["support_bounds"][:, 2 * axis], L["support_bounds"][:, 2 * axis + 1],
+                            color="0.85", label="support region S")
+            ax.plot(t, L["zmp"][:, axis], color="tab:orange", lw=0.8, label="ZMP")
+        else:
+            ax.plot(t, L["command"][:, 3], color="red", lw=0.8, ls=":", label="refz")
+        ax.plot(t, L["com_position"][:, axis], color="tab:blue", label="COM")
+        ax.plot(t, feet[:, 0, axis], color="tab:red", lw=0.8, label="left foot")
+        ax.plot(t, feet[:, 1, axis], color="tab:purple", lw=0.8, label="right foot")
+        ax.set_title(title)
+        ax.set_xlabel("time [s]")
+        ax.grid(True, alpha=0.3)
+    axes[0].set_ylabel(f"{name} [m]")
+    axes[1].legend(fontsize=7, ncol=2)
+    fig.suptitle(f"Support region, COM, ZMP and feet ({name}-axis): Fig. {6 + axis}")
+    fig.tight_layout()
+    return fig
+
+
+def fig_crouched(r: RunResult, z_min_standing: float | None):
+    L = r.logs
+    t = L["t"]
+    feet = L["foot_targets"].reshape(len(t), 2, 6)
+    fig, ax = plt.subplots(figsize=(9, 4))
+    ax.plot(t, L["command"][:, 3], color="red", label="referential height")
+    ax.plot(t, L["desired_com"][:, 2], color="green", label="desired COM")
+    ax.plot(t, L["com_position"][:, 2], color="blue", label="actual COM")
+    ax.plot(t, feet[:, 0, 2], color="tab:red", lw=0.8, label="left foot")
+    ax.plot(t, feet[:, 1, 2], color="tab:purple", lw=0.8, label="right foot")
+    if z_min_standing is not None:
+        ax.axhline(z_min_standing, color="0.4", ls="--", lw=0.8, label="lowest standing COM")
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("z [m]")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8, ncol=2)
+    ax.set_title("Crouched walk, refz 0.20 m below reach: Fig. 9")
+    fig.tight_layout()
+    return fig
+
+
+def make_figures(out_dir: str | Path, *, short: bool = False, progress: bool = False,
+                 z_min_standing: float | None = None) -> dict:
+    """Runs every scenario of `RUNS`, draws the figures, writes them with claims.json.
+
+    Returns:
+        The claims (also in claims.json): the numbers each figure shows.
+    """
+    runs = {name: _run(name, short, progress) for name in RUNS}
+    naive, bounded = runs["stand_limit_naive"], runs["stand_limit"]
+    att, cor = runs["walk_forward_attitude"], runs["walk_forward"]
+    g_naive, t_naive = _gap(naive), naive.logs["t"]
+    claims = {
+        "fig3_naive_gap_m": {f"t={x:g}s": float(np.interp(x, t_naive, g_naive))
+                             for x in (0.5, 1.0, float(t_naive[-1]))},
+        "fig3_bounded_max_gap_m": float(_gap(bounded).max()),
+        "fig3_bounded_max_gap_z_m": bounded.metrics["max_com_gap_z_m"],
+        "fig5_fell": {"attitude": att.metrics["fell"], "corners": cor.metrics["fell"]},
+        "fig6_8_zmp_outside_support_fraction": {
+            "attitude": att.metrics["zmp_outside_support_fraction"],
+            "corners": cor.metrics["zmp_outside_support_fraction"]},
+        "fig8_com_height_max_m": {"attitude": att.metrics["com_height_max_m"],
+                                  "corners": cor.metrics["com_height_max_m"]},
+        "fig9_com_height_min_m": runs["walk_crouched"].metrics["com_height_min_m"],
+        "fig9_fell": runs["walk_crouched"].metrics["fell"],
+        "mean_velocity_x_mps": {n: runs[n].metrics["mean_velocity_x_mps"] for n in runs},
+        "mean_velocity_y_mps": {n: runs[n].metrics["mean_velocity_y_mps"] for n in runs},
+        "mean_yaw_rate_radps": {n: runs[n].metrics["mean_yaw_rate_radps"] for n in runs},
+        "fell": {n: runs[n].metrics["fell"] for n in runs},
+        "short": short,
+    }
+    figures = {
+        "fig3cd_height.png": fig_height(naive, bounded),
+        "fig3ab_snapshots.png": fig_snapshots(
+            [("(a) naive", naive), ("(b) bounded", bounded)], 5,
+            "Stand at the kinematic limit: Fig. 3(a, b)"),
+        "fig5ab_snapshots.png": fig_snapshots(
+            [("(a) attitude", att), ("(b) corners", cor)], 6,
+            "Forward walk at refz 0.30 m: Fig. 5(a, b)"),
+        "fig6_x.png": fig_axis(att, cor, 0),
+        "fig7_y.png": fig_axis(att, cor, 1),
+        "fig8_z.png": fig_axis(att, cor, 2),
+        "fig9_crouched.png": fig_crouched(runs["walk_crouched"], z_min_standing),
+    }
+    for name in ("walk_backward", "walk_sideward", "walk_turn"):
+        r = runs[name]
+        figures[f"{name}.png"] = plot_support_com_zmp_feet(
+            r.logs, title=f"{name}: {load_scenario(name).description}")
+
+    def writer(tmp: Path) -> None:
+        for fname, fig in figures.items():
+            fig.savefig(tmp / fname, dpi=100)
+        (tmp / "claims.json").write_text(json_text(claims), encoding="utf-8")
+
+    try:
+        write_folder(out_dir, writer)
+    finally:
+        for fig in figures.values():
+            plt.close(fig)
+    return claims
