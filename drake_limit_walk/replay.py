@@ -36,6 +36,12 @@ def make_replay_html(robot_config: RobotConfig, t: np.ndarray, q: np.ndarray, *,
     plant_context = plant.GetMyMutableContextFromRoot(context)
     meshcat.Delete()
     meshcat.DeleteRecording()
+    # Look at the robot from the front left, about a metre away (Meshcat's default camera is
+    # several metres out), and follow its start position.
+    q0 = q[0, : plant.num_positions()]
+    plant.SetPositions(plant_context, q0)
+    c = plant.CalcCenterOfMassPositionInWorld(plant_context)
+    meshcat.SetCameraPose([c[0] + 0.7, c[1] - 0.8, 0.55], [c[0] + 0.15, c[1], 0.2])
     visualizer.StartRecording(False)
     frames = np.arange(t[0], t[-1] + 1e-9, 1.0 / fps)
     index = np.clip(np.searchsorted(t, frames), 0, len(t) - 1)

@@ -90,12 +90,14 @@ def _ik_config(scenario: Scenario) -> IkConfig:
     return cfg
 
 
-def MakeWalkingDiagram(scenario: Scenario, meshcat: Meshcat | None = None) -> WalkingDiagram:
+def MakeWalkingDiagram(scenario: Scenario, meshcat: Meshcat | None = None, *,
+                       log: bool = True) -> WalkingDiagram:
     """The whole loop of Fig. 2 for ``scenario`` (robot: physics or ideal).
 
     Args:
         scenario: a validated scenario with ``controller: walking``.
         meshcat: optional Meshcat for live drawing (physics robot only; localhost by the caller).
+        log: add the loggers (False: the control loop alone, e.g. to draw the diagram).
     """
     w = scenario.walking
     dt = w.period
@@ -243,7 +245,7 @@ def MakeWalkingDiagram(scenario: Scenario, meshcat: Meshcat | None = None) -> Wa
         ports["non_sole_force"] = monitor.GetOutputPort("non_sole_normal_force")
     period = max(scenario.record.log_period, dt)
     loggers = {}
-    for name, port in ports.items():
+    for name, port in (ports.items() if log else ()):
         logger = LogVectorOutput(port, builder, publish_period=period)
         logger.set_name(f"log_{name}")
         loggers[name] = logger

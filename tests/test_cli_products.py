@@ -1,0 +1,96 @@
+"""The product commands: figures (with each figure's claim checked), compare, run polish."""
+
+import json
+
+import pytest
+
+from drake_limit_walk.cli import main
+
+pytestmark = [pytest.mark.physics, pytest.mark.slow]
+
+
+@pytest.fixture(scope="module")
+def figures(tmp_path_factory):
+    out = tmp_path_factory.mktemp("figs") / "figures"
+    assert main(["figures", "--short", "--out", str(out)]) == 0
+    return out, json.loads((out / "claims.json").read_text())
+
+
+def test_every_figure_file_is_produced(figures):
+    out, _ = figures
+    for name in ("fig3ab_snapshots.png", "fig3cd_height.png", "fig5ab_snapshots.png", "fig6_x.png",
+                 "fig7_y.png", "fig8_z.png", "fig9_crouched.png", "walk_backward.png",
+                 "walk_sideward.png", "walk_turn.png", "claims.json"):
+        assert (out / name).is_file() and (out / name).stat().st_size > 1000, name
+
+
+def test_fig3_naive_gap_grows_bounded_stays_within_2_mm(figures):
+    _, c = figures
+    g = list(c["fig3_naive_gap_m"].values())
+    assert g[0] < g[1] < g[2] and g[2] > 0.02
+    assert c["fig3_bounded_max_gap_m"] <= 0.002
+
+
+def test_fig6_8_corners_keep_the_zmp_in_s_and_the_com_below_refz(figures):
+    """Corner points keep the ZMP inside S in >= 95 % of ticks; the COM stays below refz 0.30
+    (the reference is out of reach). (The attitude variant does too here; the paper's fall
+    does not reproduce, see docs/walking.md.)"""
+    _, c = figures
+    assert c["fig6_8_zmp_outside_support_fraction"]["corners"] <= 0.05
+    assert c["fig8_com_height_max_m"]["corners"] < 0.30
+    assert c["fig5_fell"]["corners"] is False
+
+
+def test_fig9_crouched_walk_stays_above_the_limit(figures, com_height_limits):
+    _, c = figures
+    (z_min, _), _ = com_height_limits
+    assert c["fig9_fell"] is False
+    assert c["fig9_com_height_min_m"] >= z_min - 0.005
+
+
+def test_backward_sideward_turn_walk(figures):
+    _, c = figures
+    for name in ("walk_backward", "walk_sideward", "walk_turn"):
+        assert c["fell"][name] is False, name
+    assert c["mean_velocity_x_mps"]["walk_backward"] < -0.07
+    assert c["mean_yaw_rate_radps"]["walk_turn"] > 0.14
+
+
+def test_compare_writes_a_table(tmp_path, capsys):
+    out = tmp_path / "cmp"
+    assert main(["compare", "walk_forward", "--duration", "2.5", "--out", str(out)]) == 0
+    rows = json.loads((out / "comparison.json").read_text())
+    assert [(r["scenario"], r["method"]) for r in rows] == [("walk_forward", "proposed"),
+                                                          ("walk_forward", "conventional")]
+    md = (out / "comparison.md").read_text()
+    assert "| walk_forward | proposed |" in md and "max gap" in md
+    # The conventional method winds up even in 2.5 s; the proposed one does not.
+    proposed, conventional = (r["metrics"] for r in rows)
+    assert proposed["max_com_gap_m"] < 0.002 < conventional["max_com_gap_m"]
+
+
+def test_run_with_set_and_summary(tmp_path, capsys):
+    out = tmp_path / "r"
+    assert main(["run", "walk_forward", "--duration", "0.5", "--no-replay", "--out", str(out),
+                 "--set", "walking.robot=ideal", "--set", "walking.ik.priority=weighted"]) == 0
+    text = capsys.readouterr().out
+    assert "walk_forward: no fall" in text and "ZMP outside S" in text
+    scenario = (out / "scenario.yaml").read_text()
+    assert "priority: weighted" in scenario and "robot: ideal" in scenario
+
+
+@pytest.mark.parametrize(
+    "argv,message",
+    [
+        (["compare", "no_such"], "unknown scenario 'no_such'"),
+        (["compare", "stand"], "compare needs 'walking'"),
+        (["run", "stand", "--set", "servo.kpp=1"], "unknown key 'servo.kpp'"),
+        (["run", "stand", "--set", "servo.kp=abc"], "could not convert string to float: 'abc'"),
+        (["run", "stand", "--set", "nonsense"], "expected KEY=VALUE"),
+        (["figures", "--out", "/proc/forbidden"], "cannot write"),
+    ],
+)
+def test_bad_product_input_exits_2(argv, message, capsys):
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and message in err[0]

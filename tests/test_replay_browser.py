@@ -1,0 +1,42 @@
+"""replay.html opens in a real browser: headless Chromium draws the robot (not a blank canvas)."""
+
+import shutil
+import subprocess
+
+import matplotlib.image as mpimg
+import numpy as np
+import pytest
+
+from drake_limit_walk.runner import run_scenario
+from drake_limit_walk.scenario import load_scenario
+
+pytestmark = [pytest.mark.browser, pytest.mark.physics]
+
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+
+
+@pytest.mark.skipif(CHROMIUM is None, reason="Chromium is not installed (.ci/run installs Debian's chromium)")
+def test_replay_renders_the_robot_in_headless_chromium(tmp_path):
+    """A 1 s stand replay, loaded from file:// with no network: the screenshot shows the robot.
+
+    The robot's brown links (diffuse 0.7, 0.5, 0.5) are the only red-dominant surfaces of the
+    scene (grey sky, white floor): we count pixels with red > green + 30 and red > blue + 30.
+    Measured: ~7000 of 480 000 at 800x600; a blank or failed page has none.
+    """
+    out = tmp_path / "stand"
+    run_scenario(load_scenario("stand", ["duration=1.0"]), out, progress=False)
+    shot = tmp_path / "shot.png"
+    profile = tmp_path / "profile"
+    profile.mkdir()
+    cmd = [
+        CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+        "--no-first-run", "--disable-background-networking", "--disable-component-update",
+        "--disable-sync", f"--user-data-dir={profile}", "--window-size=800,600",
+        "--virtual-time-budget=8000", f"--screenshot={shot}", (out / "replay.html").as_uri(),
+    ]
+    subprocess.run(cmd, check=True, timeout=120, capture_output=True)
+    image = (mpimg.imread(shot)[:, :, :3] * 255).astype(int)
+    r, g, b = image[..., 0], image[..., 1], image[..., 2]
+    robot_pixels = int(((r > g + 30) & (r > b + 30) & (r > 110)).sum())
+    assert image.std() > 10, "blank canvas"
+    assert robot_pixels > 1000, f"the robot is not drawn ({robot_pixels} robot-coloured pixels)"
