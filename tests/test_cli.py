@@ -47,3 +47,18 @@ def test_bad_yaml_file_exits_2(tmp_path, capsys):
     bad.write_text("duration: 5\nrobot:\n  plant:\n    time_step: -0.001\n")
     assert main(["run", str(bad)]) == 2
     assert "robot.plant.time_step=-0.001 must be a positive" in capsys.readouterr().err
+
+
+def test_failed_run_exits_1_and_leaves_nothing(tmp_path, capsys, monkeypatch):
+    """A run that fails mid-way exits with status 1, says why in one line, writes no folder."""
+    import drake_limit_walk.runner as runner
+
+    def boom(*args, **kwargs):
+        raise RuntimeError("simulated solver failure")
+
+    monkeypatch.setattr(runner, "run_scenario", boom)
+    out = tmp_path / "stand"
+    assert main(["run", "stand", "--out", str(out)]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == ["drake-limit-walk: run failed: RuntimeError: simulated solver failure"]
+    assert list(tmp_path.iterdir()) == []
