@@ -15,35 +15,20 @@ import time
 
 import numpy as np
 from pydrake.math import RotationMatrix
-from pydrake.multibody.inverse_kinematics import ComPositionConstraint, InverseKinematics
+from pydrake.multibody.inverse_kinematics import InverseKinematics
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.solvers import Solve
 
 from drake_limit_walk.ik_solver import IkTargets
-from drake_limit_walk.robot import ROOT_BODY, SIDES, corner_frame_names, leg_joint_names, sole_frame_name
+from drake_limit_walk.posture import AddFeetArmsAndCom
+from drake_limit_walk.robot import ROOT_BODY, SIDES, leg_joint_names
 
 
 def _base_problem(plant: MultibodyPlant, targets: IkTargets, q_fixed: np.ndarray):
     ik = InverseKinematics(plant, with_joint_limits=True)
-    world = plant.world_frame()
-    context = plant.CreateDefaultContext()
-    for side, X in zip(SIDES, targets.foot_poses):
-        sole = plant.GetFrameByName(sole_frame_name(side))
-        for name in corner_frame_names(side)[:3]:
-            p_SC = plant.GetFrameByName(name).CalcPose(context, sole).translation()
-            p_WC = X.multiply(p_SC)
-            ik.AddPositionConstraint(sole, p_SC, world, p_WC, p_WC)
-    q = ik.q()
-    prog = ik.get_mutable_prog()
-    legs = {n for s in SIDES for n in leg_joint_names(s)}
-    for j in plant.GetJointIndices():
-        joint = plant.get_joint(j)
-        if joint.num_positions() == 1 and joint.name() not in legs:
-            i = joint.position_start()
-            prog.AddBoundingBoxConstraint(q_fixed[i], q_fixed[i], q[i])
-    com = prog.NewContinuousVariables(3, "p_WCcm")
-    prog.AddConstraint(ComPositionConstraint(plant, None, world, ik.context()), np.concatenate([q, com]))
-    return ik, prog, q, com
+    soles = dict(zip(SIDES, targets.foot_poses))
+    q, com = AddFeetArmsAndCom(ik, plant, soles, q_fixed)
+    return ik, ik.get_mutable_prog(), q, com
 
 
 def SolveNearestFeasibleCom(

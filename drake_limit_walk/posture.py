@@ -37,8 +37,8 @@ def default_sole_poses(foot_spacing: float = FOOT_SPACING) -> dict[str, RigidTra
     }
 
 
-def support_center(plant: MultibodyPlant, sole_poses: dict[str, RigidTransform]) -> np.ndarray:
-    """Centre of the sole corners of both feet in the world for the given sole poses [m]."""
+def sole_corner_points(plant: MultibodyPlant, sole_poses: dict[str, RigidTransform]) -> np.ndarray:
+    """World positions (8, 3) of the sole corners for the given sole poses [m]."""
     context = plant.CreateDefaultContext()
     points = []
     for side in SIDES:
@@ -46,19 +46,54 @@ def support_center(plant: MultibodyPlant, sole_poses: dict[str, RigidTransform])
         for name in corner_frame_names(side):
             X_SC = plant.GetFrameByName(name).CalcPose(context, sole)
             points.append(sole_poses[side].multiply(X_SC.translation()))
-    return np.mean(points, axis=0)
+    return np.array(points)
+
+
+def support_center(plant: MultibodyPlant, sole_poses: dict[str, RigidTransform]) -> np.ndarray:
+    """Centre of the sole corners of both feet in the world for the given sole poses [m]."""
+    return sole_corner_points(plant, sole_poses).mean(axis=0)
 
 
 def _support_box(plant: MultibodyPlant, sole_poses: dict[str, RigidTransform]):
-    context = plant.CreateDefaultContext()
-    points = []
-    for side in SIDES:
-        sole = plant.GetFrameByName(sole_frame_name(side))
-        for name in corner_frame_names(side):
-            X_SC = plant.GetFrameByName(name).CalcPose(context, sole)
-            points.append(sole_poses[side].multiply(X_SC.translation()))
-    points = np.array(points)
+    points = sole_corner_points(plant, sole_poses)
     return points.min(axis=0), points.max(axis=0)
+
+
+def AddFeetArmsAndCom(ik: InverseKinematics, plant: MultibodyPlant,
+                      sole_poses: dict[str, RigidTransform], non_leg_positions: np.ndarray | None):
+    """The common part of this project's IK programs; returns (q, com) decision variables.
+
+    - each sole exactly at its pose, through three corner points (an orientation constraint with
+      a zero bound has a zero gradient at its solution, which SNOPT reports as infeasible);
+    - every joint that is not a leg joint (the arms) fixed: at ``non_leg_positions`` (full q) or
+      at its nominal (zero, clipped into its limits);
+    - a COM variable with ComPositionConstraint.
+    """
+    world = plant.world_frame()
+    context = plant.CreateDefaultContext()
+    for side in SIDES:
+        X = sole_poses[side]
+        sole = plant.GetFrameByName(sole_frame_name(side))
+        for name in corner_frame_names(side)[:3]:
+            p_SC = plant.GetFrameByName(name).CalcPose(context, sole).translation()
+            p_WC = X.multiply(p_SC)
+            ik.AddPositionConstraint(sole, p_SC, world, p_WC, p_WC)
+    q = ik.q()
+    prog = ik.get_mutable_prog()
+    leg = {n for s in SIDES for n in leg_joint_names(s)}
+    for j in plant.GetJointIndices():
+        joint = plant.get_joint(j)
+        if joint.num_positions() == 1 and joint.name() not in leg:
+            i = joint.position_start()
+            if non_leg_positions is None:
+                lo, hi = joint.position_lower_limits()[0], joint.position_upper_limits()[0]
+                value = float(np.clip(0.0, lo, hi))
+            else:
+                value = float(non_leg_positions[i])
+            prog.AddBoundingBoxConstraint(value, value, q[i])
+    com = prog.NewContinuousVariables(3, "p_WCcm")
+    prog.AddConstraint(ComPositionConstraint(plant, None, world, ik.context()), np.concatenate([q, com]))
+    return q, com
 
 
 @dc.dataclass
@@ -72,35 +107,11 @@ def _standing_problem(
     plant: MultibodyPlant, sole_poses: dict[str, RigidTransform], torso_tolerance: float
 ) -> _Problem:
     ik = InverseKinematics(plant, with_joint_limits=True)
-    world = plant.world_frame()
-    # Soles: three corner points each, exact (an orientation constraint with a zero bound has a
-    # zero gradient at its solution, which SNOPT reports as infeasible).
-    context = plant.CreateDefaultContext()
-    for side in SIDES:
-        X = sole_poses[side]
-        sole = plant.GetFrameByName(sole_frame_name(side))
-        for name in corner_frame_names(side)[:3]:
-            corner = plant.GetFrameByName(name)
-            p_SC = corner.CalcPose(context, sole).translation()
-            p_WC = X.multiply(p_SC)
-            ik.AddPositionConstraint(sole, p_SC, world, p_WC, p_WC)
+    q, com = AddFeetArmsAndCom(ik, plant, sole_poses, None)
     body = plant.GetBodyByName(ROOT_BODY).body_frame()
     ik.AddOrientationConstraint(
-        world, RotationMatrix(), body, RotationMatrix(), max(torso_tolerance, 1e-4)
+        plant.world_frame(), RotationMatrix(), body, RotationMatrix(), max(torso_tolerance, 1e-4)
     )
-    q = ik.q()
-    prog = ik.get_mutable_prog()
-    # Every joint that is not a leg joint (the arms) stays at its nominal (zero) posture.
-    leg = {n for s in SIDES for n in leg_joint_names(s)}
-    for j in plant.GetJointIndices():
-        joint = plant.get_joint(j)
-        if joint.num_positions() == 1 and joint.name() not in leg:
-            lo, hi = joint.position_lower_limits()[0], joint.position_upper_limits()[0]
-            nominal = float(np.clip(0.0, lo, hi))
-            prog.AddBoundingBoxConstraint(nominal, nominal, q[joint.position_start()])
-    com = prog.NewContinuousVariables(3, "p_WCcm")
-    constraint = ComPositionConstraint(plant, None, world, ik.context())
-    prog.AddConstraint(constraint, np.concatenate([q, com]))
     return _Problem(ik, q, com)
 
 
@@ -179,7 +190,7 @@ def FindComHeightLimits(
     out = []
     for sign in (+1.0, -1.0):  # +1: minimise z, -1: maximise z
         best: tuple[float, np.ndarray] | None = None
-        for knee in (0.2, 0.8, 1.5):
+        for knee in (0.2, 0.8, 1.2, 1.5, 1.7):  # non-convex: several starts, keep the best
             problem = _standing_problem(plant, sole_poses, torso_tolerance)
             prog = problem.ik.get_mutable_prog()
             prog.AddLinearCost([0.0, 0.0, sign], 0.0, problem.com)

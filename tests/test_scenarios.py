@@ -91,7 +91,7 @@ def test_walk_forward_attitude_side_by_side():
 
 def test_walk_crouched_below_reach(com_height_limits):
     """vx 0.1, refz 0.20 (below reach): no fall; mean vx >= 0.07; the COM never below the lowest
-    reachable height (soles flat, torso upright: 0.2036 m) minus 5 mm; the gap stays bounded."""
+    reachable height (soles flat, torso upright: 0.204 m) minus 5 mm; the gap stays bounded."""
     (z_min, _), _ = com_height_limits
     m = run("walk_crouched").metrics
     _no_fall(m)
