@@ -163,3 +163,25 @@ def test_scenario_yaml_round_trip():
         sc = load_scenario(name)
         again = load_scenario_text(yaml_dump_typed(sc), source=name)
         assert yaml_dump_typed(again) == yaml_dump_typed(sc)
+
+
+def test_recompute_baseline_counts_its_extra_solves():
+    """The Tanaka et al. baseline ("recompute") solves the IK again when the torso moves faster
+    than its threshold; the gap mitigation never does (one solve per tick by construction).
+
+    Ideal robot, walk_forward, 2.5 s. With the default 0.4 m/s threshold the baseline never
+    triggers in this walk (the torso moves at ~0.1-0.2 m/s); at 0.08 m/s it does. Measured:
+    1.5 solves per tick, and the walk slows to 0.036 m/s over the last 1.5 s (the intermediate
+    targets hold the COM back), where the gap method walks at 0.1 m/s with 1.0 solve per tick.
+    """
+    out = {}
+    for mitigation, speed in (("gap", 0.4), ("recompute", 0.4), ("recompute", 0.08)):
+        sc = _scenario(mitigation=mitigation, recompute_body_speed=speed)
+        sc.duration = 2.5
+        r = run_scenario(sc, progress=False)
+        out[mitigation, speed] = (float(r.logs["ik_solves"][1:, 0].mean()), r.metrics)
+    assert out["gap", 0.4][0] == 1.0
+    assert out["recompute", 0.4][0] == 1.0
+    solves, m = out["recompute", 0.08]
+    assert solves > 1.05
+    assert m["mean_velocity_x_mps"] < out["gap", 0.4][1]["mean_velocity_x_mps"]
