@@ -63,7 +63,7 @@ def low_priority_cost(solver: PrioritizedIkSolver, q, targets, weights) -> tuple
     return cost, feet
 
 
-def run_lm(plant, q0, sequence, config: IkConfig, repeats: int):
+def run_lm(plant, q0, sequence, config: IkConfig, repeats: int = 1):
     solver = PrioritizedIkSolver(plant, config)
     corners = PrioritizedIkSolver(plant, IkConfig(foot_task="corners"))
     weights = config.default_weights()
@@ -102,21 +102,35 @@ def run_nlp(plant, q0, sequence, stride: int, weights):
 def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--nlp-stride", type=int, default=4)
-    parser.add_argument("--repeats", type=int, default=3, help="LM repeats (the fastest per tick is kept)")
+    parser.add_argument("--repeats", type=int, default=3,
+                        help="interleaved rounds of every solver (the fastest per tick is kept)")
     args = parser.parse_args(argv)
     plant = MakeMightyPlant()
     q0 = SolveStandingPosture(plant, 0.27)
     sequence = target_sequence(plant)
     rows = []
     lm = {}
-    for priority in ("multiplier", "weighted"):
-        for foot_task in ("corners", "attitude"):
-            cfg = IkConfig(priority=priority, foot_task=foot_task)
-            times, iters, costs, _ = run_lm(plant, q0, sequence, cfg, args.repeats)
-            lm[priority, foot_task] = (times, iters, costs)
+    variants = [(p, f, {}) for p in ("multiplier", "weighted") for f in ("corners", "attitude")]
+    # The default stops at 10 um of foot error; at 1 um the LM matches SNOPT's feet residual.
+    variants.insert(1, ("multiplier", "corners, feet to 1 um", {"foot_tolerance": 1e-6}))
+    # The walking loop's configuration: COM x, y above COM z (see docs/walking.md).
+    variants.insert(2, ("multiplier", "corners, + COM x-y multipliers (walking)",
+                        {"com_horizontal_multiplier": True}))
     weights = IkConfig().default_weights()
-    nlp_times, nlp_costs, nlp_ok = run_nlp(plant, q0, sequence, args.nlp_stride, weights)
-    ref_times, _, ref_costs = lm["multiplier", "corners"]
+    # Rounds: every solver once per round, interleaved, so a slow spell of this shared machine
+    # hits them all; per tick the fastest round is kept.
+    nlp_times = None
+    for _ in range(args.repeats):
+        for priority, label, extra in variants:
+            foot_task = label.split(",")[0]
+            cfg = IkConfig(priority=priority, foot_task=foot_task, **extra)
+            times, iters, costs, _ = run_lm(plant, q0, sequence, cfg)
+            if (priority, label) in lm:
+                times = np.minimum(times, lm[priority, label][0])
+            lm[priority, label] = (times, iters, costs)
+        t_nlp, nlp_costs, nlp_ok = run_nlp(plant, q0, sequence, args.nlp_stride, weights)
+        nlp_times = t_nlp if nlp_times is None else np.minimum(nlp_times, t_nlp)
+    _, _, ref_costs = lm["multiplier", "corners"]
     sub = slice(0, len(sequence), args.nlp_stride)
     print(f"{len(sequence)} ticks at {1 / DT:.0f} Hz; NLP on every {args.nlp_stride}th tick "
           f"({len(nlp_times)} solves, {nlp_ok.mean() * 100:.0f} % reported success)\n")

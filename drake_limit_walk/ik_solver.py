@@ -89,10 +89,13 @@ class IkConfig:
     # (the swing foot, see the contact weights of the walking controller) has no accumulator.
     multiplier_weight_fraction: float = 0.99
     # Multiplier mode: also give the COM's horizontal rows an accumulator (clamped at
-    # com_multiplier_limit). The COM's height then cannot buy itself a horizontal error: at the
-    # stretched knee (or the knee limit, crouched) a height out of reach would otherwise pull the
-    # COM forward or sideways, tick after tick, and the bounded integrator would adopt the drift.
-    com_horizontal_multiplier: bool = True
+    # com_multiplier_limit): a three-level order feet > COM x, y > COM z. The COM's height then
+    # cannot buy itself a horizontal error: at the stretched knee (or the knee limit, crouched) a
+    # height out of reach would otherwise pull the COM forward or sideways, tick after tick, and
+    # the bounded integrator would adopt the drift. Off here (the classic two levels); the walking
+    # loop turns it on (`WalkingConfig.ik`). Cost, measured on the IK benchmark's sequence: the
+    # feet can lose up to ~1 mm for a few ticks while the COM accumulators unwind.
+    com_horizontal_multiplier: bool = False
     com_multiplier_limit: float = 0.005
     # Multiplier mode: each accumulator is clamped to +- this [m]. Anti-windup of the IK's own
     # integrator: a foot target beyond the workspace cannot wind the accumulators up.

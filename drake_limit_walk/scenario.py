@@ -83,7 +83,9 @@ class WalkingConfig:
     # Low-priority weight manipulation: gap-scaled COM weight, and its gap threshold [m].
     gap_scaled_com_weight: bool = True
     gap_epsilon: float = 0.005
-    ik: IkConfig = dc.field(default_factory=IkConfig)
+    # The IK. Its defaults, except the COM's horizontal multipliers, which the walking loop needs
+    # (see IkConfig.com_horizontal_multiplier and docs/walking.md).
+    ik: IkConfig = dc.field(default_factory=lambda: IkConfig(com_horizontal_multiplier=True))
     # Ankle strategy between the IK and the servo (physics robot; beyond the paper).
     stabilizer: TorsoStabilizerConfig = dc.field(default_factory=TorsoStabilizerConfig)
     controller: WalkingControllerConfig = dc.field(default_factory=WalkingControllerConfig)
