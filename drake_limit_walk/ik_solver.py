@@ -93,8 +93,7 @@ class IkConfig:
     # cannot buy itself a horizontal error: at the stretched knee (or the knee limit, crouched) a
     # height out of reach would otherwise pull the COM forward or sideways, tick after tick, and
     # the bounded integrator would adopt the drift. Off here (the classic two levels); the walking
-    # loop turns it on (`WalkingConfig.ik`). Cost, measured on the IK benchmark's sequence: the
-    # feet can lose up to ~1 mm for a few ticks while the COM accumulators unwind.
+    # loop turns it on (`WalkingConfig.ik`).
     com_horizontal_multiplier: bool = False
     com_multiplier_limit: float = 0.005
     # Multiplier mode: each accumulator is clamped to +- this [m]. Anti-windup of the IK's own
