@@ -22,8 +22,8 @@ def stand_run(tmp_path_factory):
 def test_stands_still_for_five_seconds(stand_run):
     """COM moves < 5 mm, all 8 corners carry load at every logged tick after the first, no other contact.
 
-    Measured: the COM settles 0.64 mm lower in the first 0.2 s (contact penetration and the
-    servo's static error) and moves 1.7 mm at most in all.
+    Measured (default contact stiffness 5e5 N/m, kp 400): the COM settles 0.17 mm lower
+    (contact penetration 0.03 mm and the servo's static error) and moves 0.56 mm at most.
     """
     logs = stand_run.logs
     assert logs["t"][-1] == pytest.approx(5.0, abs=0.01)
