@@ -68,13 +68,6 @@ class WalkingConfig:
     # Which COM is the "actual" one for the integrator, mitigation and weights: "ik" (the IK's
     # achieved COM: the kinematic saturation of eq. 7) | "measured" (the simulated robot's).
     actual_com: str = "ik"
-    # Which COM state the walking controller designs its ZMP, force and steps from: "actual"
-    # (the same as the integrator's, the paper's single loop) | "measured" (the simulated
-    # robot's, while the integrator keeps the IK's kinematic saturation).
-    controller_feedback: str = "actual"
-    # Which COM state the landing point (capture point) is predicted from: "actual" | "measured"
-    # (the simulated robot's: the steps catch the real robot when it drifts from the plan).
-    step_feedback: str = "actual"
     # Robot: "physics" (MultibodyPlant with contact, servo) | "ideal" (state = IK solution).
     robot: str = "physics"
     # Feed the IK's joint velocities (q_d change per period) to the servo's D term, so the
@@ -100,8 +93,7 @@ class WalkingConfig:
             ("mitigation", self.mitigation, MITIGATION_MODES),
             ("mitigation_previous", self.mitigation_previous, ("mitigated", "raw")),
             ("actual_com", self.actual_com, ACTUAL_COM_MODES),
-            ("controller_feedback", self.controller_feedback, ("actual", "measured")),
-            ("step_feedback", self.step_feedback, ("actual", "measured")),
+
             ("robot", self.robot, ROBOT_MODES),
         ):
             if value not in allowed:

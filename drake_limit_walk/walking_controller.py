@@ -145,8 +145,6 @@ class WalkingController(LeafSystem):
         actual_com_position, actual_com_velocity: the COM state the laws feed back [m, m/s].
         sole_corner_positions: the robot's 8 sole corners (x, y, z), `corner_order()` [m].
         sole_corner_contact: 8 contact flags.
-        stepping_com_position, stepping_com_velocity: optional; the COM state the capture point
-            (landing target) is predicted from (default: the actual COM) [m, m/s].
     Output ports:
         zmp: designed ZMP projected into S [m] (world; z = ground).
         designed_zmp: the ZMP of the laws before projection [m].
@@ -191,10 +189,6 @@ class WalkingController(LeafSystem):
         self._command = self.DeclareVectorInputPort("walking_command", 4)
         self._p = self.DeclareVectorInputPort("actual_com_position", 3)
         self._v = self.DeclareVectorInputPort("actual_com_velocity", 3)
-        # Optional: the COM state the landing point (capture point) is predicted from; when
-        # unconnected, the actual COM above.
-        self._p_step = self.DeclareVectorInputPort("stepping_com_position", 3)
-        self._v_step = self.DeclareVectorInputPort("stepping_com_velocity", 3)
         self._corners = self.DeclareVectorInputPort("sole_corner_positions", 24)
         self._contact = self.DeclareVectorInputPort("sole_corner_contact", 8)
         self._state = self.DeclareDiscreteState(x0)
@@ -249,13 +243,10 @@ class WalkingController(LeafSystem):
             np.array(self._v.Eval(context)),
             np.array(self._corners.Eval(context)).reshape(8, 3),
             np.array(self._contact.Eval(context)) > 0.5,
-            np.array(self._p_step.Eval(context)) if self._p_step.HasValue(context) else None,
-            np.array(self._v_step.Eval(context)) if self._v_step.HasValue(context) else None,
         ))
 
     def plan(self, t: float, x: np.ndarray, command: np.ndarray, p: np.ndarray, v: np.ndarray,
-             corners: np.ndarray, contact: np.ndarray, p_step: np.ndarray | None = None,
-             v_step: np.ndarray | None = None) -> dict:
+             corners: np.ndarray, contact: np.ndarray) -> dict:
         """Everything the controller outputs at time t, and what the state update needs."""
         cfg = self.config
         vx, vy, yaw_rate, refz = command
@@ -318,10 +309,8 @@ class WalkingController(LeafSystem):
         if swinging:
             info = phase_info[support]
             t_rem = info[1] / omega if info is not None else 0.0
-            ps_H = p_H if p_step is None else R.T @ p_step[:2]
-            vs_H = v_H if v_step is None else R.T @ v_step[:2]
             plan["landing_estimate"] = self._landing_target(
-                x, support, ps_H, vs_H, c_H, zeta, t_rem, vy if walking else 0.0,
+                x, support, p_H, v_H, c_H, zeta, t_rem, vy if walking else 0.0,
                 yaw_rate if walking else 0.0, R)
         plan["phase"] = phase
         poses = np.zeros((2, 6))

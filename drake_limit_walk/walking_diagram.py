@@ -189,15 +189,8 @@ def MakeWalkingDiagram(scenario: Scenario, meshcat: Meshcat | None = None, *,
 
     c = builder.Connect
     c(schedule.GetOutputPort("walking_command"), controller.GetInputPort("walking_command"))
-    if w.step_feedback == "measured":
-        c(estimator.GetOutputPort("measured_com_position"), controller.GetInputPort("stepping_com_position"))
-        c(estimator.GetOutputPort("measured_com_velocity"), controller.GetInputPort("stepping_com_velocity"))
-    if w.controller_feedback == "measured":
-        c(estimator.GetOutputPort("measured_com_position"), controller.GetInputPort("actual_com_position"))
-        c(estimator.GetOutputPort("measured_com_velocity"), controller.GetInputPort("actual_com_velocity"))
-    else:
-        c(actual_p, controller.GetInputPort("actual_com_position"))
-        c(actual_v, controller.GetInputPort("actual_com_velocity"))
+    c(actual_p, controller.GetInputPort("actual_com_position"))
+    c(actual_v, controller.GetInputPort("actual_com_velocity"))
     c(corners.GetOutputPort("sole_corner_positions"), controller.GetInputPort("sole_corner_positions"))
     c(corners.GetOutputPort("sole_corner_contact"), controller.GetInputPort("sole_corner_contact"))
     c(controller.GetOutputPort("zmp"), integrator.GetInputPort("zmp"))
