@@ -28,13 +28,24 @@ def test_replay_renders_the_robot_in_headless_chromium(tmp_path):
     shot = tmp_path / "shot.png"
     profile = tmp_path / "profile"
     profile.mkdir()
-    cmd = [
-        CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
-        "--no-first-run", "--disable-background-networking", "--disable-component-update",
-        "--disable-sync", f"--user-data-dir={profile}", "--window-size=800,600",
-        "--virtual-time-budget=8000", f"--screenshot={shot}", (out / "replay.html").as_uri(),
-    ]
-    subprocess.run(cmd, check=True, timeout=120, capture_output=True)
+    # --timeout (wait, then shoot) rather than --virtual-time-budget: with Meshcat's animation
+    # loop the virtual-time budget sometimes never ends (measured: 1 hang in 5 runs). A hung
+    # browser is retried with a fresh profile, up to three times.
+    for attempt in range(3):
+        attempt_profile = profile / str(attempt)
+        cmd = [
+            CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+            "--no-first-run", "--disable-background-networking", "--disable-component-update",
+            "--disable-sync", "--disable-dev-shm-usage", f"--user-data-dir={attempt_profile}",
+            "--window-size=800,600", "--timeout=6000", f"--screenshot={shot}",
+            (out / "replay.html").as_uri(),
+        ]
+        try:
+            subprocess.run(cmd, check=True, timeout=60, capture_output=True)
+            break
+        except subprocess.TimeoutExpired:
+            continue
+    assert shot.is_file(), "Chromium hung three times"
     image = (mpimg.imread(shot)[:, :, :3] * 255).astype(int)
     r, g, b = image[..., 0], image[..., 1], image[..., 2]
     robot_pixels = int(((r > g + 30) & (r > b + 30) & (r > 110)).sum())
