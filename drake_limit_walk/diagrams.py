@@ -74,12 +74,17 @@ def AddStandardLoggers(
         "corner_forces": monitor.GetOutputPort("sole_corner_normal_forces"),
         "non_sole_force": monitor.GetOutputPort("non_sole_normal_force"),
     }
+    return AddLoggers(builder, ports, period), {"com_state_estimator": estimator, "contact_monitor": monitor}
+
+
+def AddLoggers(builder: DiagramBuilder, ports: dict[str, OutputPort], period: float) -> dict[str, VectorLogSink]:
+    """One VectorLogSink per named port, named ``log_<name>``; `read_logs` reads them back."""
     loggers = {}
     for name, port in ports.items():
         logger = LogVectorOutput(port, builder, publish_period=period)
         logger.set_name(f"log_{name}")
         loggers[name] = logger
-    return loggers, {"com_state_estimator": estimator, "contact_monitor": monitor}
+    return loggers
 
 
 def MakeHoldDiagram(scenario: Scenario, meshcat: Meshcat | None = None) -> BuiltDiagram:

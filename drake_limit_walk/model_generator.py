@@ -31,7 +31,6 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
-from xml.sax.saxutils import escape
 
 import numpy as np
 

@@ -24,7 +24,7 @@ The outputs read the state only (no algebraic loop through the IK). Which "actua
 from __future__ import annotations
 
 import numpy as np
-from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
+from pydrake.systems.framework import Context, DiscreteValues, LeafSystem
 
 from drake_limit_walk.com_zmp import GRAVITY, com_acceleration
 

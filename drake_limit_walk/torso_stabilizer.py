@@ -36,7 +36,7 @@ import math
 
 import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
-from pydrake.systems.framework import BasicVector, Context, LeafSystem
+from pydrake.systems.framework import Context, LeafSystem
 
 from drake_limit_walk.ik_solver import rotation_error
 from drake_limit_walk.robot import ROOT_BODY, SIDES

@@ -31,12 +31,12 @@ import numpy as np
 from pydrake.geometry import Meshcat
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder
-from pydrake.systems.primitives import LogVectorOutput, VectorLogSink
+from pydrake.systems.primitives import VectorLogSink
 
 from drake_limit_walk.com_estimator import ComStateEstimator
 from drake_limit_walk.command_schedule import CommandSchedule
 from drake_limit_walk.contact_monitor import ContactMonitor
-from drake_limit_walk.diagrams import joint_positions_from_q
+from drake_limit_walk.diagrams import AddLoggers, joint_positions_from_q
 from drake_limit_walk.ideal_robot import IdealRobot
 from drake_limit_walk.ik_solver import IkConfig
 from drake_limit_walk.joint_servo import JointServo
@@ -236,12 +236,7 @@ def MakeWalkingDiagram(scenario: Scenario, meshcat: Meshcat | None = None, *,
     if monitor is not None:
         ports["corner_forces"] = monitor.GetOutputPort("sole_corner_normal_forces")
         ports["non_sole_force"] = monitor.GetOutputPort("non_sole_normal_force")
-    period = max(scenario.record.log_period, dt)
-    loggers = {}
-    for name, port in (ports.items() if log else ()):
-        logger = LogVectorOutput(port, builder, publish_period=period)
-        logger.set_name(f"log_{name}")
-        loggers[name] = logger
+    loggers = AddLoggers(builder, ports, max(scenario.record.log_period, dt)) if log else {}
     diagram = builder.Build()
     diagram.set_name("walking_at_the_kinematic_limit")
     systems = dict(command_schedule=schedule, walking_controller=controller,

@@ -1,6 +1,5 @@
 """Every notebook in notebooks/ executes without error (short runs: DRAKE_LIMIT_WALK_SHORT=1)."""
 
-import os
 from pathlib import Path
 
 import nbformat

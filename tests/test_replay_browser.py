@@ -4,7 +4,6 @@ import shutil
 import subprocess
 
 import matplotlib.image as mpimg
-import numpy as np
 import pytest
 
 from drake_limit_walk.runner import run_scenario

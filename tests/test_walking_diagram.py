@@ -52,7 +52,6 @@ def test_one_tick_applies_eqs_8_to_12_in_order():
     for k in (40, 120):  # standing up, and walking
         sim.AdvanceTo(k * dt - 1e-6)
         ic, mc, kc, cc = (s.GetMyContextFromRoot(ctx) for s in (integ, mit, ik, ctrl))
-        x_prev = ic.get_discrete_state(0).value().copy()
         dp_star_prev = mc.get_discrete_state(0).value().copy()
         p_prev = ik.GetOutputPort("achieved_com_position").Eval(kc).copy()
         v_prev = ik.GetOutputPort("achieved_com_velocity").Eval(kc).copy()
