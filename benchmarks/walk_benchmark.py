@@ -16,8 +16,8 @@ import pstats
 
 import numpy as np
 
-from drake_limit_walk.runner import build_diagram, simulate
-from drake_limit_walk.scenario import load_scenario
+from drake_limit_walk.experiments.runner import build_diagram, simulate
+from drake_limit_walk.experiments.scenario import load_scenario
 
 # Which block a profiled function belongs to (by its module).
 BLOCKS = {

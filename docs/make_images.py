@@ -9,7 +9,7 @@ import shutil
 import subprocess
 from pathlib import Path
 
-from drake_limit_walk.scenario import load_scenario
+from drake_limit_walk.experiments.scenario import load_scenario
 from drake_limit_walk.walking_diagram import MakeWalkingDiagram
 
 IMAGES = Path(__file__).resolve().parent / "images"
@@ -27,7 +27,7 @@ def main() -> None:
         subprocess.run(["dot", "-Tsvg", "-o", str(IMAGES / "diagram.svg"), str(IMAGES / "diagram.dot")], check=True)
         subprocess.run(["dot", "-Tpng", "-Gdpi=60", "-o", str(IMAGES / "diagram.png"), str(IMAGES / "diagram.dot")], check=True)
     if args.figures:
-        from drake_limit_walk.cli import main as cli
+        from drake_limit_walk.experiments.cli import main as cli
 
         out = Path("results/figures")
         cli(["figures", "--out", str(out)])

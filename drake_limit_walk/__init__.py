@@ -4,24 +4,24 @@ The blocks of the paper's Fig. 2 (one LeafSystem each) and the builders that wir
 README for a tour and docs/ for the decisions.
 """
 
-from drake_limit_walk.com_estimator import ComStateEstimator
-from drake_limit_walk.command_schedule import CommandSchedule, CommandSegment
-from drake_limit_walk.contact_monitor import ContactMonitor
+from drake_limit_walk.systems.com_state_estimator import ComStateEstimator
+from drake_limit_walk.systems.command_schedule import CommandSchedule, CommandSegment
+from drake_limit_walk.systems.contact_monitor import ContactMonitor
 from drake_limit_walk.diagrams import MakeHoldDiagram
-from drake_limit_walk.ideal_robot import IdealRobot
-from drake_limit_walk.ik_solver import IkConfig, IkTargets, PrioritizedIkSolver
-from drake_limit_walk.joint_servo import JointServo, JointServoConfig
-from drake_limit_walk.posture import FindComHeightLimits, SetStandingState, SolveStandingPosture
-from drake_limit_walk.prioritized_ik import PrioritizedIK
-from drake_limit_walk.reference_com_integrator import ReferenceComIntegrator
-from drake_limit_walk.robot import AddMightyPlant, MakeMightyPlant, RobotConfig
-from drake_limit_walk.runner import run_scenario
-from drake_limit_walk.scenario import Scenario, WalkingConfig, load_scenario
-from drake_limit_walk.sole_corner_estimator import SoleCornerEstimator
-from drake_limit_walk.task_weights import TaskWeightScheduler
-from drake_limit_walk.torso_stabilizer import TorsoStabilizer, TorsoStabilizerConfig
-from drake_limit_walk.velocity_mitigation import VelocityMitigation
-from drake_limit_walk.walking_controller import WalkingController, WalkingControllerConfig
+from drake_limit_walk.systems.ideal_robot import IdealRobot
+from drake_limit_walk.ik.solver import IkConfig, IkTargets, PrioritizedIkSolver
+from drake_limit_walk.systems.joint_servo import JointServo, JointServoConfig
+from drake_limit_walk.ik.posture import FindComHeightLimits, SetStandingState, SolveStandingPosture
+from drake_limit_walk.systems.prioritized_ik import PrioritizedIK
+from drake_limit_walk.systems.reference_com_integrator import ReferenceComIntegrator
+from drake_limit_walk.robot.plant import AddMightyPlant, MakeMightyPlant, RobotConfig
+from drake_limit_walk.experiments.runner import run_scenario
+from drake_limit_walk.experiments.scenario import Scenario, WalkingConfig, load_scenario
+from drake_limit_walk.systems.sole_corner_estimator import SoleCornerEstimator
+from drake_limit_walk.systems.task_weight_scheduler import TaskWeightScheduler
+from drake_limit_walk.systems.torso_stabilizer import TorsoStabilizer, TorsoStabilizerConfig
+from drake_limit_walk.systems.velocity_mitigation import VelocityMitigation
+from drake_limit_walk.systems.walking_controller import WalkingController, WalkingControllerConfig
 from drake_limit_walk.walking_diagram import MakeWalkingDiagram
 
 __all__ = [

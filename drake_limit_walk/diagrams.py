@@ -15,12 +15,12 @@ from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder, OutputPort
 from pydrake.systems.primitives import ConstantVectorSource, LogVectorOutput, VectorLogSink
 
-from drake_limit_walk.com_estimator import ComStateEstimator
-from drake_limit_walk.contact_monitor import ContactMonitor
-from drake_limit_walk.joint_servo import JointServo
-from drake_limit_walk.posture import SolveStandingPosture
-from drake_limit_walk.robot import AddMightyPlant, MightyHandles, actuated_joint_names
-from drake_limit_walk.scenario import Scenario
+from drake_limit_walk.systems.com_state_estimator import ComStateEstimator
+from drake_limit_walk.systems.contact_monitor import ContactMonitor
+from drake_limit_walk.systems.joint_servo import JointServo
+from drake_limit_walk.ik.posture import SolveStandingPosture
+from drake_limit_walk.robot.plant import AddMightyPlant, MightyHandles, actuated_joint_names
+from drake_limit_walk.experiments.scenario import Scenario
 
 
 @dc.dataclass

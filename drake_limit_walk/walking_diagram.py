@@ -33,28 +33,28 @@ from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 from pydrake.systems.primitives import VectorLogSink
 
-from drake_limit_walk.com_estimator import ComStateEstimator
-from drake_limit_walk.command_schedule import CommandSchedule
-from drake_limit_walk.contact_monitor import ContactMonitor
+from drake_limit_walk.systems.com_state_estimator import ComStateEstimator
+from drake_limit_walk.systems.command_schedule import CommandSchedule
+from drake_limit_walk.systems.contact_monitor import ContactMonitor
 from drake_limit_walk.diagrams import AddLoggers, joint_positions_from_q
-from drake_limit_walk.ideal_robot import IdealRobot
-from drake_limit_walk.ik_solver import IkConfig
-from drake_limit_walk.joint_servo import JointServo
-from drake_limit_walk.posture import SolveStandingPosture
-from drake_limit_walk.prioritized_ik import PrioritizedIK
-from drake_limit_walk.reference_com_integrator import ReferenceComIntegrator
-from drake_limit_walk.robot import (
+from drake_limit_walk.systems.ideal_robot import IdealRobot
+from drake_limit_walk.ik.solver import IkConfig
+from drake_limit_walk.systems.joint_servo import JointServo
+from drake_limit_walk.ik.posture import SolveStandingPosture
+from drake_limit_walk.systems.prioritized_ik import PrioritizedIK
+from drake_limit_walk.systems.reference_com_integrator import ReferenceComIntegrator
+from drake_limit_walk.robot.plant import (
     AddMightyPlant,
     MakeMightyPlant,
     MightyHandles,
     actuated_joint_names,
 )
-from drake_limit_walk.scenario import Scenario
-from drake_limit_walk.sole_corner_estimator import SoleCornerEstimator
-from drake_limit_walk.task_weights import TaskWeightScheduler
-from drake_limit_walk.torso_stabilizer import TorsoStabilizer
-from drake_limit_walk.velocity_mitigation import VelocityMitigation
-from drake_limit_walk.walking_controller import WalkingController
+from drake_limit_walk.experiments.scenario import Scenario
+from drake_limit_walk.systems.sole_corner_estimator import SoleCornerEstimator
+from drake_limit_walk.systems.task_weight_scheduler import TaskWeightScheduler
+from drake_limit_walk.systems.torso_stabilizer import TorsoStabilizer
+from drake_limit_walk.systems.velocity_mitigation import VelocityMitigation
+from drake_limit_walk.systems.walking_controller import WalkingController
 
 # Offset of the mitigation + IK stage after the controller + integrator stage [s].
 STAGE_OFFSET = 1e-4
@@ -115,7 +115,7 @@ def MakeWalkingDiagram(scenario: Scenario, meshcat: Meshcat | None = None, *,
     kin_context = kin_plant.CreateDefaultContext()
     kin_plant.SetPositions(kin_context, q0)
     com0 = kin_plant.CalcCenterOfMassPositionInWorld(kin_context)
-    from drake_limit_walk.ik_solver import PrioritizedIkSolver
+    from drake_limit_walk.ik.solver import PrioritizedIkSolver
 
     feet0 = []
     for X in PrioritizedIkSolver(kin_plant, _ik_config(scenario)).foot_poses_from_q(q0):

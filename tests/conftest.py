@@ -16,7 +16,7 @@ SHARED_ZTK = REPO.parent / "shared" / "robots" / "mighty" / "mighty.ztk"
 @pytest.fixture(scope="session")
 def plant():
     """A stand-alone finalized mighty plant (kinematics only)."""
-    from drake_limit_walk.robot import MakeMightyPlant
+    from drake_limit_walk.robot.plant import MakeMightyPlant
 
     return MakeMightyPlant()
 
@@ -24,6 +24,6 @@ def plant():
 @pytest.fixture(scope="session")
 def com_height_limits(plant):
     """((z_min, q), (z_max, q)) from Drake's InverseKinematics: soles flat, torso upright."""
-    from drake_limit_walk.posture import FindComHeightLimits
+    from drake_limit_walk.ik.posture import FindComHeightLimits
 
     return FindComHeightLimits(plant)

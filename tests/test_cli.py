@@ -4,7 +4,7 @@ import json
 
 import pytest
 
-from drake_limit_walk.cli import main
+from drake_limit_walk.experiments.cli import main
 
 
 @pytest.mark.physics
@@ -51,7 +51,7 @@ def test_bad_yaml_file_exits_2(tmp_path, capsys):
 
 def test_failed_run_exits_1_and_leaves_nothing(tmp_path, capsys, monkeypatch):
     """A run that fails mid-way exits with status 1, says why in one line, writes no folder."""
-    import drake_limit_walk.runner as runner
+    import drake_limit_walk.experiments.runner as runner
 
     def boom(*args, **kwargs):
         raise RuntimeError("simulated solver failure")

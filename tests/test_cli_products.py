@@ -4,7 +4,7 @@ import json
 
 import pytest
 
-from drake_limit_walk.cli import main
+from drake_limit_walk.experiments.cli import main
 
 pytestmark = [pytest.mark.physics, pytest.mark.slow]
 

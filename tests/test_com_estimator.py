@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from drake_limit_walk.com_estimator import ComStateEstimator
+from drake_limit_walk.systems.com_state_estimator import ComStateEstimator
 
 
 @pytest.fixture

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from drake_limit_walk import com_zmp
+from drake_limit_walk.math import com_zmp
 
 M, G = 5.531, com_zmp.GRAVITY
 

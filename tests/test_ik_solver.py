@@ -6,8 +6,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from pydrake.math import RigidTransform, RollPitchYaw
 
-from drake_limit_walk.ik_solver import IkConfig, IkTargets, PrioritizedIkSolver, rotation_error
-from drake_limit_walk.posture import (
+from drake_limit_walk.ik.solver import IkConfig, IkTargets, PrioritizedIkSolver, rotation_error
+from drake_limit_walk.ik.posture import (
     FindComHeightLimits,
     SolveStandingPosture,
     default_sole_poses,

@@ -7,14 +7,14 @@ import pytest
 from pydrake.math import RigidTransform
 
 from conftest import REPO, SHARED_ZTK
-from drake_limit_walk.robot import (
+from drake_limit_walk.robot.plant import (
     ROOT_BODY,
     SIDES,
     corner_frame_names,
     leg_joint_names,
     sole_frame_name,
 )
-from drake_limit_walk.ztk import ZtkError, load_ztk
+from drake_limit_walk.robot.ztk import ZtkError, load_ztk
 
 
 def _zero_posture(plant):
@@ -143,7 +143,7 @@ def test_motor_data_in_sdf(plant):
 @pytest.mark.skipif(not SHARED_ZTK.is_file(), reason="the shared robot data is not beside this checkout")
 def test_generator_reproduces_committed_model(tmp_path):
     """Regenerating from mighty.ztk gives byte-identical committed files."""
-    from drake_limit_walk.model_generator import generate
+    from drake_limit_walk.robot.model_generator import generate
 
     files = generate(SHARED_ZTK, tmp_path)
     committed = REPO / "models" / "mighty"

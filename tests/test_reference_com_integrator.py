@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from drake_limit_walk.com_zmp import com_acceleration
-from drake_limit_walk.reference_com_integrator import ReferenceComIntegrator
+from drake_limit_walk.math.com_zmp import com_acceleration
+from drake_limit_walk.systems.reference_com_integrator import ReferenceComIntegrator
 
 M, DT = 5.531, 0.005
 

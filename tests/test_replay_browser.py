@@ -6,8 +6,8 @@ import subprocess
 import matplotlib.image as mpimg
 import pytest
 
-from drake_limit_walk.runner import run_scenario
-from drake_limit_walk.scenario import load_scenario
+from drake_limit_walk.experiments.runner import run_scenario
+from drake_limit_walk.experiments.scenario import load_scenario
 
 pytestmark = [pytest.mark.browser, pytest.mark.physics]
 

@@ -5,7 +5,7 @@ import json
 import numpy as np
 import pytest
 
-from drake_limit_walk.results import write_results
+from drake_limit_walk.experiments.results import write_results
 
 
 class _FailingFigure:

@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 from pydrake.systems.framework import DiagramBuilder
 
-from drake_limit_walk.posture import SolveStandingPosture
-from drake_limit_walk.robot import AddMightyPlant, MakeMightyPlant, RobotConfig
-from drake_limit_walk.scenario import ScenarioError, load_scenario_text
+from drake_limit_walk.ik.posture import SolveStandingPosture
+from drake_limit_walk.robot.plant import AddMightyPlant, MakeMightyPlant, RobotConfig
+from drake_limit_walk.experiments.scenario import ScenarioError, load_scenario_text
 
 
 def test_builds_with_ground_and_filters():

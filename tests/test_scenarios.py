@@ -9,8 +9,8 @@ duration; the tests read its metrics and logs.
 import numpy as np
 import pytest
 
-from drake_limit_walk.runner import run_scenario
-from drake_limit_walk.scenario import load_scenario
+from drake_limit_walk.experiments.runner import run_scenario
+from drake_limit_walk.experiments.scenario import load_scenario
 
 pytestmark = [pytest.mark.physics, pytest.mark.slow]
 

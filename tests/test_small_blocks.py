@@ -3,14 +3,14 @@
 import numpy as np
 import pytest
 
-from drake_limit_walk.command_schedule import CommandSchedule, CommandSegment
-from drake_limit_walk.ideal_robot import IdealRobot
-from drake_limit_walk.ik_solver import rotation_error
-from drake_limit_walk.posture import SolveStandingPosture
-from drake_limit_walk.robot import MakeMightyPlant
-from drake_limit_walk.sole_corner_estimator import SoleCornerEstimator
-from drake_limit_walk.task_weights import TaskWeightScheduler
-from drake_limit_walk.torso_stabilizer import TorsoStabilizer, TorsoStabilizerConfig
+from drake_limit_walk.systems.command_schedule import CommandSchedule, CommandSegment
+from drake_limit_walk.systems.ideal_robot import IdealRobot
+from drake_limit_walk.ik.solver import rotation_error
+from drake_limit_walk.ik.posture import SolveStandingPosture
+from drake_limit_walk.robot.plant import MakeMightyPlant
+from drake_limit_walk.systems.sole_corner_estimator import SoleCornerEstimator
+from drake_limit_walk.systems.task_weight_scheduler import TaskWeightScheduler
+from drake_limit_walk.systems.torso_stabilizer import TorsoStabilizer, TorsoStabilizerConfig
 
 
 def test_gap_scaled_com_weight():

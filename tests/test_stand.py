@@ -5,9 +5,9 @@ import json
 import numpy as np
 import pytest
 
-from drake_limit_walk.metrics import CONTACT_FORCE_THRESHOLD, METRIC_KEYS
-from drake_limit_walk.runner import run_scenario
-from drake_limit_walk.scenario import load_scenario
+from drake_limit_walk.experiments.metrics import CONTACT_FORCE_THRESHOLD, METRIC_KEYS
+from drake_limit_walk.experiments.runner import run_scenario
+from drake_limit_walk.experiments.scenario import load_scenario
 
 pytestmark = pytest.mark.physics
 

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from drake_limit_walk.velocity_mitigation import VelocityMitigation, mitigate
+from drake_limit_walk.systems.velocity_mitigation import VelocityMitigation, mitigate
 
 EPS = 0.002
 

@@ -7,9 +7,9 @@ import math
 import numpy as np
 import pytest
 
-from drake_limit_walk.runner import run_scenario
-from drake_limit_walk.scenario import load_scenario
-from drake_limit_walk.walking_controller import ramp, swing_profile
+from drake_limit_walk.experiments.runner import run_scenario
+from drake_limit_walk.experiments.scenario import load_scenario
+from drake_limit_walk.systems.walking_controller import ramp, swing_profile
 
 
 @pytest.fixture(scope="module")

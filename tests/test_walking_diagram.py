@@ -5,10 +5,10 @@ import numpy as np
 import pytest
 from pydrake.systems.analysis import Simulator
 
-from drake_limit_walk.com_zmp import com_acceleration
-from drake_limit_walk.runner import run_scenario
-from drake_limit_walk.scenario import ScenarioError, load_scenario, load_scenario_text
-from drake_limit_walk.velocity_mitigation import mitigate
+from drake_limit_walk.math.com_zmp import com_acceleration
+from drake_limit_walk.experiments.runner import run_scenario
+from drake_limit_walk.experiments.scenario import ScenarioError, load_scenario, load_scenario_text
+from drake_limit_walk.systems.velocity_mitigation import mitigate
 from drake_limit_walk.walking_diagram import STAGE_OFFSET, MakeWalkingDiagram
 
 
@@ -156,7 +156,7 @@ def test_scenario_yaml_round_trip():
     to an equal scenario."""
     from pydrake.common.yaml import yaml_dump_typed
 
-    from drake_limit_walk.scenario import builtin_scenarios
+    from drake_limit_walk.experiments.scenario import builtin_scenarios
 
     for name in builtin_scenarios():
         sc = load_scenario(name)

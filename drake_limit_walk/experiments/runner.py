@@ -18,11 +18,11 @@ from pydrake.geometry import Meshcat, MeshcatParams
 from pydrake.systems.analysis import Simulator
 
 from drake_limit_walk.diagrams import BuiltDiagram, MakeHoldDiagram, read_logs
-from drake_limit_walk.metrics import compute_metrics, controller_metrics, derived_series
-from drake_limit_walk.plots import plot_com_and_corners, plot_height, plot_support_com_zmp_feet
-from drake_limit_walk.replay import make_replay_html
-from drake_limit_walk.results import check_writable, write_results
-from drake_limit_walk.scenario import Scenario
+from drake_limit_walk.experiments.metrics import compute_metrics, controller_metrics, derived_series
+from drake_limit_walk.experiments.plots import plot_com_and_corners, plot_height, plot_support_com_zmp_feet
+from drake_limit_walk.experiments.replay import make_replay_html
+from drake_limit_walk.experiments.results import check_writable, write_results
+from drake_limit_walk.experiments.scenario import Scenario
 
 # Runs longer than this (simulated seconds) show a progress bar.
 PROGRESS_MIN_DURATION = 2.0

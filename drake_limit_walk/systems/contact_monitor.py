@@ -15,7 +15,7 @@ from pydrake.multibody.plant import ContactResults, MultibodyPlant
 from pydrake.multibody.tree import ModelInstanceIndex
 from pydrake.systems.framework import BasicVector, Context, LeafSystem, ValueProducer
 
-from drake_limit_walk.robot import SIDES, corner_frame_names
+from drake_limit_walk.robot.plant import SIDES, corner_frame_names
 
 
 def corner_order() -> list[str]:

@@ -54,7 +54,7 @@ from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import JacobianWrtVariable
 
-from drake_limit_walk.robot import ROOT_BODY, SIDES, corner_frame_names, leg_joint_names, sole_frame_name
+from drake_limit_walk.robot.plant import ROOT_BODY, SIDES, corner_frame_names, leg_joint_names, sole_frame_name
 
 PRIORITY_MODES = ("weighted", "multiplier")
 FOOT_TASK_MODES = ("corners", "attitude")

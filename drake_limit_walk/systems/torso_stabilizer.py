@@ -38,8 +38,8 @@ import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import Context, LeafSystem
 
-from drake_limit_walk.ik_solver import rotation_error
-from drake_limit_walk.robot import ROOT_BODY, SIDES
+from drake_limit_walk.ik.solver import rotation_error
+from drake_limit_walk.robot.plant import ROOT_BODY, SIDES
 
 
 @dc.dataclass

@@ -15,7 +15,7 @@ from pydrake.common.value import AbstractValue
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import Context, LeafSystem, ValueProducer
 
-from drake_limit_walk.contact_monitor import corner_order
+from drake_limit_walk.systems.contact_monitor import corner_order
 
 
 class SoleCornerEstimator(LeafSystem):

@@ -18,7 +18,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from drake_limit_walk.scenario import ScenarioError, builtin_scenarios, load_scenario
+from drake_limit_walk.experiments.scenario import ScenarioError, builtin_scenarios, load_scenario
 
 PROG = "drake-limit-walk"
 
@@ -69,7 +69,7 @@ def _error(message: str) -> int:
 
 
 def _check_out(out: Path) -> int | None:
-    from drake_limit_walk.results import check_writable
+    from drake_limit_walk.experiments.results import check_writable
 
     try:
         check_writable(out)
@@ -114,7 +114,7 @@ def _run(args) -> int:
     out = Path(args.out) if args.out else Path("results") / scenario.name
     if (code := _check_out(out)) is not None:
         return code
-    from drake_limit_walk.runner import make_meshcat, run_scenario
+    from drake_limit_walk.experiments.runner import make_meshcat, run_scenario
 
     meshcat = None
     if args.meshcat:
@@ -132,7 +132,7 @@ def _run(args) -> int:
 
 def _compare(args) -> int:
     names = args.scenarios or None
-    from drake_limit_walk.compare import DEFAULT_SCENARIOS, comparison_markdown, run_comparison
+    from drake_limit_walk.experiments.compare import DEFAULT_SCENARIOS, comparison_markdown, run_comparison
 
     names = names or DEFAULT_SCENARIOS
     for name in names:
@@ -159,9 +159,9 @@ def _figures(args) -> int:
     out = Path(args.out)
     if (code := _check_out(out)) is not None:
         return code
-    from drake_limit_walk.figures import make_figures
-    from drake_limit_walk.posture import FindComHeightLimits
-    from drake_limit_walk.robot import MakeMightyPlant
+    from drake_limit_walk.experiments.figures import make_figures
+    from drake_limit_walk.ik.posture import FindComHeightLimits
+    from drake_limit_walk.robot.plant import MakeMightyPlant
 
     try:
         (z_min, _), _ = FindComHeightLimits(MakeMightyPlant())

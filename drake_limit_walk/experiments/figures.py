@@ -24,11 +24,11 @@ matplotlib.use("Agg") if matplotlib.get_backend().lower() not in ("agg", "module
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from drake_limit_walk.plots import plot_support_com_zmp_feet  # noqa: E402
-from drake_limit_walk.results import json_text, write_folder  # noqa: E402
-from drake_limit_walk.runner import RunResult, run_scenario  # noqa: E402
-from drake_limit_walk.scenario import load_scenario  # noqa: E402
-from drake_limit_walk.snapshots import render_frames, snapshot_strip  # noqa: E402
+from drake_limit_walk.experiments.plots import plot_support_com_zmp_feet  # noqa: E402
+from drake_limit_walk.experiments.results import json_text, write_folder  # noqa: E402
+from drake_limit_walk.experiments.runner import RunResult, run_scenario  # noqa: E402
+from drake_limit_walk.experiments.scenario import load_scenario  # noqa: E402
+from drake_limit_walk.experiments.snapshots import render_frames, snapshot_strip  # noqa: E402
 
 # Scenario -> (full duration, short duration) [s].
 RUNS = {

@@ -93,7 +93,7 @@ def models_dir() -> Path:
     env = os.environ.get("DRAKE_LIMIT_WALK_MODELS")
     if env:
         return Path(env)
-    here = Path(__file__).resolve().parent
+    here = Path(__file__).resolve().parents[1]  # the drake_limit_walk package folder
     for candidate in (here / "models", here.parent / "models"):
         if (candidate / "mighty" / "mighty.sdf").is_file():
             return candidate
@@ -195,7 +195,7 @@ def load_model(plant: MultibodyPlant, model_file: Path) -> ModelInstanceIndex:
     if not model_file.is_file():
         raise FileNotFoundError(
             f"robot model file {str(model_file)!r} does not exist "
-            "(regenerate it with `python -m drake_limit_walk.model_generator`)"
+            "(regenerate it with `python -m drake_limit_walk.robot.model_generator`)"
         )
     parser = Parser(plant)
     package_xml = model_file.parent / "package.xml"

@@ -22,7 +22,7 @@ from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.sensors import CameraInfo, RgbdSensor
 
-from drake_limit_walk.robot import ROOT_BODY, AddMightyPlant, RobotConfig
+from drake_limit_walk.robot.plant import ROOT_BODY, AddMightyPlant, RobotConfig
 
 
 def look_at(eye: np.ndarray, target: np.ndarray) -> RigidTransform:

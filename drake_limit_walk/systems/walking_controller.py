@@ -41,8 +41,8 @@ from pydrake.common.value import AbstractValue
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import Context, DiscreteValues, LeafSystem, ValueProducer
 
-from drake_limit_walk import com_zmp
-from drake_limit_walk.robot import SIDES, corner_frame_names, sole_frame_name
+from drake_limit_walk.math import com_zmp
+from drake_limit_walk.robot.plant import SIDES, corner_frame_names, sole_frame_name
 
 # Discrete-state layout.
 S_SUPPORT = 0  # +1: left foot supports (right swings); -1: right supports; 0: double support

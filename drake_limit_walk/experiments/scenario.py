@@ -17,16 +17,16 @@ import numpy as np
 import yaml
 from pydrake.common.yaml import yaml_load_typed
 
-from drake_limit_walk.command_schedule import CommandSegment, validate_schedule
-from drake_limit_walk.ik_solver import IkConfig
-from drake_limit_walk.joint_servo import JointServoConfig
-from drake_limit_walk.robot import RobotConfig
-from drake_limit_walk.velocity_mitigation import MITIGATION_MODES
-from drake_limit_walk.reference_com_integrator import INTEGRATOR_MODES
-from drake_limit_walk.torso_stabilizer import TorsoStabilizerConfig
-from drake_limit_walk.walking_controller import WalkingControllerConfig
+from drake_limit_walk.systems.command_schedule import CommandSegment, validate_schedule
+from drake_limit_walk.ik.solver import IkConfig
+from drake_limit_walk.systems.joint_servo import JointServoConfig
+from drake_limit_walk.robot.plant import RobotConfig
+from drake_limit_walk.systems.velocity_mitigation import MITIGATION_MODES
+from drake_limit_walk.systems.reference_com_integrator import INTEGRATOR_MODES
+from drake_limit_walk.systems.torso_stabilizer import TorsoStabilizerConfig
+from drake_limit_walk.systems.walking_controller import WalkingControllerConfig
 
-SCENARIO_DIR = Path(__file__).resolve().parent / "scenarios"
+SCENARIO_DIR = Path(__file__).resolve().parents[1] / "scenarios"
 
 
 class ScenarioError(ValueError):

@@ -26,7 +26,7 @@ import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
 
-from drake_limit_walk.ik_solver import TASKS, IkConfig, IkTargets, PrioritizedIkSolver
+from drake_limit_walk.ik.solver import TASKS, IkConfig, IkTargets, PrioritizedIkSolver
 
 # Iterations of the initialization solve (cold start).
 INITIAL_ITERATIONS = 200

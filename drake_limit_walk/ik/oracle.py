@@ -19,9 +19,9 @@ from pydrake.multibody.inverse_kinematics import InverseKinematics
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.solvers import Solve
 
-from drake_limit_walk.ik_solver import IkTargets
-from drake_limit_walk.posture import AddFeetArmsAndCom
-from drake_limit_walk.robot import ROOT_BODY, SIDES, leg_joint_names
+from drake_limit_walk.ik.solver import IkTargets
+from drake_limit_walk.ik.posture import AddFeetArmsAndCom
+from drake_limit_walk.robot.plant import ROOT_BODY, SIDES, leg_joint_names
 
 
 def _base_problem(plant: MultibodyPlant, targets: IkTargets, q_fixed: np.ndarray):
@@ -48,7 +48,7 @@ def SolveNearestFeasibleCom(
     Raises:
         RuntimeError: SNOPT found no feasible point from any guess.
     """
-    from drake_limit_walk.posture import _initial_guess
+    from drake_limit_walk.ik.posture import _initial_guess
 
     best = None
     guesses = [np.asarray(q0, float)]

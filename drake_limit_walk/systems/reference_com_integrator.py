@@ -26,7 +26,7 @@ from __future__ import annotations
 import numpy as np
 from pydrake.systems.framework import Context, DiscreteValues, LeafSystem
 
-from drake_limit_walk.com_zmp import GRAVITY, com_acceleration
+from drake_limit_walk.math.com_zmp import GRAVITY, com_acceleration
 
 INTEGRATOR_MODES = ("naive", "bounded")
 

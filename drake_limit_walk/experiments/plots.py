@@ -8,7 +8,7 @@ matplotlib.use("Agg") if matplotlib.get_backend().lower() not in ("agg", "module
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from drake_limit_walk.contact_monitor import corner_order  # noqa: E402
+from drake_limit_walk.systems.contact_monitor import corner_order  # noqa: E402
 
 
 def plot_com_and_corners(logs: dict[str, np.ndarray], series: dict[str, np.ndarray], title: str = ""):

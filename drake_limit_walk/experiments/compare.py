@@ -13,9 +13,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from drake_limit_walk.results import json_text, write_folder
-from drake_limit_walk.runner import run_scenario
-from drake_limit_walk.scenario import load_scenario
+from drake_limit_walk.experiments.results import json_text, write_folder
+from drake_limit_walk.experiments.runner import run_scenario
+from drake_limit_walk.experiments.scenario import load_scenario
 
 VARIANTS = {
     "proposed": ["walking.integrator=bounded", "walking.mitigation=gap",

@@ -19,7 +19,7 @@ from pydrake.multibody.plant import MultibodyPlant
 from pydrake.solvers import Solve
 from pydrake.systems.framework import Context
 
-from drake_limit_walk.robot import (
+from drake_limit_walk.robot.plant import (
     FOOT_SPACING,
     ROOT_BODY,
     SIDES,

@@ -12,7 +12,7 @@ import numpy as np
 from pydrake.geometry import Meshcat, MeshcatVisualizer, MeshcatVisualizerParams, Role
 from pydrake.systems.framework import DiagramBuilder
 
-from drake_limit_walk.robot import AddMightyPlant, RobotConfig
+from drake_limit_walk.robot.plant import AddMightyPlant, RobotConfig
 
 
 def make_replay_html(robot_config: RobotConfig, t: np.ndarray, q: np.ndarray, *, fps: float,
