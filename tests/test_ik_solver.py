@@ -125,7 +125,7 @@ def _support_area(corners_xy: np.ndarray) -> float:
 def _corner_points(solver, q):
     """World positions (8 x 3) of the sole corners at q."""
     return np.vstack([
-        (X.rotation().matrix() @ solver._p_SC[i] + X.translation()[:, None]).T
+        (X.rotation().matrix() @ solver.tasks[i].p_SC + X.translation()[:, None]).T
         for i, X in enumerate(solver.foot_poses_from_q(q))
     ])
 
@@ -213,7 +213,7 @@ def test_task_jacobians_match_finite_differences(plant, q_stand, centre):
         plant_ctx = plant.CreateDefaultContext()
         frames = [plant.GetBodyByName("body")]
         if foot_task == "attitude":
-            frames = [solver._sole_bodies[0], solver._sole_bodies[1]] + frames
+            frames = [solver.tasks[0].body, solver.tasks[1].body] + frames
         for _ in range(3):
             dv = rng.normal(size=solver.n_var)
             qp, qm = solver.apply_step(q, h * dv), solver.apply_step(q, -h * dv)

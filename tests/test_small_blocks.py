@@ -5,7 +5,7 @@ import pytest
 
 from drake_limit_walk.systems.command_schedule import CommandSchedule, CommandSegment
 from drake_limit_walk.systems.ideal_robot import IdealRobot
-from drake_limit_walk.ik.solver import rotation_error
+from drake_limit_walk.math.rotation import rotation_error
 from drake_limit_walk.ik.posture import SolveStandingPosture
 from drake_limit_walk.robot.plant import MakeMightyPlant
 from drake_limit_walk.systems.sole_corner_estimator import SoleCornerEstimator

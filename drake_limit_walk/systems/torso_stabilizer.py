@@ -38,7 +38,7 @@ import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import Context, LeafSystem
 
-from drake_limit_walk.ik.solver import rotation_error
+from drake_limit_walk.math.rotation import rotation_error
 from drake_limit_walk.robot.plant import ROOT_BODY, SIDES
 
 

@@ -1,0 +1,131 @@
+"""`IkConfig` (the IK's settings, loaded from a scenario) and `IkTargets` (what one solve is asked for).
+
+Numbers in ``IkConfig`` that the paper does not give are ours; docs/ik.md says why each default
+is what it is.
+"""
+
+import dataclasses as dc
+
+import numpy as np
+from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
+
+PRIORITY_MODES = ("weighted", "multiplier")
+FOOT_TASK_MODES = ("corners", "attitude")
+# Order of the task weights (and of the per-task residuals).
+TASKS = ("left_foot", "right_foot", "com", "torso", "posture")
+
+
+@dc.dataclass
+class IkConfig:
+    """Settings of the prioritized IK."""
+
+    # "weighted" | "multiplier" (see the module docstring).
+    priority: str = "multiplier"
+    # "corners" (four sole-corner points per foot) | "attitude" (sole position + attitude).
+    foot_task: str = "corners"
+    # Iterations per solve (per control tick when warm-started).
+    max_iterations: int = 20
+    # Stop when E < this [weighted m^2] ...
+    energy_tolerance: float = 1e-14
+    # ... or when the largest step of an iteration is below this [rad or m] (converged, at a
+    # reachable or an unreachable target alike) ...
+    step_tolerance: float = 1e-4
+    # Multiplier mode: accumulator gain per iteration (1 = RoKi's a <- a + e) [-].
+    multiplier_gain: float = 0.5
+    # ... and, in multiplier mode, every foot-task row is within this [m].
+    foot_tolerance: float = 1e-5
+    # Multiplier mode: carry the accumulators from one tick to the next (the PrioritizedIK block
+    # keeps them in its state). False resets them every solve (RoKi's forced cells); then a
+    # tick needs ~15 iterations instead of ~3 to bring the feet back within foot_tolerance.
+    warm_start_multipliers: bool = True
+    # Multiplier mode: a foot whose weight is below this fraction of the larger foot weight
+    # (the swing foot, see the contact weights of the walking controller) has no accumulator.
+    multiplier_weight_fraction: float = 0.99
+    # Multiplier mode: also give the COM's horizontal rows an accumulator (clamped at
+    # com_multiplier_limit): a three-level order feet > COM x, y > COM z. The COM's height then
+    # cannot buy itself a horizontal error: at the stretched knee (or the knee limit, crouched) a
+    # height out of reach would otherwise pull the COM forward or sideways, tick after tick, and
+    # the bounded integrator would adopt the drift. Off here (the classic two levels); the walking
+    # loop turns it on (`WalkingConfig.ik`).
+    com_horizontal_multiplier: bool = False
+    com_multiplier_limit: float = 0.005
+    # Multiplier mode: each accumulator is clamped to +- this [m]. Anti-windup of the IK's own
+    # integrator: a foot target beyond the workspace cannot wind the accumulators up.
+    multiplier_limit: float = 0.02
+    # Constant part of the LM damping, w_bar [weighted m^2].
+    damping: float = 1e-7
+    # Default task weights (per row; the input port can change them at run time).
+    foot_weight: float = 1.0
+    com_weight: float = 0.1
+    torso_weight: float = 0.1
+    posture_weight: float = 1e-8
+    # Weight of the COM's vertical row relative to its horizontal rows [-]. Below 1, a COM
+    # height out of reach pulls less on the COM's horizontal position, which the walking
+    # dynamics need (at the stretched knee the height can only be gained by moving the COM
+    # sideways or forwards).
+    com_vertical_weight_ratio: float = 1.0
+    # Attitude rows' weight relative to the foot weight in "attitude" mode [m^2/rad^2]. The
+    # default makes small rotations cost what they cost in "corners" mode (sum of the squared
+    # corner distances from the sole origin), so the two modes compare at equal stiffness.
+    attitude_weight_scale: float = 0.0
+    # Largest joint or base step per iteration [rad or m]: a safety net, rarely active.
+    max_step: float = 0.5
+    # Joint-speed bound of a warm-started solve [rad/s]: with a tick dt, each leg joint moves at
+    # most max_joint_speed * dt from the warm start (handled like a joint limit, so the feet
+    # stay exact and the COM lags). Near the stretched knee dz/dq -> 0, so without it the knee
+    # would leave or reach 0 deg at any speed; 6 rad/s is just below the knee motor's no-load
+    # speed (6.6 rad/s). 0 (default) disables it: in the walking loop a bound makes the achieved
+    # COM lag the model's at the stretched knee, and the bounded integrator then feeds that lag
+    # back (measured: the ideal robot walks at refz 0.30 without it and falls into an irregular
+    # gait with 6 rad/s).
+    max_joint_speed: float = 0.0
+    # The baseline of the paper's Tanaka et al. [6] ("recompute" mitigation, used by the
+    # PrioritizedIK block): if a tick's solution moves the torso faster than this [m/s], the COM
+    # target is pulled back towards the previous achieved COM and the IK is solved again.
+    # 0 disables it.
+    recompute_body_speed: float = 0.0
+
+    def validate(self) -> None:
+        if self.priority not in PRIORITY_MODES:
+            raise ValueError(f"ik.priority={self.priority!r} is not one of {PRIORITY_MODES}")
+        if self.foot_task not in FOOT_TASK_MODES:
+            raise ValueError(f"ik.foot_task={self.foot_task!r} is not one of {FOOT_TASK_MODES}")
+        if not isinstance(self.max_iterations, int) or self.max_iterations < 1:
+            raise ValueError(f"ik.max_iterations={self.max_iterations!r} must be an integer >= 1")
+        for name in ("energy_tolerance", "step_tolerance", "posture_weight",
+                     "attitude_weight_scale", "max_joint_speed", "recompute_body_speed"):
+            v = getattr(self, name)
+            if not np.isfinite(v) or v < 0:
+                raise ValueError(f"ik.{name}={v!r} must be a finite number >= 0")
+        for name in ("com_vertical_weight_ratio", "multiplier_gain", "multiplier_limit",
+                     "com_multiplier_limit", "foot_tolerance", "damping", "foot_weight",
+                     "com_weight", "torso_weight", "max_step"):
+            v = getattr(self, name)
+            if not np.isfinite(v) or v <= 0:
+                raise ValueError(f"ik.{name}={v!r} must be a positive number")
+
+    def default_weights(self) -> np.ndarray:
+        """Task weights in `TASKS` order."""
+        return np.array([self.foot_weight, self.foot_weight, self.com_weight, self.torso_weight,
+                         self.posture_weight])
+
+
+@dc.dataclass
+class IkTargets:
+    """What the IK is asked for, world frame."""
+
+    # Sole-frame poses of the left and right foot.
+    foot_poses: tuple[RigidTransform, RigidTransform]
+    # COM position [m].
+    com: np.ndarray
+    # Torso attitude.
+    torso: RotationMatrix = dc.field(default_factory=RotationMatrix)
+
+    @staticmethod
+    def from_vectors(foot_pose_vector: np.ndarray, com: np.ndarray, torso_rpy=(0.0, 0.0, 0.0)):
+        """From [x y z roll pitch yaw] per foot (left then right, 12 numbers), COM, torso rpy."""
+        f = np.asarray(foot_pose_vector, float).reshape(2, 6)
+        poses = tuple(RigidTransform(RollPitchYaw(v[3:]), v[:3]) for v in f)
+        return IkTargets(poses, np.asarray(com, float), RotationMatrix(RollPitchYaw(torso_rpy)))
+
+

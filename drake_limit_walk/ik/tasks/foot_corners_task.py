@@ -1,0 +1,64 @@
+"""`FootCornersTask`: the four sole-corner points of one foot (the paper's contact task).
+
+12 rows: the world positions of the corners fl, fr, bl, br (x, y, z each, corner by corner),
+e = p_d - p(q), J = Drake's translational Jacobian of the four points in one call. The residual
+is the largest corner distance [m]. The target is the sole pose; the corners' targets follow
+from the corners' fixed offsets in the sole frame.
+"""
+
+import numpy as np
+from pydrake.multibody.tree import JacobianWrtVariable
+
+from drake_limit_walk.ik.config import IkTargets
+from drake_limit_walk.ik.tasks.task import Task
+from drake_limit_walk.math.rotation import rotation_error
+from drake_limit_walk.robot.plant import corner_frame_names, sole_frame_name
+
+_SIDE_TASK = {"left": "left_foot", "right": "right_foot"}
+
+
+class FootCornersTask(Task):
+    rows = 12
+    high_priority = True
+
+    def __init__(self, plant, context, columns, side: str, *, foot_index: int):
+        self.name = _SIDE_TASK[side]
+        super().__init__(plant, context, columns)
+        self.side = side
+        self.foot_index = foot_index
+        self.sole = plant.GetFrameByName(sole_frame_name(side))
+        self.body = self.sole.body()
+        if not self.sole.GetFixedPoseInBodyFrame().IsExactlyIdentity():
+            raise ValueError(f"frame {self.sole.name()!r} must coincide with its body's frame")
+        default = plant.CreateDefaultContext()
+        # Corner positions in the sole frame, 3 x 4.
+        self.p_SC = np.array([plant.GetFrameByName(n).CalcPose(default, self.sole).translation()
+                              for n in corner_frame_names(side)]).T
+        self._world = plant.world_frame()
+        self._target = np.zeros(12)
+        self._R_target = np.eye(3)
+
+    def set_target(self, targets: IkTargets) -> None:
+        X = targets.foot_poses[self.foot_index]
+        self._R_target = X.rotation().matrix()
+        self._target = (self._R_target @ self.p_SC + X.translation()[:, None]).T.reshape(-1)
+
+    def compute_error(self) -> None:
+        X = self.plant.EvalBodyPoseInWorld(self.context, self.body)
+        p = X.rotation().matrix() @ self.p_SC + X.translation()[:, None]
+        np.subtract(self._target, p.T.reshape(-1), out=self._e)
+
+    def compute_jacobian(self) -> None:
+        J = self.plant.CalcJacobianTranslationalVelocity(
+            self.context, JacobianWrtVariable.kV, self.sole, self.p_SC, self._world, self._world)
+        # Rows point by point (x, y, z of corner 0, then corner 1, ...), as e.
+        self._J[:] = J[:, self.columns]
+
+    def residual(self) -> float:
+        e = self._e.reshape(4, 3)
+        return float(np.sqrt(np.einsum("ij,ij->i", e, e).max()))
+
+    def tilt(self) -> float:
+        """Attitude error of the sole against its target [rad] (a diagnostic)."""
+        R = self.plant.EvalBodyPoseInWorld(self.context, self.body).rotation().matrix()
+        return float(np.linalg.norm(rotation_error(self._R_target, R)))
