@@ -23,8 +23,8 @@ import numpy as np
 from pydrake.math import RigidTransform
 
 from drake_limit_walk.ik.oracle import SolveIkNlp
-from drake_limit_walk.ik.solver import IkConfig, IkTargets, PrioritizedIkSolver
 from drake_limit_walk.ik.posture import SolveStandingPosture, default_sole_poses, support_center
+from drake_limit_walk.ik.solver import IkConfig, IkTargets, PrioritizedIkSolver
 from drake_limit_walk.robot.plant import MakeMightyPlant
 
 DT = 0.005

@@ -39,8 +39,7 @@ def _worker() -> None:
 
     from pydrake.math import RigidTransform
 
-    from drake_limit_walk import IkConfig, IkTargets, MakeMightyPlant, PrioritizedIkSolver
-    from drake_limit_walk import SolveStandingPosture
+    from drake_limit_walk import IkConfig, IkTargets, MakeMightyPlant, PrioritizedIkSolver, SolveStandingPosture
     try:
         from drake_limit_walk.ik.posture import default_sole_poses, support_center
     except ImportError:  # revisions before the subpackages

@@ -85,7 +85,8 @@ def main(argv=None) -> None:
     print("|---|---|---|---|")
     print(f"| walk_forward (whole loop of Fig. 2) | {np.median(walks):.2f} ({walks.min():.2f}..{walks.max():.2f}) | "
           f"{d / np.median(walks):.2f} | {np.median(walks) / np.median(holds):.2f}x |")
-    print(f"| stand (same plant, servo holding a posture) | {np.median(holds):.2f} ({holds.min():.2f}..{holds.max():.2f}) | "
+    print(f"| stand (same plant, servo holding a posture) | {np.median(holds):.2f} "
+          f"({holds.min():.2f}..{holds.max():.2f}) | "
           f"{d / np.median(holds):.2f} | 1x |")
     print(f"| walk_forward, plant step 2 ms | {np.median(walks2):.2f} ({walks2.min():.2f}..{walks2.max():.2f}) | "
           f"{d / np.median(walks2):.2f} | {np.median(walks2) / np.median(holds2):.2f}x of its floor |")

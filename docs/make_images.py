@@ -25,7 +25,8 @@ def main() -> None:
     (IMAGES / "diagram.dot").write_text(dot)
     if shutil.which("dot"):
         subprocess.run(["dot", "-Tsvg", "-o", str(IMAGES / "diagram.svg"), str(IMAGES / "diagram.dot")], check=True)
-        subprocess.run(["dot", "-Tpng", "-Gdpi=60", "-o", str(IMAGES / "diagram.png"), str(IMAGES / "diagram.dot")], check=True)
+        subprocess.run(["dot", "-Tpng", "-Gdpi=60", "-o", str(IMAGES / "diagram.png"),
+                        str(IMAGES / "diagram.dot")], check=True)
     if args.figures:
         from drake_limit_walk.experiments.cli import main as cli
 

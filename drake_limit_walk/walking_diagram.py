@@ -9,10 +9,11 @@
                                                                            │ q_d (state)
           achieved COM (the saturated p, v) ◄──────────────────────────────┤
           ─► controller, integrator, mitigation, weights (actual_com: "ik") ▼
-                                                           joint_servo ─► plant (physics)
-                                                           or ideal_robot (state = IK)
-          measured COM ◄─ com_state_estimator ◄─ robot state   (actual_com: "measured")
-          sole corners ◄─ sole_corner_estimator ◄─ robot state ─► walking_controller
+                                         (physics) torso_stabilizer ─► robot
+                                                  robot: MakePhysicsRobot (servo + plant)
+                                                      or MakeIdealRobot (state = IK)
+          measured COM ◄─ robot (its com_state_estimator)   (actual_com: "measured")
+          sole corners ◄─ robot (its sole_corner_estimator) ─► walking_controller
 
 Sequencing within one control tick k (period dt): the controller's stepping state and the
 integrator update at t_k (offset 0), reading the previous tick's actual COM p[k-1], v[k-1]; the
@@ -20,37 +21,30 @@ mitigation and the IK update at t_k + STAGE_OFFSET, reading the integrator's new
 p[k-1] (the IK has not updated yet): eqs. 8-12 apply in the paper's order within one tick, with
 no extra delay. The ideal robot copies the IK at t_k + 2 STAGE_OFFSET.
 
-Every block is connected by port name; the diagram's Graphviz reads like Fig. 2.
+Every block is connected by port name; the diagram's Graphviz reads like Fig. 2. The robot is
+a sub-diagram (`robot_diagrams`): the physics and the ideal robot export the same measured
+ports, so the loop is wired once (`_ConnectControlLoop`); only the torso stabilizer, which
+acts on the real robot's joint targets, is physics-only (`_AddTorsoStabilizer`).
 """
 
 from __future__ import annotations
 
-import dataclasses as dc
-
 import numpy as np
 from pydrake.geometry import Meshcat
+from pydrake.math import RollPitchYaw
 from pydrake.multibody.plant import MultibodyPlant
-from pydrake.systems.framework import Context, Diagram, DiagramBuilder
-from pydrake.systems.primitives import VectorLogSink
+from pydrake.systems.framework import Diagram, DiagramBuilder, OutputPort
 
-from drake_limit_walk.systems.com_state_estimator import ComStateEstimator
-from drake_limit_walk.systems.command_schedule import CommandSchedule
-from drake_limit_walk.systems.contact_monitor import ContactMonitor
-from drake_limit_walk.diagrams import AddLoggers, joint_positions_from_q
-from drake_limit_walk.systems.ideal_robot import IdealRobot
-from drake_limit_walk.ik.solver import IkConfig
-from drake_limit_walk.systems.joint_servo import JointServo
+from drake_limit_walk.built_diagram import AddLoggers, BuiltDiagram, joint_positions_from_q
+from drake_limit_walk.experiments.scenario import Scenario
+from drake_limit_walk.hold_diagram import ROBOT_LOGS
 from drake_limit_walk.ik.posture import SolveStandingPosture
+from drake_limit_walk.ik.solver import PrioritizedIkSolver
+from drake_limit_walk.robot.plant import MakeMightyPlant, actuated_joint_names
+from drake_limit_walk.robot_diagrams import ConnectRobotInputs, MakeIdealRobot, MakePhysicsRobot
+from drake_limit_walk.systems.command_schedule import CommandSchedule
 from drake_limit_walk.systems.prioritized_ik import PrioritizedIK
 from drake_limit_walk.systems.reference_com_integrator import ReferenceComIntegrator
-from drake_limit_walk.robot.plant import (
-    AddMightyPlant,
-    MakeMightyPlant,
-    MightyHandles,
-    actuated_joint_names,
-)
-from drake_limit_walk.experiments.scenario import Scenario
-from drake_limit_walk.systems.sole_corner_estimator import SoleCornerEstimator
 from drake_limit_walk.systems.task_weight_scheduler import TaskWeightScheduler
 from drake_limit_walk.systems.torso_stabilizer import TorsoStabilizer
 from drake_limit_walk.systems.velocity_mitigation import VelocityMitigation
@@ -59,144 +53,83 @@ from drake_limit_walk.systems.walking_controller import WalkingController
 # Offset of the mitigation + IK stage after the controller + integrator stage [s].
 STAGE_OFFSET = 1e-4
 
-
-@dc.dataclass
-class WalkingDiagram:
-    """A built walking diagram and what the runner needs."""
-
-    diagram: Diagram
-    # The plant whose state layout the logs use (the simulated one, or the kinematic one of the
-    # ideal robot).
-    plant: MultibodyPlant
-    # The physics robot's handles (None for the ideal robot).
-    robot: MightyHandles | None
-    loggers: dict[str, VectorLogSink]
-    systems: dict[str, object]
-    q0: np.ndarray
-
-    def set_initial_state(self, root_context: Context) -> None:
-        """The standing posture: the physics plant's state (the IK and ideal robot start there)."""
-        if self.robot is not None:
-            plant_context = self.plant.GetMyMutableContextFromRoot(root_context)
-            self.plant.SetPositions(plant_context, self.q0)
-            self.plant.SetVelocities(plant_context, np.zeros(self.plant.num_velocities()))
-
-
-def _ik_config(scenario: Scenario) -> IkConfig:
-    w = scenario.walking
-    cfg = dc.replace(w.ik)
-    if w.mitigation == "recompute":
-        cfg.recompute_body_speed = w.recompute_body_speed
-    return cfg
+# The control loop's logged ports: log name -> (system name, output port name).
+CONTROL_LOGS = {
+    "command": ("command_schedule", "walking_command"),
+    "desired_com": ("reference_com_integrator", "desired_com_position"),
+    "mitigated_com": ("velocity_mitigation", "mitigated_com_position"),
+    "mitigation_active": ("velocity_mitigation", "mitigation_active"),
+    "achieved_com": ("prioritized_ik", "achieved_com_position"),
+    "ik_positions": ("prioritized_ik", "ik_positions"),
+    "zmp": ("walking_controller", "zmp"),
+    "designed_zmp": ("walking_controller", "designed_zmp"),
+    "vertical_force": ("walking_controller", "vertical_force"),
+    "zmp_outside_support": ("walking_controller", "zmp_outside_support"),
+    "support_bounds": ("walking_controller", "support_bounds"),
+    "foot_targets": ("walking_controller", "desired_foot_poses"),
+    "stepping_state": ("walking_controller", "stepping_state"),
+    "task_weights": ("task_weights", "task_weights"),
+    "ik_residuals": ("prioritized_ik", "task_residuals"),
+    "ik_iterations": ("prioritized_ik", "ik_iterations"),
+    "ik_solves": ("prioritized_ik", "ik_solves"),
+    "ik_wall_time": ("prioritized_ik", "ik_wall_time"),
+}
 
 
-def MakeWalkingDiagram(scenario: Scenario, meshcat: Meshcat | None = None, *,
-                       log: bool = True) -> WalkingDiagram:
-    """The whole loop of Fig. 2 for ``scenario`` (robot: physics or ideal).
+def _InitialConditions(kin_plant: MultibodyPlant, scenario: Scenario):
+    """The standing posture q0, the robot's mass, its COM and the sole poses (x y z r p y)."""
+    q0 = SolveStandingPosture(kin_plant, scenario.initial_com_height)
+    context = kin_plant.CreateDefaultContext()
+    kin_plant.SetPositions(context, q0)
+    com0 = kin_plant.CalcCenterOfMassPositionInWorld(context)
+    mass = kin_plant.CalcTotalMass(context)
+    feet0 = []
+    for X in PrioritizedIkSolver(kin_plant, scenario.walking.ik).foot_poses_from_q(q0):
+        feet0.extend([*X.translation(), *RollPitchYaw(X.rotation()).vector()])
+    return q0, mass, com0, np.array(feet0)
 
-    Args:
-        scenario: a validated scenario with ``controller: walking``.
-        meshcat: optional Meshcat for live drawing (physics robot only; localhost by the caller).
-        log: add the loggers (False: the control loop alone, e.g. to draw the diagram).
-    """
+
+def _AddControlBlocks(builder: DiagramBuilder, scenario: Scenario, kin_plant: MultibodyPlant,
+                      q0, mass, com0, feet0, joint_names: list[str]) -> None:
+    """The Fig. 2 blocks, each from its own config (wired by `_ConnectControlLoop`)."""
     w = scenario.walking
     dt = w.period
-    builder = DiagramBuilder()
-    kin_plant = MakeMightyPlant(scenario.robot)  # kinematics for the IK and the controller
-    robot = None
-    if w.robot == "physics":
-        robot = AddMightyPlant(builder, scenario.robot, meshcat=meshcat,
-                               visualizer_publish_period=1.0 / scenario.record.replay_fps)
-        plant = robot.plant
-    else:
-        plant = kin_plant
-    q0 = SolveStandingPosture(kin_plant, scenario.initial_com_height)
-    mass = kin_plant.CalcTotalMass(kin_plant.CreateDefaultContext())
-    kin_context = kin_plant.CreateDefaultContext()
-    kin_plant.SetPositions(kin_context, q0)
-    com0 = kin_plant.CalcCenterOfMassPositionInWorld(kin_context)
-    from drake_limit_walk.ik.solver import PrioritizedIkSolver
-
-    feet0 = []
-    for X in PrioritizedIkSolver(kin_plant, _ik_config(scenario)).foot_poses_from_q(q0):
-        from pydrake.math import RollPitchYaw
-
-        feet0.extend([*X.translation(), *RollPitchYaw(X.rotation()).vector()])
-    feet0 = np.array(feet0)
-
     add = builder.AddNamedSystem
-    schedule = add("command_schedule", CommandSchedule(w.schedule))
-    controller = add("walking_controller", WalkingController(
+    add("command_schedule", CommandSchedule(w.schedule))
+    add("walking_controller", WalkingController(
         kin_plant, w.controller, mass=mass, period=dt, initial_foot_poses=feet0, offset=0.0))
-    integrator = add("reference_com_integrator", ReferenceComIntegrator(
+    add("reference_com_integrator", ReferenceComIntegrator(
         w.integrator, mass=mass, period=dt, initial_com=com0, offset=0.0))
-    mitigation = add("velocity_mitigation", VelocityMitigation(
-        "gap" if w.mitigation == "gap" else "none", period=dt, epsilon=w.mitigation_epsilon,
-        previous=w.mitigation_previous, offset=STAGE_OFFSET, initial_com=com0))
-    ikc = _ik_config(scenario)
-    weights = add("task_weights", TaskWeightScheduler(
-        foot_weight=ikc.foot_weight, com_weight=ikc.com_weight, torso_weight=ikc.torso_weight,
-        posture_weight=ikc.posture_weight, gap_scaling=w.gap_scaled_com_weight,
-        gap_epsilon=w.gap_epsilon))
-    ik = add("prioritized_ik", PrioritizedIK(
-        kin_plant, ikc, period=dt, initial_positions=q0,
-        actuated_joint_names=actuated_joint_names(plant) if robot else actuated_joint_names(kin_plant),
-        offset=STAGE_OFFSET))
+    add("velocity_mitigation", VelocityMitigation(
+        w.mitigation, period=dt, offset=STAGE_OFFSET, initial_com=com0))
+    add("task_weights", TaskWeightScheduler(w.task_weights, base_weights=w.ik.default_weights()))
+    recompute = w.mitigation.recompute_body_speed if w.mitigation.mode == "recompute" else 0.0
+    add("prioritized_ik", PrioritizedIK(
+        kin_plant, w.ik, period=dt, initial_positions=q0, actuated_joint_names=joint_names,
+        offset=STAGE_OFFSET, recompute_body_speed=recompute))
 
-    if robot is not None:
-        servo = add("joint_servo", JointServo(plant, scenario.servo))
-        stabilizer = add("torso_stabilizer", TorsoStabilizer(
-            plant, kin_plant, w.stabilizer, period=dt, offset=2 * STAGE_OFFSET,
-            initial_joint_positions=joint_positions_from_q(plant, q0)))
-        builder.Connect(ik.GetOutputPort("desired_joint_positions"), stabilizer.GetInputPort("desired_joint_positions"))
-        builder.Connect(ik.GetOutputPort("ik_positions"), stabilizer.GetInputPort("ik_positions"))
-        builder.Connect(plant.get_state_output_port(), stabilizer.GetInputPort("measured_state"))
-        builder.Connect(controller.GetOutputPort("stepping_state"), stabilizer.GetInputPort("stepping_state"))
-        builder.Connect(stabilizer.GetOutputPort("stabilized_joint_positions"),
-                        servo.GetInputPort("desired_joint_positions"))
-        if w.servo_velocity_feedforward:
-            builder.Connect(ik.GetOutputPort("desired_joint_velocities"),
-                            servo.GetInputPort("desired_joint_velocities"))
-        builder.Connect(plant.get_state_output_port(), servo.GetInputPort("measured_state"))
-        builder.Connect(servo.GetOutputPort("actuation"), plant.get_actuation_input_port())
-        state_port = plant.get_state_output_port()
-        monitor = add("contact_monitor", ContactMonitor(plant, robot.scene_graph, robot.model_instance))
-        builder.Connect(plant.get_contact_results_output_port(), monitor.GetInputPort("contact_results"))
-    else:
-        ideal = add("ideal_robot", IdealRobot(kin_plant, period=dt, offset=2 * STAGE_OFFSET,
-                                              initial_positions=q0))
-        builder.Connect(ik.GetOutputPort("ik_positions"), ideal.GetInputPort("ik_positions"))
-        state_port = ideal.GetOutputPort("state")
-        monitor = None
 
-    estimator = add("com_state_estimator", ComStateEstimator(plant))
-    builder.Connect(state_port, estimator.GetInputPort("measured_state"))
-    if robot is not None:
-        for name in ("measured_com_position", "measured_com_velocity"):
-            builder.Connect(estimator.GetOutputPort(name), stabilizer.GetInputPort(name))
-        for name in ("achieved_com_position", "achieved_com_velocity"):
-            builder.Connect(ik.GetOutputPort(name), stabilizer.GetInputPort(name))
-    corners = add("sole_corner_estimator", SoleCornerEstimator(
-        plant, contact_height=w.controller.contact_height))
-    builder.Connect(state_port, corners.GetInputPort("measured_state"))
-
-    if w.actual_com == "ik":
-        actual_p = ik.GetOutputPort("achieved_com_position")
-        actual_v = ik.GetOutputPort("achieved_com_velocity")
-    else:
-        actual_p = estimator.GetOutputPort("measured_com_position")
-        actual_v = estimator.GetOutputPort("measured_com_velocity")
-
+def _ConnectControlLoop(builder: DiagramBuilder, scenario: Scenario, robot: Diagram) -> None:
+    """Fig. 2's arrows, by port name. The "actual COM" is the IK's achieved one or the robot's
+    measured one (``walking.actual_com``); the integrator, the mitigation, the weights and the
+    controller all read the same one (one feedback loop)."""
+    s = builder.GetSubsystemByName
+    ik, controller = s("prioritized_ik"), s("walking_controller")
+    integrator, mitigation, weights = (s("reference_com_integrator"), s("velocity_mitigation"),
+                                       s("task_weights"))
+    source = ik if scenario.walking.actual_com == "ik" else robot
+    prefix = "achieved" if scenario.walking.actual_com == "ik" else "measured"
+    actual_p = source.GetOutputPort(f"{prefix}_com_position")
+    actual_v = source.GetOutputPort(f"{prefix}_com_velocity")
     c = builder.Connect
-    c(schedule.GetOutputPort("walking_command"), controller.GetInputPort("walking_command"))
-    c(actual_p, controller.GetInputPort("actual_com_position"))
-    c(actual_v, controller.GetInputPort("actual_com_velocity"))
-    c(corners.GetOutputPort("sole_corner_positions"), controller.GetInputPort("sole_corner_positions"))
-    c(corners.GetOutputPort("sole_corner_contact"), controller.GetInputPort("sole_corner_contact"))
-    c(controller.GetOutputPort("zmp"), integrator.GetInputPort("zmp"))
-    c(controller.GetOutputPort("vertical_force"), integrator.GetInputPort("vertical_force"))
-    c(actual_p, integrator.GetInputPort("actual_com_position"))
-    c(actual_v, integrator.GetInputPort("actual_com_velocity"))
+    c(s("command_schedule").GetOutputPort("walking_command"), controller.GetInputPort("walking_command"))
+    for block in (controller, integrator):
+        c(actual_p, block.GetInputPort("actual_com_position"))
+        c(actual_v, block.GetInputPort("actual_com_velocity"))
+    for name in ("sole_corner_positions", "sole_corner_contact"):
+        c(robot.GetOutputPort(name), controller.GetInputPort(name))
+    for name in ("zmp", "vertical_force"):
+        c(controller.GetOutputPort(name), integrator.GetInputPort(name))
     c(integrator.GetOutputPort("desired_com_position"), mitigation.GetInputPort("desired_com_position"))
     c(actual_p, mitigation.GetInputPort("actual_com_position"))
     c(mitigation.GetOutputPort("mitigated_com_position"), ik.GetInputPort("desired_com_position"))
@@ -207,40 +140,75 @@ def MakeWalkingDiagram(scenario: Scenario, meshcat: Meshcat | None = None, *,
     c(controller.GetOutputPort("desired_foot_poses"), ik.GetInputPort("desired_foot_poses"))
     c(controller.GetOutputPort("desired_torso_rpy"), ik.GetInputPort("desired_torso_rpy"))
 
-    # Loggers: every control tick for the controller's signals, the same for the robot state.
-    ports = {
-        "state": state_port,
-        "com_position": estimator.GetOutputPort("measured_com_position"),
-        "com_velocity": estimator.GetOutputPort("measured_com_velocity"),
-        "corner_contact": corners.GetOutputPort("sole_corner_contact"),
-        "command": schedule.GetOutputPort("walking_command"),
-        "desired_com": integrator.GetOutputPort("desired_com_position"),
-        "mitigated_com": mitigation.GetOutputPort("mitigated_com_position"),
-        "mitigation_active": mitigation.GetOutputPort("mitigation_active"),
-        "achieved_com": ik.GetOutputPort("achieved_com_position"),
-        "actual_com": actual_p,
-        "ik_positions": ik.GetOutputPort("ik_positions"),
-        "zmp": controller.GetOutputPort("zmp"),
-        "designed_zmp": controller.GetOutputPort("designed_zmp"),
-        "vertical_force": controller.GetOutputPort("vertical_force"),
-        "zmp_outside_support": controller.GetOutputPort("zmp_outside_support"),
-        "support_bounds": controller.GetOutputPort("support_bounds"),
-        "foot_targets": controller.GetOutputPort("desired_foot_poses"),
-        "stepping_state": controller.GetOutputPort("stepping_state"),
-        "task_weights": weights.GetOutputPort("task_weights"),
-        "ik_residuals": ik.GetOutputPort("task_residuals"),
-        "ik_iterations": ik.GetOutputPort("ik_iterations"),
-        "ik_solves": ik.GetOutputPort("ik_solves"),
-        "ik_wall_time": ik.GetOutputPort("ik_wall_time"),
-    }
-    if monitor is not None:
-        ports["corner_forces"] = monitor.GetOutputPort("sole_corner_normal_forces")
-        ports["non_sole_force"] = monitor.GetOutputPort("non_sole_normal_force")
-    loggers = AddLoggers(builder, ports, max(scenario.record.log_period, dt)) if log else {}
+
+def _AddTorsoStabilizer(builder: DiagramBuilder, scenario: Scenario, plant: MultibodyPlant,
+                        kin_plant: MultibodyPlant, q0, robot: Diagram) -> OutputPort:
+    """The ankle strategy between the IK and the physics robot (ours, beyond the paper);
+    returns its joint-target output."""
+    s = builder.GetSubsystemByName
+    ik, controller = s("prioritized_ik"), s("walking_controller")
+    stabilizer = builder.AddNamedSystem("torso_stabilizer", TorsoStabilizer(
+        plant, kin_plant, scenario.walking.stabilizer, period=scenario.walking.period,
+        offset=2 * STAGE_OFFSET, initial_joint_positions=joint_positions_from_q(plant, q0)))
+    c = builder.Connect
+    for name in ("desired_joint_positions", "ik_positions", "achieved_com_position",
+                 "achieved_com_velocity"):
+        c(ik.GetOutputPort(name), stabilizer.GetInputPort(name))
+    c(robot.GetOutputPort("state"), stabilizer.GetInputPort("measured_state"))
+    for name in ("measured_com_position", "measured_com_velocity"):
+        c(robot.GetOutputPort(name), stabilizer.GetInputPort(name))
+    c(controller.GetOutputPort("stepping_state"), stabilizer.GetInputPort("stepping_state"))
+    return stabilizer.GetOutputPort("stabilized_joint_positions")
+
+
+def _LoggedPorts(builder: DiagramBuilder, scenario: Scenario, robot: Diagram) -> dict[str, OutputPort]:
+    """Every control tick: the robot's measured signals and the controller's (`CONTROL_LOGS`)."""
+    ports = {k: robot.GetOutputPort(v) for k, v in ROBOT_LOGS.items() if robot.HasOutputPort(v)}
+    ports["corner_contact"] = robot.GetOutputPort("sole_corner_contact")
+    for key, (system, port) in CONTROL_LOGS.items():
+        ports[key] = builder.GetSubsystemByName(system).GetOutputPort(port)
+    source = "prioritized_ik" if scenario.walking.actual_com == "ik" else None
+    ports["actual_com"] = (builder.GetSubsystemByName(source).GetOutputPort("achieved_com_position")
+                           if source else robot.GetOutputPort("measured_com_position"))
+    return ports
+
+
+def MakeWalkingDiagram(scenario: Scenario, meshcat: Meshcat | None = None, *,
+                       log: bool = True) -> BuiltDiagram:
+    """The whole loop of Fig. 2 for ``scenario`` (``walking.robot``: physics or ideal).
+
+    Args:
+        scenario: a validated scenario with ``controller: walking``.
+        meshcat: optional Meshcat for live drawing (physics robot only; localhost by the caller).
+        log: add the loggers (False: the control loop alone, e.g. to draw the diagram).
+    """
+    w = scenario.walking
+    builder = DiagramBuilder()
+    kin_plant = MakeMightyPlant(scenario.robot)  # kinematics for the IK and the controller
+    q0, mass, com0, feet0 = _InitialConditions(kin_plant, scenario)
+    contact_height = w.controller.contact_height
+    if w.robot == "physics":
+        robot = builder.AddSystem(MakePhysicsRobot(
+            scenario.robot, scenario.servo, q0, contact_height=contact_height, meshcat=meshcat,
+            visualizer_publish_period=1.0 / scenario.record.replay_fps))
+        plant = robot.GetSubsystemByName("plant")
+    else:
+        plant = kin_plant
+        robot = builder.AddSystem(MakeIdealRobot(
+            kin_plant, q0, period=w.period, offset=2 * STAGE_OFFSET, contact_height=contact_height))
+    _AddControlBlocks(builder, scenario, kin_plant, q0, mass, com0, feet0,
+                      actuated_joint_names(plant))
+    _ConnectControlLoop(builder, scenario, robot)
+    ik = builder.GetSubsystemByName("prioritized_ik")
+    joint_targets = ik.GetOutputPort("desired_joint_positions")
+    if w.robot == "physics":
+        joint_targets = _AddTorsoStabilizer(builder, scenario, plant, kin_plant, q0, robot)
+    sources = {"desired_joint_positions": joint_targets, "ik_positions": ik.GetOutputPort("ik_positions")}
+    if scenario.servo.velocity_feedforward:
+        sources["desired_joint_velocities"] = ik.GetOutputPort("desired_joint_velocities")
+    ConnectRobotInputs(builder, robot, sources)
+    loggers = (AddLoggers(builder, _LoggedPorts(builder, scenario, robot),
+                          max(scenario.record.log_period, w.period)) if log else {})
     diagram = builder.Build()
     diagram.set_name("walking_at_the_kinematic_limit")
-    systems = dict(command_schedule=schedule, walking_controller=controller,
-                   reference_com_integrator=integrator, velocity_mitigation=mitigation,
-                   task_weights=weights, prioritized_ik=ik, com_state_estimator=estimator,
-                   sole_corner_estimator=corners)
-    return WalkingDiagram(diagram, plant, robot, loggers, systems, q0)
+    return BuiltDiagram(diagram, plant, loggers, q0, scenario.robot)

@@ -6,13 +6,13 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from pydrake.math import RigidTransform, RollPitchYaw
 
-from drake_limit_walk.ik.solver import IkConfig, IkTargets, PrioritizedIkSolver, rotation_error
 from drake_limit_walk.ik.posture import (
     FindComHeightLimits,
     SolveStandingPosture,
     default_sole_poses,
     support_center,
 )
+from drake_limit_walk.ik.solver import IkConfig, IkTargets, PrioritizedIkSolver, rotation_error
 
 
 @pytest.fixture(scope="module")
@@ -295,7 +295,8 @@ finite = st.floats(allow_nan=False, allow_infinity=False)
     priority=st.sampled_from(["weighted", "multiplier"]),
     foot_task=st.sampled_from(["corners", "attitude"]),
 )
-def test_robust_to_random_targets_and_warm_starts(plant, q_stand, com, foot_offset, foot_rpy, warm, quat, priority, foot_task):
+def test_robust_to_random_targets_and_warm_starts(plant, q_stand, com, foot_offset, foot_rpy, warm, quat, priority,
+                                                  foot_task):
     """Any targets (reachable or far out) and any warm start: finite output, limits respected,
     unit quaternion, no exception."""
     solver = _solver(plant, priority=priority, foot_task=foot_task)

@@ -6,13 +6,13 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource, LogVectorOutput
 
-from drake_limit_walk.systems.joint_servo import JointServo, JointServoConfig
 from drake_limit_walk.robot.plant import (
     AddMightyPlant,
     RobotConfig,
     actuated_joint_names,
     nominal_joint_positions,
 )
+from drake_limit_walk.systems.joint_servo import JointServo, JointServoConfig
 
 
 @pytest.fixture

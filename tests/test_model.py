@@ -4,9 +4,9 @@ import filecmp
 
 import numpy as np
 import pytest
+from conftest import REPO, SHARED_ZTK
 from pydrake.math import RigidTransform
 
-from conftest import REPO, SHARED_ZTK
 from drake_limit_walk.robot.plant import (
     ROOT_BODY,
     SIDES,
@@ -132,7 +132,8 @@ def test_leg_chain_order(plant):
 def test_motor_data_in_sdf(plant):
     """Effort limit = stall torque G k V/R and reflected inertia from the motor data."""
     knee = plant.get_joint_actuator(
-        [a for a in plant.GetJointActuatorIndices() if plant.get_joint_actuator(a).joint().name() == "left_knee_flexion_joint"][0]
+        [a for a in plant.GetJointActuatorIndices()
+         if plant.get_joint_actuator(a).joint().name() == "left_knee_flexion_joint"][0]
     )
     # RE-max24-belt: G=120, k=3.01e-2 N m/A, 1/R=0.076336, V=24 V.
     assert knee.effort_limit() == pytest.approx(120 * 3.01e-2 * 24 * 0.076336, rel=1e-9)

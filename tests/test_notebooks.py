@@ -4,9 +4,8 @@ from pathlib import Path
 
 import nbformat
 import pytest
-from nbclient import NotebookClient
-
 from conftest import REPO
+from nbclient import NotebookClient
 
 pytestmark = [pytest.mark.notebook, pytest.mark.physics]
 

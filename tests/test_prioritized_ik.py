@@ -6,10 +6,10 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource
 
-from drake_limit_walk.ik.solver import IkConfig, IkTargets
 from drake_limit_walk.ik.posture import SolveStandingPosture, default_sole_poses, support_center
-from drake_limit_walk.systems.prioritized_ik import PrioritizedIK
+from drake_limit_walk.ik.solver import IkConfig, IkTargets
 from drake_limit_walk.robot.plant import actuated_joint_names
+from drake_limit_walk.systems.prioritized_ik import PrioritizedIK
 
 FEET = np.array([0, 0.042, 0, 0, 0, 0, 0, -0.042, 0, 0, 0, 0], float)
 

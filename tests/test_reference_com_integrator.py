@@ -65,7 +65,7 @@ def test_outputs_read_state_only():
 
 
 def test_bad_mode_and_nan_input():
-    with pytest.raises(ValueError, match="integrator='semi' is not one of"):
+    with pytest.raises(ValueError, match="integrator.mode=.semi. is not one of"):
         ReferenceComIntegrator("semi", mass=M, period=DT, initial_com=[0, 0, 0.29])
     with pytest.raises(ValueError, match="not finite"):
         _update(_dut("bounded"), np.zeros(6), [0, 0, 0.29], [0, 0, 0], [np.nan, 0, 0], 50.0)

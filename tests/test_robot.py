@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 from pydrake.systems.framework import DiagramBuilder
 
+from drake_limit_walk.experiments.scenario import ScenarioError, load_scenario_text
 from drake_limit_walk.ik.posture import SolveStandingPosture
 from drake_limit_walk.robot.plant import AddMightyPlant, MakeMightyPlant, RobotConfig
-from drake_limit_walk.experiments.scenario import ScenarioError, load_scenario_text
 
 
 def test_builds_with_ground_and_filters():
@@ -42,12 +42,14 @@ def test_negative_time_step_is_one_clear_error():
 
 
 def test_unknown_config_key_is_one_clear_error():
-    with pytest.raises(ScenarioError, match=r"unknown key 'robot\.contact\.frictoin'; allowed keys in 'robot\.contact' are"):
+    with pytest.raises(ScenarioError,
+                       match=r"unknown key 'robot\.contact\.frictoin'; allowed keys in 'robot\.contact' are"):
         load_scenario_text("robot: {contact: {frictoin: 0.5}}")
 
 
 def test_bad_contact_approximation_names_allowed_values():
-    with pytest.raises(ScenarioError, match=r"discrete_contact_approximation='tamsi' is not one of \('sap', 'similar', 'lagged'\)"):
+    with pytest.raises(ScenarioError,
+                       match=r"discrete_contact_approximation='tamsi' is not one of \('sap', 'similar', 'lagged'\)"):
         load_scenario_text("robot: {plant: {discrete_contact_approximation: tamsi}}")
 
 

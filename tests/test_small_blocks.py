@@ -3,20 +3,20 @@
 import numpy as np
 import pytest
 
+from drake_limit_walk.ik.posture import SolveStandingPosture
+from drake_limit_walk.math.rotation import rotation_error
+from drake_limit_walk.robot.plant import MakeMightyPlant
 from drake_limit_walk.systems.command_schedule import CommandSchedule, CommandSegment
 from drake_limit_walk.systems.ideal_robot import IdealRobot
-from drake_limit_walk.math.rotation import rotation_error
-from drake_limit_walk.ik.posture import SolveStandingPosture
-from drake_limit_walk.robot.plant import MakeMightyPlant
 from drake_limit_walk.systems.sole_corner_estimator import SoleCornerEstimator
-from drake_limit_walk.systems.task_weight_scheduler import TaskWeightScheduler
+from drake_limit_walk.systems.task_weight_scheduler import TaskWeightScheduler, TaskWeightSchedulerConfig
 from drake_limit_walk.systems.torso_stabilizer import TorsoStabilizer, TorsoStabilizerConfig
 
 
 def test_gap_scaled_com_weight():
     """w_com = w0 min(1, eps^2 / |gap|^2); feet weights = foot weight x contact factors."""
-    dut = TaskWeightScheduler(foot_weight=1.0, com_weight=0.1, torso_weight=0.1,
-                              posture_weight=1e-8, gap_scaling=True, gap_epsilon=0.005)
+    dut = TaskWeightScheduler(TaskWeightSchedulerConfig(gap_scaling=True, gap_epsilon=0.005),
+                              base_weights=[1.0, 1.0, 0.1, 0.1, 1e-8])
     ctx = dut.CreateDefaultContext()
     dut.GetInputPort("foot_contact_weights").FixValue(ctx, [1.0, 0.3])
     for gap, expected in ((0.001, 0.1), (0.01, 0.1 * 0.25), (0.05, 0.1 * 0.01)):

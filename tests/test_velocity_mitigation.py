@@ -3,7 +3,11 @@
 import numpy as np
 import pytest
 
-from drake_limit_walk.systems.velocity_mitigation import VelocityMitigation, mitigate
+from drake_limit_walk.systems.velocity_mitigation import (
+    VelocityMitigation,
+    VelocityMitigationConfig,
+    mitigate,
+)
 
 EPS = 0.002
 
@@ -33,7 +37,7 @@ def test_guard_when_the_gap_vanishes():
 
 @pytest.mark.parametrize("previous", ["mitigated", "raw"])
 def test_block_stores_previous_and_outputs(previous):
-    dut = VelocityMitigation("gap", period=0.005, epsilon=EPS, previous=previous)
+    dut = VelocityMitigation(VelocityMitigationConfig("gap", epsilon=EPS, previous=previous), period=0.005)
     context = dut.CreateDefaultContext()
     dp_prev, p_prev = np.array([0.0, 0.0, 0.30]), np.array([0.0, 0.0, 0.292])
     dp = np.array([0.0, 0.0, 0.3003])
@@ -49,12 +53,12 @@ def test_block_stores_previous_and_outputs(previous):
 
 
 def test_none_passes_through_and_bad_modes():
-    dut = VelocityMitigation("none", period=0.005, epsilon=EPS)
+    dut = VelocityMitigation(VelocityMitigationConfig("none", epsilon=EPS), period=0.005)
     context = dut.CreateDefaultContext()
     dut.GetInputPort("desired_com_position").FixValue(context, [1.0, 2.0, 3.0])
     dut.GetInputPort("actual_com_position").FixValue(context, [0.0, 0.0, 0.0])
     assert np.allclose(dut.GetOutputPort("mitigated_com_position").Eval(context), [1, 2, 3])
-    with pytest.raises(ValueError, match="mitigation='fast' is not one of"):
-        VelocityMitigation("fast", period=0.005, epsilon=EPS)
-    with pytest.raises(ValueError, match="epsilon=0 must be positive"):
-        VelocityMitigation("gap", period=0.005, epsilon=0)
+    with pytest.raises(ValueError, match="mitigation.mode=.fast. is not one of"):
+        VelocityMitigation(VelocityMitigationConfig("fast", epsilon=EPS), period=0.005)
+    with pytest.raises(ValueError, match="mitigation.epsilon=0 must be a positive number"):
+        VelocityMitigation(VelocityMitigationConfig("gap", epsilon=0), period=0.005)

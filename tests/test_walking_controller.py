@@ -84,6 +84,7 @@ def test_zmp_kept_in_support(walk):
     """The ZMP given to the integrator is inside S whenever the designed one was outside."""
     L = walk.logs
     b, z = L["support_bounds"], L["zmp"]
-    inside = (z[:, 0] >= b[:, 0] - 1e-9) & (z[:, 0] <= b[:, 1] + 1e-9) & (z[:, 1] >= b[:, 2] - 1e-9) & (z[:, 1] <= b[:, 3] + 1e-9)
+    inside = ((z[:, 0] >= b[:, 0] - 1e-9) & (z[:, 0] <= b[:, 1] + 1e-9)
+              & (z[:, 1] >= b[:, 2] - 1e-9) & (z[:, 1] <= b[:, 3] + 1e-9))
     assert inside.all()
     assert L["zmp_outside_support"][:, 0].mean() < 0.05

@@ -5,9 +5,9 @@ import numpy as np
 import pytest
 from pydrake.systems.analysis import Simulator
 
-from drake_limit_walk.math.com_zmp import com_acceleration
 from drake_limit_walk.experiments.runner import run_scenario
 from drake_limit_walk.experiments.scenario import ScenarioError, load_scenario, load_scenario_text
+from drake_limit_walk.math.com_zmp import com_acceleration
 from drake_limit_walk.systems.velocity_mitigation import mitigate
 from drake_limit_walk.walking_diagram import STAGE_OFFSET, MakeWalkingDiagram
 
@@ -28,7 +28,7 @@ def test_graph_reads_like_fig2():
                  "velocity_mitigation", "task_weights", "prioritized_ik", "torso_stabilizer",
                  "joint_servo", "plant", "com_state_estimator", "sole_corner_estimator"):
         assert name in dot, name
-    ik = built.systems["prioritized_ik"]
+    ik = built.GetSubsystemByName("prioritized_ik")
     for i in range(ik.num_output_ports()):
         for j in range(ik.num_input_ports()):
             assert not ik.HasDirectFeedthrough(j, i)
@@ -42,13 +42,12 @@ def test_one_tick_applies_eqs_8_to_12_in_order():
     built = MakeWalkingDiagram(sc)
     sim = Simulator(built.diagram)
     ctx = sim.get_mutable_context()
-    built.set_initial_state(ctx)
     sim.Initialize()
     dt = sc.walking.period
-    integ = built.systems["reference_com_integrator"]
-    mit = built.systems["velocity_mitigation"]
-    ik = built.systems["prioritized_ik"]
-    ctrl = built.systems["walking_controller"]
+    integ = built.GetSubsystemByName("reference_com_integrator")
+    mit = built.GetSubsystemByName("velocity_mitigation")
+    ik = built.GetSubsystemByName("prioritized_ik")
+    ctrl = built.GetSubsystemByName("walking_controller")
     for k in (40, 120):  # standing up, and walking
         sim.AdvanceTo(k * dt - 1e-6)
         ic, mc, kc, cc = (s.GetMyContextFromRoot(ctx) for s in (integ, mit, ik, ctrl))
@@ -116,7 +115,6 @@ def test_a_push_the_zmp_cannot_absorb_is_logged_not_a_crash():
     built = MakeWalkingDiagram(sc)
     sim = Simulator(built.diagram)
     ctx = sim.get_mutable_context()
-    built.set_initial_state(ctx)
     plant = built.plant
     pc = plant.GetMyMutableContextFromRoot(ctx)
     v = plant.GetVelocities(pc)
@@ -139,8 +137,9 @@ def test_a_push_the_zmp_cannot_absorb_is_logged_not_a_crash():
         ("walking: {schedule: [{start: 0, vx: 3.0}]}", r"walking.schedule\[0\].vx=3.0 is outside \[-0.5, 0.5\]"),
         ("walking: {schedule: [{start: 0}, {start: 2}, {start: 1}]}", r"walking.schedule\[2\].start=1.0 must be after"),
         ("walking: {schedule: [{start: 1}]}", r"walking.schedule\[0\].start=1.0 must be 0"),
-        ("walking: {integrator: windup}", r"walking.integrator='windup' is not one of \('naive', 'bounded'\)"),
-        ("walking: {mitigation: fast}", r"walking.mitigation='fast' is not one of"),
+        ("walking: {integrator: {mode: windup}}",
+         r"walking.integrator.mode='windup' is not one of \('naive', 'bounded'\)"),
+        ("walking: {mitigation: {mode: fast}}", r"walking.mitigation.mode='fast' is not one of"),
         ("walking: {actual_com: guess}", r"walking.actual_com='guess' is not one of \('ik', 'measured'\)"),
         ("walking: {ik: {foot_task: toes}}", r"walking.ik.foot_task='toes' is not one of"),
         ("walking: {robot: cardboard}", r"walking.robot='cardboard' is not one of \('physics', 'ideal'\)"),
@@ -175,7 +174,8 @@ def test_recompute_baseline_counts_its_extra_solves():
     """
     out = {}
     for mitigation, speed in (("gap", 0.4), ("recompute", 0.4), ("recompute", 0.08)):
-        sc = _scenario(mitigation=mitigation, recompute_body_speed=speed)
+        sc = _scenario()
+        sc.walking.mitigation.mode, sc.walking.mitigation.recompute_body_speed = mitigation, speed
         sc.duration = 2.5
         r = run_scenario(sc, progress=False)
         out[mitigation, speed] = (float(r.logs["ik_solves"][1:, 0].mean()), r.metrics)

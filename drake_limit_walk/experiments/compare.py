@@ -18,10 +18,10 @@ from drake_limit_walk.experiments.runner import run_scenario
 from drake_limit_walk.experiments.scenario import load_scenario
 
 VARIANTS = {
-    "proposed": ["walking.integrator=bounded", "walking.mitigation=gap",
-                 "walking.gap_scaled_com_weight=true"],
-    "conventional": ["walking.integrator=naive", "walking.mitigation=none",
-                     "walking.gap_scaled_com_weight=false"],
+    "proposed": ["walking.integrator.mode=bounded", "walking.mitigation.mode=gap",
+                 "walking.task_weights.gap_scaling=true"],
+    "conventional": ["walking.integrator.mode=naive", "walking.mitigation.mode=none",
+                     "walking.task_weights.gap_scaling=false"],
 }
 DEFAULT_SCENARIOS = ["walk_forward", "walk_crouched", "walk_backward", "walk_sideward", "walk_turn"]
 # (metrics key, column title, format)

@@ -20,7 +20,8 @@ from pathlib import Path
 
 import matplotlib
 
-matplotlib.use("Agg") if matplotlib.get_backend().lower() not in ("agg", "module://matplotlib_inline.backend_inline") else None
+if matplotlib.get_backend().lower() not in ("agg", "module://matplotlib_inline.backend_inline"):
+    matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
@@ -81,7 +82,7 @@ def fig_snapshots(runs: list[tuple[str, RunResult]], frames: int, title: str):
         idx = [int(np.searchsorted(t, x)) for x in times]
         idx = [min(i, len(t) - 1) for i in idx]
         q = r.logs["state"]
-        images = render_frames(r.built.robot.config if r.built.robot else None, [q[i] for i in idx])
+        images = render_frames(r.built.robot_config, [q[i] for i in idx])
         snapshot_strip(row, images, [t[i] for i in idx], label)
     fig.suptitle(title)
     fig.tight_layout()

@@ -11,8 +11,8 @@ from __future__ import annotations
 import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
 
-from drake_limit_walk.systems.contact_monitor import corner_order
 from drake_limit_walk.robot.plant import ROOT_BODY, SIDES
+from drake_limit_walk.systems.contact_monitor import corner_order
 
 # Torso tilt beyond which a run counts as fallen [rad].
 FALL_TILT = np.deg2rad(30.0)

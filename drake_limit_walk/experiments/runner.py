@@ -15,14 +15,15 @@ from pathlib import Path
 import numpy as np
 from pydrake.common.yaml import yaml_dump_typed
 from pydrake.geometry import Meshcat, MeshcatParams
-from pydrake.systems.analysis import Simulator
+from pydrake.systems.analysis import ApplySimulatorConfig, Simulator, SimulatorConfig
 
-from drake_limit_walk.diagrams import BuiltDiagram, MakeHoldDiagram, read_logs
+from drake_limit_walk.built_diagram import BuiltDiagram, read_logs
 from drake_limit_walk.experiments.metrics import compute_metrics, controller_metrics, derived_series
 from drake_limit_walk.experiments.plots import plot_com_and_corners, plot_height, plot_support_com_zmp_feet
 from drake_limit_walk.experiments.replay import make_replay_html
 from drake_limit_walk.experiments.results import check_writable, write_results
 from drake_limit_walk.experiments.scenario import Scenario
+from drake_limit_walk.hold_diagram import MakeHoldDiagram
 
 # Runs longer than this (simulated seconds) show a progress bar.
 PROGRESS_MIN_DURATION = 2.0
@@ -83,11 +84,28 @@ class _Progress:
             self.stream.flush()
 
 
-def simulate(built, duration: float, *, progress: bool = False, chunk: float = 0.1):
-    """Simulates from the initial standing state; returns (root context, wall time [s])."""
+def make_simulator(built, simulator_config: SimulatorConfig | None = None) -> Simulator:
+    """A Simulator of ``built.diagram`` with ``simulator_config`` applied (None: Drake's defaults)."""
     simulator = Simulator(built.diagram)
+    if simulator_config is not None:
+        ApplySimulatorConfig(simulator_config, simulator)
+    return simulator
+
+
+def simulate(built, duration: float, *, progress: bool = False, chunk: float = 0.1,
+             simulator_config: SimulatorConfig | None = None):
+    """Simulates from the default context (standing); returns (root context, wall time [s]).
+
+    Args:
+        built: a `BuiltDiagram`.
+        duration: simulated time [s].
+        progress: print a progress bar.
+        chunk: simulated time between progress updates [s].
+        simulator_config: Drake's simulator settings (`Scenario.simulator`), applied with
+            ``ApplySimulatorConfig``; None keeps Drake's defaults.
+    """
+    simulator = make_simulator(built, simulator_config)
     context = simulator.get_mutable_context()
-    built.set_initial_state(context)
     simulator.Initialize()
     bar = _Progress(duration, progress)
     start = time.perf_counter()
@@ -128,7 +146,8 @@ def run_scenario(
     built = build_diagram(scenario, meshcat)
     if progress is None:
         progress = scenario.duration > PROGRESS_MIN_DURATION
-    context, wall = simulate(built, scenario.duration, progress=progress)
+    context, wall = simulate(built, scenario.duration, progress=progress,
+                             simulator_config=scenario.simulator)
     logs = read_logs(built, context)
     series = derived_series(built.plant, logs)
     metrics = compute_metrics(

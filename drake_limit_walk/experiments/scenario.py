@@ -15,15 +15,17 @@ from pathlib import Path
 
 import numpy as np
 import yaml
-from pydrake.common.yaml import yaml_load_typed
+from pydrake.common.yaml import yaml_dump_typed, yaml_load_typed
+from pydrake.systems.analysis import SimulatorConfig
 
-from drake_limit_walk.systems.command_schedule import CommandSegment, validate_schedule
 from drake_limit_walk.ik.solver import IkConfig
-from drake_limit_walk.systems.joint_servo import JointServoConfig
 from drake_limit_walk.robot.plant import RobotConfig
-from drake_limit_walk.systems.velocity_mitigation import MITIGATION_MODES
-from drake_limit_walk.systems.reference_com_integrator import INTEGRATOR_MODES
+from drake_limit_walk.systems.command_schedule import CommandSegment, validate_schedule
+from drake_limit_walk.systems.joint_servo import JointServoConfig
+from drake_limit_walk.systems.reference_com_integrator import ReferenceComIntegratorConfig
+from drake_limit_walk.systems.task_weight_scheduler import TaskWeightSchedulerConfig
 from drake_limit_walk.systems.torso_stabilizer import TorsoStabilizerConfig
+from drake_limit_walk.systems.velocity_mitigation import VelocityMitigationConfig
 from drake_limit_walk.systems.walking_controller import WalkingControllerConfig
 
 SCENARIO_DIR = Path(__file__).resolve().parents[1] / "scenarios"
@@ -51,31 +53,22 @@ ROBOT_MODES = ("physics", "ideal")
 
 @dc.dataclass
 class WalkingConfig:
-    """The loop of the paper's Fig. 2: every mode is a field (see docs/walking.md)."""
+    """The loop of the paper's Fig. 2: one config per block, every mode a field (docs/walking.md)."""
 
     # Control period of the controller, integrator, mitigation and IK [s].
     period: float = 0.005
-    # Reference COM integrator: "naive" (integrates its own state) | "bounded" (eqs. 8-9).
-    integrator: str = "bounded"
-    # Velocity mitigation: "none" | "gap" (eqs. 10-12) | "recompute" (IK solved again: baseline).
-    mitigation: str = "gap"
-    # Gap threshold eps_e of eqs. 11-12 [m] (about 0.4 m/s times the period).
-    mitigation_epsilon: float = 0.002
-    # What dp[k-1] of eq. 10 is: "mitigated" (the target the IK got) | "raw" (the integrator's).
-    mitigation_previous: str = "mitigated"
-    # Torso speed above which "recompute" solves the IK again [m/s].
-    recompute_body_speed: float = 0.4
     # Which COM is the "actual" one for the integrator, mitigation and weights: "ik" (the IK's
     # achieved COM: the kinematic saturation of eq. 7) | "measured" (the simulated robot's).
     actual_com: str = "ik"
     # Robot: "physics" (MultibodyPlant with contact, servo) | "ideal" (state = IK solution).
     robot: str = "physics"
-    # Feed the IK's joint velocities (q_d change per period) to the servo's D term, so the
-    # damping does not resist the commanded motion (physics robot).
-    servo_velocity_feedforward: bool = True
-    # Low-priority weight manipulation: gap-scaled COM weight, and its gap threshold [m].
-    gap_scaled_com_weight: bool = True
-    gap_epsilon: float = 0.005
+    # The reference COM integrator (eqs. 8-9): naive or bounded.
+    integrator: ReferenceComIntegratorConfig = dc.field(
+        default_factory=ReferenceComIntegratorConfig)
+    # The velocity mitigation (eqs. 10-12), or the recompute baseline.
+    mitigation: VelocityMitigationConfig = dc.field(default_factory=VelocityMitigationConfig)
+    # The low-priority weight manipulation (gap-scaled COM weight).
+    task_weights: TaskWeightSchedulerConfig = dc.field(default_factory=TaskWeightSchedulerConfig)
     # The IK. Its defaults, except the COM's horizontal multipliers, which the walking loop needs
     # (see IkConfig.com_horizontal_multiplier and docs/walking.md).
     ik: IkConfig = dc.field(default_factory=lambda: IkConfig(com_horizontal_multiplier=True))
@@ -89,27 +82,21 @@ class WalkingConfig:
         if not np.isfinite(self.period) or not 0.001 <= self.period <= 0.02:
             raise ScenarioError(f"walking.period={self.period!r} must be in [0.001, 0.02] s")
         for name, value, allowed in (
-            ("integrator", self.integrator, INTEGRATOR_MODES),
-            ("mitigation", self.mitigation, MITIGATION_MODES),
-            ("mitigation_previous", self.mitigation_previous, ("mitigated", "raw")),
             ("actual_com", self.actual_com, ACTUAL_COM_MODES),
-
             ("robot", self.robot, ROBOT_MODES),
         ):
             if value not in allowed:
                 raise ScenarioError(f"walking.{name}={value!r} is not one of {allowed}")
-        for name in ("mitigation_epsilon", "recompute_body_speed", "gap_epsilon"):
-            value = getattr(self, name)
-            if not np.isfinite(value) or value <= 0:
-                raise ScenarioError(f"walking.{name}={value!r} must be a positive number")
+        for block in (self.integrator, self.mitigation, self.task_weights, self.ik,
+                      self.controller, self.stabilizer):
+            try:
+                block.validate()
+            except ValueError as e:
+                raise ScenarioError(f"walking.{e}") from e
         try:
-            self.ik.validate()
-            self.controller.validate()
-            self.stabilizer.validate()
             validate_schedule(self.schedule, "walking.schedule")
         except ValueError as e:
-            raise ScenarioError(str(e).replace("ik.", "walking.ik.").replace(
-                "controller.", "walking.controller.")) from e
+            raise ScenarioError(str(e)) from e
 
 
 @dc.dataclass
@@ -131,6 +118,9 @@ class Scenario:
     walking: WalkingConfig = dc.field(default_factory=WalkingConfig)
     servo: JointServoConfig = dc.field(default_factory=JointServoConfig)
     record: RecordConfig = dc.field(default_factory=RecordConfig)
+    # Drake's simulator settings (applied with ApplySimulatorConfig; the plant is discrete, so
+    # the integrator settings matter only for continuous blocks, of which there are none).
+    simulator: SimulatorConfig = dc.field(default_factory=SimulatorConfig)
     # Evaluation window: the last fraction of the run over which mean velocities are taken.
     evaluation_fraction: float = 0.6
 
@@ -161,6 +151,15 @@ class Scenario:
             )
         if not np.isfinite(r.replay_fps) or not 1 <= r.replay_fps <= 120:
             raise ScenarioError(f"record.replay_fps={r.replay_fps!r} must be in [1, 120]")
+        sim = self.simulator
+        for name, value, ok in (
+            ("target_realtime_rate", sim.target_realtime_rate, sim.target_realtime_rate >= 0),
+            ("max_step_size", sim.max_step_size, sim.max_step_size > 0),
+            ("accuracy", sim.accuracy, sim.accuracy > 0),
+        ):
+            if not (np.isfinite(value) and ok):
+                raise ScenarioError(f"simulator.{name}={value!r} must be a finite number "
+                                    f"{'>= 0' if name == 'target_realtime_rate' else '> 0'}")
         if not 0 < self.evaluation_fraction <= 1:
             raise ScenarioError(
                 f"evaluation_fraction={self.evaluation_fraction!r} must be in (0, 1]"
@@ -178,8 +177,13 @@ def builtin_scenarios() -> list[str]:
 def _check_keys(data: object, schema: type, prefix: str = "") -> None:
     """Rejects a key that is not a field of the (nested) dataclass, naming its full path."""
     fields = _schema_fields(schema)
-    if not isinstance(data, dict) or fields is None:
+    if fields is None:
         return
+    if not isinstance(data, dict):
+        where = repr(prefix[:-1]) if prefix else "the scenario"
+        raise ScenarioError(
+            f"{where} must be a mapping of {schema.__name__}'s fields {sorted(fields)}, "
+            f"not {data!r}; e.g. {prefix[:-1] or 'walking'}: {{{next(iter(fields))}: ...}}")
     for key, value in data.items():
         if key not in fields:
             where = f" in {prefix[:-1]!r}" if prefix else ""
@@ -189,10 +193,20 @@ def _check_keys(data: object, schema: type, prefix: str = "") -> None:
         ftype = fields[key]
         if _schema_fields(ftype) is not None:
             _check_keys(value, ftype, prefix=f"{prefix}{key}.")
-        elif typing.get_origin(ftype) is list and isinstance(value, list):
+        elif typing.get_origin(ftype) is list:
             (item_type,) = typing.get_args(ftype)
+            if not isinstance(value, list):
+                raise ScenarioError(
+                    f"{prefix + str(key)!r} must be a list, not {value!r}"
+                    + (f"; e.g. {_example(item_type)}" if _schema_fields(item_type) else ""))
             for i, item in enumerate(value):
                 _check_keys(item, item_type, prefix=f"{prefix}{key}[{i}].")
+
+
+def _example(item_type: type) -> str:
+    """A one-item YAML list of ``item_type`` at its defaults, e.g. for an error message."""
+    text = yaml_dump_typed(item_type()).strip().replace("\n", ", ")
+    return f"[{{{text}}}]"
 
 
 def _schema_fields(schema: object) -> dict[str, object] | None:
@@ -229,39 +243,49 @@ def load_scenario_text(text: str, *, source: str = "<string>") -> Scenario:
     return scenario
 
 
-def _apply_override(raw: dict, override: str) -> None:
-    """Sets ``a.b.c=value`` (value parsed as YAML) in the raw scenario mapping."""
+def _override_snippet(override: str) -> dict:
+    """``a.b.c=value`` -> ``{a: {b: {c: value}}}`` (the value parsed as YAML)."""
     if "=" not in override:
-        raise ScenarioError(f"--set {override!r}: expected KEY=VALUE, e.g. walking.integrator=naive")
+        raise ScenarioError(f"--set {override!r}: expected KEY=VALUE, e.g. walking.integrator.mode=naive")
     key, text = override.split("=", 1)
     key = key.strip()
-    if not key:
-        raise ScenarioError(f"--set {override!r}: the key is empty")
+    if not key or any(not part for part in key.split(".")):
+        raise ScenarioError(f"--set {override!r}: the key is empty or has an empty part")
     try:
         value = yaml.safe_load(text)
     except yaml.YAMLError as e:
         raise ScenarioError(f"--set {override!r}: the value is not valid YAML ({' '.join(str(e).split())})") from e
-    parts = key.split(".")
-    schema: object = Scenario
-    node = raw
-    for i, part in enumerate(parts):
-        fields = _schema_fields(schema)
-        where = ".".join(parts[:i]) or "the scenario"
-        if fields is None:
-            raise ScenarioError(f"--set {override!r}: {where!r} has no field {part!r}")
-        if part not in fields:
-            raise ScenarioError(
-                f"--set {override!r}: unknown key {'.'.join(parts[: i + 1])!r}; allowed keys in "
-                f"{where!r} are {sorted(fields)}")
-        if i == len(parts) - 1:
-            node[part] = value
-        else:
-            child = node.get(part)
-            if not isinstance(child, dict):
-                child = {}
-                node[part] = child
-            node = child
-            schema = fields[part]
+    for part in reversed(key.split(".")):
+        value = {part: value}
+    return value
+
+
+def apply_overrides(scenario: Scenario, overrides: list[str] | tuple[str, ...], *,
+                    source: str = "<scenario>") -> Scenario:
+    """A new scenario: ``scenario`` with each ``KEY=VALUE`` merged in, then validated.
+
+    Each override becomes a YAML snippet ``{a: {b: value}}`` loaded with Drake's
+    ``yaml_load_typed(..., defaults=scenario)`` (hardware_sim's way): fields it does not name
+    keep their values, a list (e.g. ``walking.schedule``) is replaced whole. The snippet's keys
+    are checked first, so an unknown key is named with its full path and the allowed keys.
+    """
+    result = scenario
+    for override in overrides:
+        snippet = _override_snippet(override)
+        try:
+            _check_keys(snippet, Scenario)
+        except ScenarioError as e:
+            raise ScenarioError(f"--set {override!r}: {e}") from e
+        try:
+            result = yaml_load_typed(schema=Scenario, data=yaml.safe_dump(snippet), defaults=result)
+        except Exception as e:  # bad types (RuntimeError, ValueError) from the typed loader
+            msg = " ".join(str(e).split())
+            raise ScenarioError(f"--set {override!r}: {msg}") from e
+    try:
+        result.validate()
+    except ScenarioError as e:
+        raise ScenarioError(f"{source} with --set {' '.join(overrides)}: {e}") from e
+    return result
 
 
 def load_scenario(name_or_path: str, overrides: list[str] | tuple[str, ...] = ()) -> Scenario:
@@ -276,17 +300,10 @@ def load_scenario(name_or_path: str, overrides: list[str] | tuple[str, ...] = ()
         ScenarioError: unknown name, missing file, malformed YAML, unknown key or bad value.
     """
     path = _scenario_path(name_or_path)
-    text = path.read_text(encoding="utf-8")
+    scenario = load_scenario_text(path.read_text(encoding="utf-8"), source=str(name_or_path))
     if not overrides:
-        return load_scenario_text(text, source=str(name_or_path))
-    try:
-        raw = yaml.safe_load(text) or {}
-    except yaml.YAMLError as e:
-        raise ScenarioError(f"{name_or_path}: malformed YAML: {' '.join(str(e).split())}") from e
-    for override in overrides:
-        _apply_override(raw, override)
-    source = f"{name_or_path} with --set {' '.join(overrides)}"
-    return load_scenario_text(yaml.safe_dump(raw, sort_keys=False), source=source)
+        return scenario
+    return apply_overrides(scenario, overrides, source=str(name_or_path))
 
 
 def _scenario_path(name_or_path: str) -> Path:

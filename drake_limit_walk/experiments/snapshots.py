@@ -60,7 +60,8 @@ def render_frames(robot_config: RobotConfig, qs: list[np.ndarray], *, width: int
         plant.SetPositions(plant_context, np.asarray(q)[: plant.num_positions()])
         com = plant.CalcCenterOfMassPositionInWorld(plant_context)
         X = plant.GetFreeBodyPose(plant_context, base)
-        plant.SetFreeBodyPose(plant_context, base, RigidTransform(X.rotation(), X.translation() - [com[0], com[1], 0.0]))
+        plant.SetFreeBodyPose(plant_context, base,
+                              RigidTransform(X.rotation(), X.translation() - [com[0], com[1], 0.0]))
         image = sensor.color_image_output_port().Eval(sensor_context)
         images.append(np.array(image.data)[:, :, :3].copy())
     return images

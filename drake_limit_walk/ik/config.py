@@ -79,11 +79,6 @@ class IkConfig:
     # back (measured: the ideal robot walks at refz 0.30 without it and falls into an irregular
     # gait with 6 rad/s).
     max_joint_speed: float = 0.0
-    # The baseline of the paper's Tanaka et al. [6] ("recompute" mitigation, used by the
-    # PrioritizedIK block): if a tick's solution moves the torso faster than this [m/s], the COM
-    # target is pulled back towards the previous achieved COM and the IK is solved again.
-    # 0 disables it.
-    recompute_body_speed: float = 0.0
 
     def validate(self) -> None:
         if self.priority not in PRIORITY_MODES:
@@ -93,7 +88,7 @@ class IkConfig:
         if not isinstance(self.max_iterations, int) or self.max_iterations < 1:
             raise ValueError(f"ik.max_iterations={self.max_iterations!r} must be an integer >= 1")
         for name in ("energy_tolerance", "step_tolerance", "posture_weight",
-                     "attitude_weight_scale", "max_joint_speed", "recompute_body_speed"):
+                     "attitude_weight_scale", "max_joint_speed"):
             v = getattr(self, name)
             if not np.isfinite(v) or v < 0:
                 raise ValueError(f"ik.{name}={v!r} must be a finite number >= 0")

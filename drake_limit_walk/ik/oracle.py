@@ -19,8 +19,8 @@ from pydrake.multibody.inverse_kinematics import InverseKinematics
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.solvers import Solve
 
-from drake_limit_walk.ik.solver import IkTargets
 from drake_limit_walk.ik.posture import AddFeetArmsAndCom
+from drake_limit_walk.ik.solver import IkTargets
 from drake_limit_walk.robot.plant import ROOT_BODY, SIDES, leg_joint_names
 
 

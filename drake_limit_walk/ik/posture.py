@@ -179,8 +179,9 @@ def FindComHeightLimits(
 
     With ``com_over_support`` (default) the COM's ground projection must lie in the support
     rectangle spanned by the sole corners (static balance: a posture the robot can stand in);
-    With ``com_xy`` the COM's x, y are fixed there instead. Otherwise x and y are free (then the lowest "posture" folds the hips to 90 degrees with the
-    COM far behind the heels: reachable kinematically, not standable). Solved as two nonlinear programs (minimise / maximise z_Cm)
+    With ``com_xy`` the COM's x, y are fixed there instead. Otherwise x and y are free (then the
+    lowest "posture" folds the hips to 90 degrees with the COM far behind the heels: reachable
+    kinematically, not standable). Solved as two nonlinear programs (minimise / maximise z_Cm)
     from a few initial guesses; the best feasible solution of each is returned.
 
     Returns:

@@ -256,7 +256,8 @@ def _readme(model: ZtkModel) -> str:
         m = model.motors[link.motor]
         rows.append(
             f"| `{link.name}_joint` | {link.lower_deg:g} .. {link.upper_deg:g} | {m.name} | "
-            f"{m.stall_torque:.3f} | {m.no_load_speed:.2f} | {m.gear_ratio**2 * (m.rotor_inertia + m.gear_inertia):.2e} |"
+            f"{m.stall_torque:.3f} | {m.no_load_speed:.2f} | "
+            f"{m.gear_ratio**2 * (m.rotor_inertia + m.gear_inertia):.2e} |"
         )
     table = "\n".join(rows)
     return f"""# mighty: Drake model (generated)

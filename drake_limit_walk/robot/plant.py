@@ -18,8 +18,8 @@ Decisions (see also ``docs/robot.md``):
 
 
 import dataclasses as dc
-import typing
 import os
+import typing
 from pathlib import Path
 
 import numpy as np

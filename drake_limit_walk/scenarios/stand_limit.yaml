@@ -5,7 +5,7 @@ controller: walking
 duration: 5.0
 initial_com_height: 0.27
 walking:
-  integrator: bounded
-  mitigation: gap
+  integrator: {mode: bounded}
+  mitigation: {mode: gap}
   schedule:
   - {start: 0.0, refz: 0.30}

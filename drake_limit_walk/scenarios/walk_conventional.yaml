@@ -5,8 +5,8 @@ controller: walking
 duration: 10.0
 initial_com_height: 0.27
 walking:
-  integrator: naive
-  mitigation: none
-  gap_scaled_com_weight: false
+  integrator: {mode: naive}
+  mitigation: {mode: none}
+  task_weights: {gap_scaling: false}
   schedule:
   - {start: 0.0, vx: 0.1, refz: 0.30}

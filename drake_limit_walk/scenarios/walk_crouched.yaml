@@ -5,7 +5,7 @@ controller: walking
 duration: 10.0
 initial_com_height: 0.24
 walking:
-  integrator: bounded
-  mitigation: gap
+  integrator: {mode: bounded}
+  mitigation: {mode: gap}
   schedule:
   - {start: 0.0, vx: 0.1, refz: 0.20}

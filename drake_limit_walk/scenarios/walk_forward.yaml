@@ -5,8 +5,8 @@ controller: walking
 duration: 10.0
 initial_com_height: 0.27
 walking:
-  integrator: bounded
-  mitigation: gap
+  integrator: {mode: bounded}
+  mitigation: {mode: gap}
   ik: {foot_task: corners}
   schedule:
   - {start: 0.0, vx: 0.1, refz: 0.30}

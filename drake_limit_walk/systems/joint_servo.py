@@ -43,6 +43,9 @@ class JointServoConfig:
     overrides: dict[str, list[float]] = dc.field(default_factory=dict)
     # Apply the motors' torque limits (stall and back-EMF). Off only for diagnosis.
     motor_limits: bool = True
+    # Walking loop: feed the IK's joint velocities (q_d change per period) to the D term, so the
+    # damping does not resist the commanded motion (ours; the hold diagram has none to feed).
+    velocity_feedforward: bool = True
 
     def validate(self, joint_names: list[str] | None = None) -> None:
         for name, value in (("kp", self.kp), ("kd", self.kd)):

@@ -63,8 +63,23 @@ class PrioritizedIK(LeafSystem):
         initial_positions: np.ndarray,
         actuated_joint_names: list[str],
         offset: float = 0.0,
+        recompute_body_speed: float = 0.0,
     ):
+        """
+        Args:
+            plant: the kinematic plant; config: the IK's settings.
+            period: the tick [s]; offset: of the periodic update [s].
+            initial_positions: the warm start before the initialization solve.
+            actuated_joint_names: the order of ``desired_joint_positions``.
+            recompute_body_speed: the "recompute" baseline (the paper's Tanaka et al. [6]): if
+                a tick's solution moves the torso faster than this [m/s], the COM target is
+                pulled back towards the previous achieved COM and the IK is solved again
+                (`VelocityMitigationConfig.recompute_body_speed`); 0 disables it.
+        """
         super().__init__()
+        if not np.isfinite(recompute_body_speed) or recompute_body_speed < 0:
+            raise ValueError(f"recompute_body_speed={recompute_body_speed!r} must be >= 0 [m/s]")
+        self._recompute_body_speed = recompute_body_speed
         if not np.isfinite(period) or period <= 0:
             raise ValueError(f"IK period={period!r} must be a positive number of seconds")
         self._period = period
@@ -82,10 +97,14 @@ class PrioritizedIK(LeafSystem):
         self._q_state = self.DeclareDiscreteState(q0)
         # The previous tick's solution, for the joint-velocity feed-forward.
         self._q_prev_state = self.DeclareDiscreteState(q0)
-        # [iterations, residuals (5), achieved COM (3), previous achieved COM (3), solves, wall [s]]
+        # What the last solve gave, one discrete-state group each (read by the outputs).
         com0 = self._solver.com_from_q(q0)
-        stats0 = np.concatenate([[0.0], np.zeros(len(TASKS)), com0, com0, [0.0, 0.0]])
-        self._stats_state = self.DeclareDiscreteState(stats0)
+        self._iterations_state = self.DeclareDiscreteState(1)
+        self._residuals_state = self.DeclareDiscreteState(len(TASKS))
+        self._com_state = self.DeclareDiscreteState(com0)  # achieved COM [m]
+        self._com_prev_state = self.DeclareDiscreteState(com0)  # the previous tick's [m]
+        self._solves_state = self.DeclareDiscreteState(1)
+        self._wall_state = self.DeclareDiscreteState(1)  # [s]
         # Multiplier-mode accumulators of the foot rows (warm-started across ticks).
         self._multiplier_state = self.DeclareDiscreteState(np.zeros(self._solver.num_multipliers))
         self.DeclarePeriodicDiscreteUpdateEvent(period, offset, self._update)
@@ -100,38 +119,25 @@ class PrioritizedIK(LeafSystem):
                                    self.discrete_state_ticket(self._q_prev_state)},
         )
         self.DeclareStateOutputPort("ik_positions", self._q_state)
+        self.DeclareStateOutputPort("achieved_com_position", self._com_state)
         self.DeclareVectorOutputPort(
-            "achieved_com_position", 3, lambda c, o: o.SetFromVector(self._stats(c)[6:9]),
-            prerequisites_of_calc={self.discrete_state_ticket(self._stats_state)},
+            "achieved_com_velocity", 3, self._calc_com_velocity,
+            prerequisites_of_calc={self.discrete_state_ticket(self._com_state),
+                                   self.discrete_state_ticket(self._com_prev_state)},
         )
-        self.DeclareVectorOutputPort(
-            "achieved_com_velocity", 3,
-            lambda c, o: o.SetFromVector((self._stats(c)[6:9] - self._stats(c)[9:12]) / self._period),
-            prerequisites_of_calc={self.discrete_state_ticket(self._stats_state)},
-        )
-        self.DeclareVectorOutputPort(
-            "ik_solves", 1, lambda c, o: o.SetFromVector(self._stats(c)[12:13]),
-            prerequisites_of_calc={self.discrete_state_ticket(self._stats_state)},
-        )
-        self.DeclareVectorOutputPort(
-            "ik_wall_time", 1, lambda c, o: o.SetFromVector(self._stats(c)[13:14]),
-            prerequisites_of_calc={self.discrete_state_ticket(self._stats_state)},
-        )
-        self.DeclareVectorOutputPort(
-            "task_residuals", len(TASKS), lambda c, o: o.SetFromVector(self._stats(c)[1:6]),
-            prerequisites_of_calc={self.discrete_state_ticket(self._stats_state)},
-        )
-        self.DeclareVectorOutputPort(
-            "ik_iterations", 1, lambda c, o: o.SetFromVector(self._stats(c)[0:1]),
-            prerequisites_of_calc={self.discrete_state_ticket(self._stats_state)},
-        )
+        self.DeclareStateOutputPort("ik_solves", self._solves_state)
+        self.DeclareStateOutputPort("ik_wall_time", self._wall_state)
+        self.DeclareStateOutputPort("task_residuals", self._residuals_state)
+        self.DeclareStateOutputPort("ik_iterations", self._iterations_state)
 
     @property
     def solver(self) -> PrioritizedIkSolver:
         return self._solver
 
-    def _stats(self, context: Context) -> np.ndarray:
-        return context.get_discrete_state(self._stats_state).value()
+    def _calc_com_velocity(self, context: Context, output: BasicVector) -> None:
+        com = context.get_discrete_state(self._com_state).value()
+        com_prev = context.get_discrete_state(self._com_prev_state).value()
+        output.SetFromVector((com - com_prev) / self._period)
 
     def _targets(self, context: Context) -> tuple[IkTargets, np.ndarray]:
         com = self._com.Eval(context)
@@ -155,8 +161,7 @@ class PrioritizedIK(LeafSystem):
     ) -> None:
         targets, weights = self._targets(context)
         q_prev = context.get_discrete_state(self._q_state).value()
-        stats = self._stats(context)
-        com_prev = stats[6:9]
+        com_prev = context.get_discrete_state(self._com_state).value()
         multipliers = None
         if self._config.warm_start_multipliers:
             multipliers = context.get_discrete_state(self._multiplier_state).value()
@@ -165,7 +170,7 @@ class PrioritizedIK(LeafSystem):
             q_prev, targets, weights, max_iterations=iterations, dt=dt, multipliers=multipliers
         )
         solves, iterations_used = 1, result.iterations
-        limit = self._config.recompute_body_speed
+        limit = self._recompute_body_speed
         if dt is not None and limit > 0:
             # Tanaka et al.'s baseline: too fast a torso -> an intermediate COM target, solve again.
             solver = self._solver
@@ -185,11 +190,12 @@ class PrioritizedIK(LeafSystem):
         discrete_state.set_value(self._q_state, result.q)
         if result.multipliers.size == self._solver.num_multipliers:
             discrete_state.set_value(self._multiplier_state, result.multipliers)
-        previous = com_prev if dt is not None else result.com
-        discrete_state.set_value(
-            self._stats_state,
-            np.concatenate([[iterations_used], result.residuals, result.com, previous, [solves, wall]]),
-        )
+        discrete_state.set_value(self._com_prev_state, com_prev if dt is not None else result.com)
+        discrete_state.set_value(self._com_state, result.com)
+        discrete_state.set_value(self._iterations_state, [iterations_used])
+        discrete_state.set_value(self._residuals_state, result.residuals)
+        discrete_state.set_value(self._solves_state, [solves])
+        discrete_state.set_value(self._wall_state, [wall])
 
     def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
         self._solve(context, discrete_state, None, self._period)

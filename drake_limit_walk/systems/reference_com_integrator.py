@@ -21,7 +21,8 @@ The outputs read the state only (no algebraic loop through the IK). Which "actua
 (the IK's achieved COM or the measured one) is the diagram's choice (`WalkingConfig.actual_com`).
 """
 
-from __future__ import annotations
+
+import dataclasses as dc
 
 import numpy as np
 from pydrake.systems.framework import Context, DiscreteValues, LeafSystem
@@ -29,6 +30,19 @@ from pydrake.systems.framework import Context, DiscreteValues, LeafSystem
 from drake_limit_walk.math.com_zmp import GRAVITY, com_acceleration
 
 INTEGRATOR_MODES = ("naive", "bounded")
+
+
+@dc.dataclass
+class ReferenceComIntegratorConfig:
+    """Settings of the reference COM integrator (eqs. 8-9)."""
+
+    # "naive" (integrates its own state dp, dv: the conventional method) | "bounded" (restarts
+    # every tick from the actual COM p, v: eq. 9).
+    mode: str = "bounded"
+
+    def validate(self) -> None:
+        if self.mode not in INTEGRATOR_MODES:
+            raise ValueError(f"integrator.mode={self.mode!r} is not one of {INTEGRATOR_MODES}")
 
 
 class ReferenceComIntegrator(LeafSystem):
@@ -44,11 +58,21 @@ class ReferenceComIntegrator(LeafSystem):
         desired_com_velocity: dv[k] [m/s] (state).
     """
 
-    def __init__(self, mode: str, *, mass: float, period: float, initial_com: np.ndarray,
-                 offset: float = 0.0, gravity: float = GRAVITY):
+    def __init__(self, config: ReferenceComIntegratorConfig | str | None = None, *, mass: float,
+                 period: float, initial_com: np.ndarray, offset: float = 0.0,
+                 gravity: float = GRAVITY):
+        """
+        Args:
+            config: the settings (a mode string is accepted for short: "naive" | "bounded").
+            mass: the robot's mass [kg]; period: the tick [s]; initial_com: dp[0] [m];
+            offset: of the periodic update [s]; gravity [m/s^2].
+        """
         super().__init__()
-        if mode not in INTEGRATOR_MODES:
-            raise ValueError(f"integrator={mode!r} is not one of {INTEGRATOR_MODES}")
+        if isinstance(config, str):
+            config = ReferenceComIntegratorConfig(mode=config)
+        self.config = config or ReferenceComIntegratorConfig()
+        self.config.validate()
+        mode = self.config.mode
         if not period > 0:
             raise ValueError(f"integrator period={period!r} must be positive")
         self.mode, self.mass, self.period, self.gravity = mode, mass, period, gravity

@@ -16,10 +16,26 @@ task_weights = [w_left, w_right, w_com, w_torso, w_posture] (`ik_solver.TASKS`).
 Stateless, direct feedthrough.
 """
 
-from __future__ import annotations
+
+import dataclasses as dc
 
 import numpy as np
 from pydrake.systems.framework import BasicVector, Context, LeafSystem
+
+
+@dc.dataclass
+class TaskWeightSchedulerConfig:
+    """Settings of the low-priority weight manipulation (the paper's technique 3)."""
+
+    # Scale the COM weight down by (eps / |gap|)^2 when the gap exceeds eps.
+    gap_scaling: bool = True
+    # The gap threshold eps [m] (ours).
+    gap_epsilon: float = 0.005
+
+    def validate(self) -> None:
+        if not np.isfinite(self.gap_epsilon) or self.gap_epsilon <= 0:
+            raise ValueError(f"task_weights.gap_epsilon={self.gap_epsilon!r} must be a positive "
+                             "number [m]")
 
 
 class TaskWeightScheduler(LeafSystem):
@@ -33,13 +49,22 @@ class TaskWeightScheduler(LeafSystem):
         task_weights: (left_foot, right_foot, com, torso, posture).
     """
 
-    def __init__(self, *, foot_weight: float, com_weight: float, torso_weight: float,
-                 posture_weight: float, gap_scaling: bool, gap_epsilon: float):
+    def __init__(self, config: TaskWeightSchedulerConfig | None = None, *,
+                 base_weights: np.ndarray):
+        """
+        Args:
+            config: the settings.
+            base_weights: the IK's default weights (left foot, right foot, com, torso, posture),
+                `IkConfig.default_weights()`; the feet use the left one.
+        """
         super().__init__()
-        if gap_scaling and not gap_epsilon > 0:
-            raise ValueError(f"gap_epsilon={gap_epsilon!r} must be positive [m]")
-        self._w = (foot_weight, com_weight, torso_weight, posture_weight)
-        self.gap_scaling, self.gap_epsilon = gap_scaling, gap_epsilon
+        self.config = config or TaskWeightSchedulerConfig()
+        self.config.validate()
+        w = np.asarray(base_weights, float)
+        if w.shape != (5,) or not np.all(np.isfinite(w)) or np.any(w < 0):
+            raise ValueError(f"base_weights={w.tolist()} must be 5 finite numbers >= 0")
+        self._w = (w[0], w[2], w[3], w[4])
+        self.gap_scaling, self.gap_epsilon = self.config.gap_scaling, self.config.gap_epsilon
         self._feet = self.DeclareVectorInputPort("foot_contact_weights", 2)
         self._dp = self.DeclareVectorInputPort("desired_com_position", 3)
         self._p = self.DeclareVectorInputPort("actual_com_position", 3)

@@ -20,8 +20,9 @@ closes that loop at the ankles, the classic ankle strategy, without touching the
     roll:  the single stance foot's ankle_abduction += (k_roll e_x + d_roll w_x) (left), -= (right)
 
 (signs checked in the tests: with the sole fixed, +d of ankle flexion turns the torso by +d about
-+y; +d of the left ankle abduction turns it by -d about +x, of the right by +d). Roll is corrected in single support only: with both feet down, rolling both
-ankles alone would fight the closed chain. Corrections are clipped to ``max_correction``.
++y; +d of the left ankle abduction turns it by -d about +x, of the right by +d). Roll is
+corrected in single support only: with both feet down, rolling both ankles alone would fight
+the closed chain. Corrections are clipped to ``max_correction``.
 Disabled, it passes q_d through.
 
 It runs at the control rate: every period (after the IK's update) it stores the corrected q_d in

@@ -26,12 +26,44 @@ The output is direct feedthrough of the current desired COM (from the integrator
 this block's state; the state update stores dp[k-1] for the next tick.
 """
 
-from __future__ import annotations
+
+import dataclasses as dc
 
 import numpy as np
 from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
 
 MITIGATION_MODES = ("none", "gap", "recompute")
+PREVIOUS_MODES = ("mitigated", "raw")
+
+
+@dc.dataclass
+class VelocityMitigationConfig:
+    """Settings of the velocity mitigation (eqs. 10-12) and of its baseline."""
+
+    # "none" | "gap" (eqs. 10-12) | "recompute" (the IK solved again: the baseline of the
+    # paper's Tanaka et al. [6]; the `PrioritizedIK` block does it, this block passes dp through).
+    mode: str = "gap"
+    # Gap threshold eps_e of eqs. 11-12 [m] (ours: about 0.4 m/s times the 5 ms period).
+    epsilon: float = 0.002
+    # What dp[k-1] of eq. 10 is: "mitigated" (the target the IK got) | "raw" (the integrator's).
+    previous: str = "mitigated"
+    # "recompute": torso speed above which the IK is solved again [m/s] (ours).
+    recompute_body_speed: float = 0.4
+    # Below this gap norm the direction of eq. 12 is undefined and its gap term is dropped [m]
+    # (ours).
+    guard: float = 1e-9
+
+    def validate(self) -> None:
+        if self.mode not in MITIGATION_MODES:
+            raise ValueError(f"mitigation.mode={self.mode!r} is not one of {MITIGATION_MODES}")
+        if self.previous not in PREVIOUS_MODES:
+            raise ValueError(f"mitigation.previous={self.previous!r} is not one of {PREVIOUS_MODES}")
+        for name in ("epsilon", "recompute_body_speed"):
+            value = getattr(self, name)
+            if not np.isfinite(value) or value <= 0:
+                raise ValueError(f"mitigation.{name}={value!r} must be a positive number")
+        if not np.isfinite(self.guard) or self.guard < 0:
+            raise ValueError(f"mitigation.guard={self.guard!r} must be a finite number >= 0")
 
 
 def mitigate(dp: np.ndarray, dp_prev: np.ndarray, p_prev: np.ndarray, eps: float,
@@ -58,16 +90,19 @@ class VelocityMitigation(LeafSystem):
         mitigation_active: 1 when eq. 11 triggered this tick, else 0.
     """
 
-    def __init__(self, mode: str, *, period: float, epsilon: float, guard: float = 1e-9,
-                 previous: str = "mitigated", offset: float = 0.0, initial_com=None):
+    def __init__(self, config: VelocityMitigationConfig | None = None, *, period: float,
+                 offset: float = 0.0, initial_com=None):
+        """
+        Args:
+            config: the settings ("recompute" acts as "none" here).
+            period: the tick [s]; offset: of the periodic update [s].
+            initial_com: dp[-1] before the initialization event sets it [m].
+        """
         super().__init__()
-        if mode not in MITIGATION_MODES:
-            raise ValueError(f"mitigation={mode!r} is not one of {MITIGATION_MODES}")
-        if previous not in ("mitigated", "raw"):
-            raise ValueError(f"mitigation previous={previous!r} is not one of ('mitigated', 'raw')")
-        if not epsilon > 0:
-            raise ValueError(f"mitigation epsilon={epsilon!r} must be positive [m]")
-        self.mode, self.epsilon, self.guard, self.previous = mode, epsilon, guard, previous
+        self.config = config or VelocityMitigationConfig()
+        self.config.validate()
+        c = self.config
+        self.mode, self.epsilon, self.guard, self.previous = c.mode, c.epsilon, c.guard, c.previous
         self._dp = self.DeclareVectorInputPort("desired_com_position", 3)
         self._p = self.DeclareVectorInputPort("actual_com_position", 3)
         init = np.zeros(3) if initial_com is None else np.asarray(initial_com, float)

@@ -37,6 +37,7 @@ import dataclasses as dc
 import math
 
 import numpy as np
+from pydrake.common.containers import namedview
 from pydrake.common.value import AbstractValue
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import Context, DiscreteValues, LeafSystem, ValueProducer
@@ -44,22 +45,39 @@ from pydrake.systems.framework import Context, DiscreteValues, LeafSystem, Value
 from drake_limit_walk.math import com_zmp
 from drake_limit_walk.robot.plant import SIDES, corner_frame_names, sole_frame_name
 
-# Discrete-state layout.
-S_SUPPORT = 0  # +1: left foot supports (right swings); -1: right supports; 0: double support
-S_SWING = 1  # 1 while a foot swings
-S_PHASE = 2  # swing phase of the last update
-S_STEPS = 3  # completed swings
-S_CX, S_CY = 4, 5  # reference point c (world): lateral centre and standing x reference
-S_HEADING = 6  # psi [rad]
-S_WALKING = 7  # 1 while the command asks to walk
-S_T_SWITCH = 8  # time of the last lift-off or touchdown [s]
-S_SWING0 = 9  # 9..11: swing start (x, y, yaw) of the swing foot, world
-S_FEET = 12  # 12..19: landed foot targets (x, y, z, yaw) left then right, world (sole frames)
-S_RAMP = 20  # 20..23: per foot (weight at the switch, switch time)
-S_KICK = 24  # 1: apply the lateral start-up kick on the next update
-S_TARGET = 25  # 25..27: the swing foot's landing target (x, y, yaw), world, rate-limited
-S_STOPPING = 28  # 1 from a stop command until the next touchdown
-STATE_SIZE = 29
+# The discrete state, by name (Drake's namedview: attribute access on the state vector).
+SteppingState = namedview("SteppingState", [
+    "support",  # +1: left foot supports (right swings); -1: right supports; 0: double support
+    "swing",  # 1 while a foot swings
+    "phase",  # swing phase of the last update
+    "steps",  # completed swings
+    "c_x", "c_y",  # reference point c (world): lateral centre and standing x reference [m]
+    "heading",  # psi [rad]
+    "walking",  # 1 while the command asks to walk
+    "t_switch",  # time of the last lift-off or touchdown [s]
+    "swing0_x", "swing0_y", "swing0_yaw",  # swing start of the swing foot, world [m, rad]
+    # Landed foot targets (sole frames), world [m, rad].
+    "left_x", "left_y", "left_z", "left_yaw", "right_x", "right_y", "right_z", "right_yaw",
+    # Per foot: the weight at the last switch and the switch time [s] (contact ramps).
+    "left_ramp_weight", "left_ramp_time", "right_ramp_weight", "right_ramp_time",
+    "kick",  # 1: apply the lateral start-up kick on the next update
+    "target_x", "target_y", "target_yaw",  # the swing foot's landing target, rate-limited
+    "stopping",  # 1 from a stop command until the next touchdown
+])
+
+
+def _fields(first: str, last: str) -> slice:
+    names = SteppingState.get_fields()
+    return slice(names.index(first), names.index(last) + 1)
+
+
+_C = _fields("c_x", "c_y")
+_SWING0 = _fields("swing0_x", "swing0_yaw")
+_FEET = _fields("left_x", "right_yaw")
+_FOOT = (_fields("left_x", "left_yaw"), _fields("right_x", "right_yaw"))
+_RAMP_WEIGHT = ("left_ramp_weight", "right_ramp_weight")
+_RAMP_TIME = ("left_ramp_time", "right_ramp_time")
+_TARGET = _fields("target_x", "target_yaw")
 
 
 @dc.dataclass
@@ -120,6 +138,37 @@ class WalkingControllerConfig:
             raise ValueError(f"controller.swing_foot_weight={self.swing_foot_weight!r} must be in [0, 1]")
 
 
+@dc.dataclass
+class ControllerPlan:
+    """What the controller outputs at one instant, and what its state update needs."""
+
+    fz: float = 0.0  # vertical force, clamped >= 0 [N]
+    zeta: float = 0.0  # the COM-ZMP model's natural frequency [1/s]
+    designed_zmp: np.ndarray = dc.field(default_factory=lambda: np.zeros(3))  # before projection
+    zmp: np.ndarray = dc.field(default_factory=lambda: np.zeros(3))  # projected into S [m]
+    outside: bool = False  # the designed ZMP was outside S
+    bounds: np.ndarray = dc.field(default_factory=lambda: np.zeros(4))  # S's x, y ranges [m]
+    walking: bool = False  # walking laws on (commanded or stopping)
+    commanded: bool = False  # a non-zero velocity command
+    stopping: bool = False  # finishing the last step after a stop command
+    eta: float = 0.0  # the lateral oscillator's morphing variable
+    # Per support side (+1 left, -1 right): (phase estimate, remaining phase) or None.
+    phase_info: dict = dc.field(default_factory=dict)
+    omega: float = 0.0  # the lateral oscillation frequency [1/s]
+    R: np.ndarray = dc.field(default_factory=lambda: np.eye(2))  # heading rotation (xy)
+    p_H: np.ndarray = dc.field(default_factory=lambda: np.zeros(2))  # COM xy, heading frame
+    v_H: np.ndarray = dc.field(default_factory=lambda: np.zeros(2))  # COM velocity xy, heading
+    c_H: np.ndarray = dc.field(default_factory=lambda: np.zeros(2))  # reference point, heading
+    command: np.ndarray = dc.field(default_factory=lambda: np.zeros(4))  # as applied
+    # The swing foot's landing estimate (x, y, yaw), world; None when no foot swings.
+    landing_estimate: np.ndarray | None = None
+    phase: float = 0.0  # the swing phase in use
+    feet: np.ndarray = dc.field(default_factory=lambda: np.zeros(12))  # foot pose targets
+    torso: np.ndarray = dc.field(default_factory=lambda: np.zeros(3))  # torso rpy target
+    weights: np.ndarray = dc.field(default_factory=lambda: np.ones(2))  # foot contact weights
+    stepping: np.ndarray = dc.field(default_factory=lambda: np.zeros(8))  # see stepping_state
+
+
 def _rot(psi: float) -> np.ndarray:
     c, s = math.cos(psi), math.sin(psi)
     return np.array([[c, -s], [s, c]])
@@ -177,40 +226,41 @@ class WalkingController(LeafSystem):
         self.sole_center = corners[0].mean(axis=0)[:2]  # in the sole frame (same for both)
         self.sole_half_width = float(np.ptp(corners[0][:, 1]) / 2)
         feet = np.asarray(initial_foot_poses, float).reshape(2, 6)
-        x0 = np.zeros(STATE_SIZE)
+        x0 = SteppingState.Zero()
         for i in range(2):
-            x0[S_FEET + 4 * i : S_FEET + 4 * i + 4] = [feet[i, 0], feet[i, 1], feet[i, 2], feet[i, 5]]
-            x0[S_RAMP + 2 * i] = 1.0
-        x0[S_T_SWITCH] = -1.0
-        x0[S_HEADING] = 0.5 * (feet[0, 5] + feet[1, 5])
+            x0[_FOOT[i]] = [feet[i, 0], feet[i, 1], feet[i, 2], feet[i, 5]]
+            setattr(x0, _RAMP_WEIGHT[i], 1.0)
+        x0.t_switch = -1.0
+        x0.heading = 0.5 * (feet[0, 5] + feet[1, 5])
         c = self._feet_centre(x0)
-        x0[S_CX], x0[S_CY] = c
-        self._x0 = x0
+        x0.c_x, x0.c_y = c
         self._command = self.DeclareVectorInputPort("walking_command", 4)
         self._p = self.DeclareVectorInputPort("actual_com_position", 3)
         self._v = self.DeclareVectorInputPort("actual_com_velocity", 3)
         self._corners = self.DeclareVectorInputPort("sole_corner_positions", 24)
         self._contact = self.DeclareVectorInputPort("sole_corner_contact", 8)
-        self._state = self.DeclareDiscreteState(x0)
+        self._state = self.DeclareDiscreteState(x0[:])
         self.DeclarePeriodicDiscreteUpdateEvent(period, offset, self._update)
         # The plan depends on the inputs and the stepping state. Not on time as such: the contact
         # ramps read the time at which the plan is computed, and the plan is recomputed whenever
         # an input or the state changes (every tick), so within one tick the stages reuse it
         # (measured: 2 evaluations per tick instead of 4, 15 % of a walking run).
         self._plan = self.DeclareCacheEntry(
-            "plan", ValueProducer(allocate=lambda: AbstractValue.Make(dict()), calc=self._calc_plan),
+            "plan", ValueProducer(allocate=lambda: AbstractValue.Make(ControllerPlan()),
+                                  calc=self._calc_plan),
             {self.all_input_ports_ticket(), self.all_state_ticket()})
         t = {self._plan.ticket()}
-        self.DeclareVectorOutputPort("zmp", 3, lambda c, o: o.SetFromVector(self._get(c, "zmp")), t)
-        self.DeclareVectorOutputPort("designed_zmp", 3, lambda c, o: o.SetFromVector(self._get(c, "designed_zmp")), t)
-        self.DeclareVectorOutputPort("vertical_force", 1, lambda c, o: o.SetFromVector([self._get(c, "fz")]), t)
+        self.DeclareVectorOutputPort("zmp", 3, lambda c, o: o.SetFromVector(self._plan.Eval(c).zmp), t)
         self.DeclareVectorOutputPort(
-            "zmp_outside_support", 1, lambda c, o: o.SetFromVector([float(self._get(c, "outside"))]), t)
-        self.DeclareVectorOutputPort("support_bounds", 4, lambda c, o: o.SetFromVector(self._get(c, "bounds")), t)
-        self.DeclareVectorOutputPort("desired_foot_poses", 12, lambda c, o: o.SetFromVector(self._get(c, "feet")), t)
-        self.DeclareVectorOutputPort("desired_torso_rpy", 3, lambda c, o: o.SetFromVector(self._get(c, "torso")), t)
+            "designed_zmp", 3, lambda c, o: o.SetFromVector(self._plan.Eval(c).designed_zmp), t)
+        self.DeclareVectorOutputPort("vertical_force", 1, lambda c, o: o.SetFromVector([self._plan.Eval(c).fz]), t)
         self.DeclareVectorOutputPort(
-            "foot_contact_weights", 2, lambda c, o: o.SetFromVector(self._get(c, "weights")), t)
+            "zmp_outside_support", 1, lambda c, o: o.SetFromVector([float(self._plan.Eval(c).outside)]), t)
+        self.DeclareVectorOutputPort("support_bounds", 4, lambda c, o: o.SetFromVector(self._plan.Eval(c).bounds), t)
+        self.DeclareVectorOutputPort("desired_foot_poses", 12, lambda c, o: o.SetFromVector(self._plan.Eval(c).feet), t)
+        self.DeclareVectorOutputPort("desired_torso_rpy", 3, lambda c, o: o.SetFromVector(self._plan.Eval(c).torso), t)
+        self.DeclareVectorOutputPort(
+            "foot_contact_weights", 2, lambda c, o: o.SetFromVector(self._plan.Eval(c).weights), t)
         self.DeclareVectorOutputPort(
             "stepping_state", 8, lambda c, o: o.SetFromVector(self.stepping_vector(
                 c.get_discrete_state(self._state).value())),
@@ -220,19 +270,17 @@ class WalkingController(LeafSystem):
     @staticmethod
     def stepping_vector(x: np.ndarray) -> np.ndarray:
         """[support side, swing, phase, steps, heading, c_x, c_y, walking] from the state."""
-        return np.array([x[S_SUPPORT], x[S_SWING], x[S_PHASE], x[S_STEPS], x[S_HEADING],
-                         x[S_CX], x[S_CY], x[S_WALKING]])
+        x = SteppingState(x)
+        return np.array([x.support, x.swing, x.phase, x.steps, x.heading,
+                         x.c_x, x.c_y, x.walking])
 
     def _feet_centre(self, x: np.ndarray) -> np.ndarray:
         """Middle of the two sole centres (world xy) for the landed foot targets in x."""
         pts = []
         for i in range(2):
-            fx, fy, _, yaw = x[S_FEET + 4 * i : S_FEET + 4 * i + 4]
+            fx, fy, _, yaw = x[_FOOT[i]]
             pts.append(np.array([fx, fy]) + _rot(yaw) @ self.sole_center)
         return 0.5 * (pts[0] + pts[1])
-
-    def _get(self, context: Context, key: str):
-        return self._plan.Eval(context)[key]
 
     def _calc_plan(self, context: Context, value: AbstractValue) -> None:
         value.set_value(self.plan(
@@ -246,24 +294,31 @@ class WalkingController(LeafSystem):
         ))
 
     def plan(self, t: float, x: np.ndarray, command: np.ndarray, p: np.ndarray, v: np.ndarray,
-             corners: np.ndarray, contact: np.ndarray) -> dict:
-        """Everything the controller outputs at time t, and what the state update needs."""
+             corners: np.ndarray, contact: np.ndarray) -> ControllerPlan:
+        """Everything the controller outputs at time t, and what the state update needs.
+
+        Args:
+            t: time [s]; x: the stepping state (`SteppingState` layout); command: walking_command;
+            p, v: the actual COM state [m, m/s]; corners: 8 x 3 sole corners [m];
+            contact: 8 flags.
+        """
         cfg = self.config
+        x = SteppingState(x)
         vx, vy, yaw_rate, refz = command
         if not (np.all(np.isfinite(command)) and refz > 0):
             raise ValueError(f"walking_command={command.tolist()}: must be finite with refz > 0")
         commanded = abs(vx) > 1e-9 or abs(vy) > 1e-9 or abs(yaw_rate) > 1e-9
-        stopping = not commanded and x[S_STOPPING] > 0.5
+        stopping = not commanded and x.stopping > 0.5
         # Stopping keeps the walking laws with zero velocities until the next touchdown: the
         # ZMP sits at the capture point and the last step lands there, so the robot comes to
         # rest over its feet instead of braking against the toes.
         walking = commanded or stopping
         if stopping:
             vx = vy = yaw_rate = 0.0
-        psi = x[S_HEADING]
+        psi = x.heading
         R = _rot(psi)
         p_H, v_H = R.T @ p[:2], R.T @ v[:2]
-        c_H = R.T @ x[S_CX : S_CY + 1]
+        c_H = R.T @ x[_C]
         # Ground height under the robot: the mean height of the corners in contact.
         z_ground = float(corners[contact, 2].mean()) if contact.any() else 0.0
         fz = com_zmp.vertical_force(self.mass, p[2], v[2], refz, cfg.q_z1, cfg.q_z2)
@@ -274,7 +329,7 @@ class WalkingController(LeafSystem):
         rho = 1.0 if walking else 0.0
         y_zmp, eta = com_zmp.lateral_zmp(p_H[1], v_H[1], c_H[1], v_yd, zeta, cfg.q_y1, cfg.q_y2, rho,
                                          cfg.k_r, cfg.foot_distance)
-        if walking and x[S_KICK] > 0.5:
+        if walking and x.kick > 0.5:
             y_zmp -= cfg.start_kick
         designed_H = np.array([x_zmp, y_zmp])
         designed = np.array([*(R @ designed_H), z_ground])
@@ -288,54 +343,54 @@ class WalkingController(LeafSystem):
         omega = zeta * math.sqrt(cfg.q_y1 * cfg.q_y2)
         u = y_zmp - c_H[1]
         w = (1 + cfg.q_y1 * cfg.q_y2) * (v_H[1] - v_yd) / omega
-        feet = x[S_FEET : S_FEET + 8].reshape(2, 4).copy()
+        feet = x[_FEET].reshape(2, 4).copy()
         feet_H_y = [(R.T @ (feet[i, :2] + _rot(feet[i, 3]) @ self.sole_center))[1] for i in range(2)]
-        support = int(x[S_SUPPORT])
-        swinging = x[S_SWING] > 0.5
+        support = int(x.support)
+        swinging = x.swing > 0.5
         phase_info = {}
         for i, side in enumerate((+1, -1)):
             # Offset of this foot's inner edge from the lateral centre, positive.
             u_in = side * (feet_H_y[i] - c_H[1]) - self.sole_half_width
             phase_info[side] = com_zmp.step_phase(u, w, max(u_in, 1e-4), side)
-        plan = dict(fz=fz, zeta=zeta, designed_zmp=designed, zmp=np.array([*zmp_xy, z_ground]),
-                    outside=outside, bounds=bounds, walking=walking, eta=eta, phase_info=phase_info,
-                    omega=omega, R=R, p_H=p_H, v_H=v_H, c_H=c_H,
-                    command=np.array([vx, vy, yaw_rate, refz]), commanded=commanded,
-                    stopping=stopping)
+        plan = ControllerPlan(
+            fz=fz, zeta=zeta, designed_zmp=designed, zmp=np.array([*zmp_xy, z_ground]),
+            outside=outside, bounds=bounds, walking=walking, eta=eta, phase_info=phase_info,
+            omega=omega, R=R, p_H=p_H, v_H=v_H, c_H=c_H,
+            command=np.array([vx, vy, yaw_rate, refz]), commanded=commanded, stopping=stopping)
         # Foot targets: landed feet, and the swing foot along its profile. The swing uses the
         # phase and the landing target of the state (advanced once per tick by next_state); the
         # estimates here feed that update.
-        phase = x[S_PHASE]
+        phase = x.phase
         if swinging:
             info = phase_info[support]
             t_rem = info[1] / omega if info is not None else 0.0
-            plan["landing_estimate"] = self._landing_target(
+            plan.landing_estimate = self._landing_target(
                 x, support, p_H, v_H, c_H, zeta, t_rem, vy if walking else 0.0,
                 yaw_rate if walking else 0.0, R)
-        plan["phase"] = phase
+        plan.phase = phase
         poses = np.zeros((2, 6))
         for i in range(2):
             poses[i] = [feet[i, 0], feet[i, 1], feet[i, 2], 0.0, 0.0, feet[i, 3]]
         if swinging:
             j = 0 if support == -1 else 1  # the swinging foot
-            x0 = x[S_SWING0 : S_SWING0 + 3]
-            target = x[S_TARGET : S_TARGET + 3]
+            x0 = x[_SWING0]
+            target = x[_TARGET]
             fh, fz_frac = swing_profile(phase)
             xy = x0[:2] + (target[:2] - x0[:2]) * fh
             yaw = x0[2] + (target[2] - x0[2]) * fh
             poses[j] = [xy[0], xy[1], cfg.step_height * fz_frac, 0.0, 0.0, yaw]
-        plan["feet"] = poses.reshape(-1)
-        plan["torso"] = np.array([0.0, 0.0, psi])
+        plan.feet = poses.reshape(-1)
+        plan.torso = np.array([0.0, 0.0, psi])
         weights = np.zeros(2)
         for i in range(2):
             stance = not (swinging and i == (0 if support == -1 else 1))
             target = 1.0 if stance else cfg.swing_foot_weight
-            w_from, t_switch = x[S_RAMP + 2 * i], x[S_RAMP + 2 * i + 1]
+            w_from, t_switch = getattr(x, _RAMP_WEIGHT[i]), getattr(x, _RAMP_TIME[i])
             duration = cfg.contact_ramp_duration if cfg.contact_ramp else 0.0
             weights[i] = ramp(w_from, target, t - t_switch, duration) if t_switch > -1e9 else target
-        plan["weights"] = weights
-        plan["stepping"] = np.array([support, float(swinging), phase, x[S_STEPS], psi,
-                                     x[S_CX], x[S_CY], float(walking)])
+        plan.weights = weights
+        plan.stepping = np.array([support, float(swinging), phase, x.steps, psi,
+                                     x.c_x, x.c_y, float(walking)])
         return plan
 
     def _landing_target(self, x, support, p_H, v_H, c_H, zeta, t_rem, vy, yaw_rate, R) -> np.ndarray:
@@ -344,12 +399,12 @@ class WalkingController(LeafSystem):
         # Capture point at touchdown, along the heading.
         x_star = p_H[0] + v_H[0] * t_rem + v_H[0] / zeta
         i_sup = 0 if support == 1 else 1
-        sup = x[S_FEET + 4 * i_sup : S_FEET + 4 * i_sup + 4]
+        sup = x[_FOOT[i_sup]]
         sup_H = R.T @ (sup[:2] + _rot(sup[3]) @ self.sole_center)
         x_star = float(np.clip(x_star, sup_H[0] - cfg.max_step_length, sup_H[0] + cfg.max_step_length))
         # Lateral: the swing foot lands on its side of the centre, where the centre will be.
         y_star = c_H[1] + vy * t_rem - support * cfg.foot_distance / 2
-        yaw = x[S_HEADING] + yaw_rate * t_rem
+        yaw = x.heading + yaw_rate * t_rem
         centre_W = R @ np.array([x_star, y_star])
         # Sole frame origin = sole centre minus the centre's offset (rotated by the foot yaw).
         origin = centre_W - _rot(yaw) @ self.sole_center
@@ -363,75 +418,76 @@ class WalkingController(LeafSystem):
         discrete_state.set_value(self._state, self.next_state(t, x, plan,
                                                               np.array(self._contact.Eval(context)) > 0.5))
 
-    def next_state(self, t: float, x: np.ndarray, plan: dict, contact: np.ndarray) -> np.ndarray:
+    def next_state(self, t: float, x: np.ndarray, plan: ControllerPlan,
+                   contact: np.ndarray) -> np.ndarray:
         """The stepping state after this tick (lift-off, touchdown, heading, centre)."""
         cfg = self.config
-        x = x.copy()
-        vx, vy, yaw_rate, _ = plan["command"]
-        walking = plan["walking"]
-        was_walking = x[S_WALKING] > 0.5
-        x[S_KICK] = 1.0 if (walking and not was_walking) else 0.0
-        x[S_WALKING] = float(walking)
-        if plan["commanded"]:
-            x[S_STOPPING] = 0.0
-        elif was_walking and not plan["stopping"]:
-            x[S_STOPPING] = 1.0  # the command just stopped: one more touchdown, then stand
+        x = SteppingState(np.array(x, dtype=float))
+        vx, vy, yaw_rate, _ = plan.command
+        walking = plan.walking
+        was_walking = x.walking > 0.5
+        x.kick = 1.0 if (walking and not was_walking) else 0.0
+        x.walking = float(walking)
+        if plan.commanded:
+            x.stopping = 0.0
+        elif was_walking and not plan.stopping:
+            x.stopping = 1.0  # the command just stopped: one more touchdown, then stand
             walking = True
-        R = plan["R"]
+        R = plan.R
         if walking:
-            x[S_HEADING] += yaw_rate * self.period
-            x[S_CX : S_CY + 1] += R @ np.array([vx, vy]) * self.period
-        support = int(x[S_SUPPORT])
-        swinging = x[S_SWING] > 0.5
-        since = t - x[S_T_SWITCH]
+            x.heading += yaw_rate * self.period
+            x[_C] += R @ np.array([vx, vy]) * self.period
+        support = int(x.support)
+        swinging = x.swing > 0.5
+        since = t - x.t_switch
         if swinging:
-            info = plan["phase_info"][support]
+            info = plan.phase_info[support]
             # Monotone, rate-limited phase: the estimate when single support goes on; once the
             # ZMP has left it, run out at the fastest rate so the foot still lands smoothly.
             rate = self.period / cfg.min_swing_time
             estimate = info[0] if info is not None else 1.0
-            x[S_PHASE] = min(max(estimate, x[S_PHASE]), x[S_PHASE] + rate, 1.0)
+            x.phase = min(max(estimate, x.phase), x.phase + rate, 1.0)
             # Landing target: towards the capture-point estimate at a bounded speed.
             step = cfg.max_target_speed * self.period
-            target = x[S_TARGET : S_TARGET + 3]
-            target += np.clip(plan["landing_estimate"] - target, -step, step)
-            x[S_TARGET : S_TARGET + 3] = target
-            if x[S_PHASE] >= 1.0 - 1e-9:
+            target = x[_TARGET]
+            target += np.clip(plan.landing_estimate - target, -step, step)
+            x[_TARGET] = target
+            if x.phase >= 1.0 - 1e-9:
                 j = 0 if support == -1 else 1
-                x[S_FEET + 4 * j : S_FEET + 4 * j + 4] = [target[0], target[1], 0.0, target[2]]
-                x[S_SWING], x[S_SUPPORT], x[S_STEPS] = 0.0, 0.0, x[S_STEPS] + 1
-                x[S_PHASE] = 1.0
-                self._switch_ramp(x, j, plan["weights"][j], t)
-                x[S_T_SWITCH] = t
+                x[_FOOT[j]] = [target[0], target[1], 0.0, target[2]]
+                x.swing, x.support, x.steps = 0.0, 0.0, x.steps + 1
+                x.phase = 1.0
+                self._switch_ramp(x, j, plan.weights[j], t)
+                x.t_switch = t
                 centre = self._feet_centre(x)
                 # Re-anchor the lateral centre between the feet; the standing x too if stopped.
                 c_H = R.T @ centre
-                old_H = R.T @ x[S_CX : S_CY + 1]
-                stop_now = x[S_STOPPING] > 0.5
-                x[S_CX : S_CY + 1] = R @ np.array([c_H[0] if stop_now else old_H[0], c_H[1]])
+                old_H = R.T @ x[_C]
+                stop_now = x.stopping > 0.5
+                x[_C] = R @ np.array([c_H[0] if stop_now else old_H[0], c_H[1]])
                 if stop_now:
-                    x[S_STOPPING] = 0.0
-                    x[S_WALKING] = 0.0
+                    x.stopping = 0.0
+                    x.walking = 0.0
         elif walking and since >= cfg.min_double_support_time:
             for side in (+1, -1):
-                info = plan["phase_info"][side]
+                info = plan.phase_info[side]
                 i_sup, j = (0, 1) if side == 1 else (1, 0)
                 sup_contact = contact[4 * i_sup : 4 * i_sup + 4].any()
                 if info is not None and info[0] < 0.5 and sup_contact:
-                    x[S_SWING], x[S_SUPPORT], x[S_PHASE] = 1.0, float(side), 0.0
-                    foot = x[S_FEET + 4 * j : S_FEET + 4 * j + 4]
-                    x[S_SWING0 : S_SWING0 + 3] = [foot[0], foot[1], foot[3]]
+                    x.swing, x.support, x.phase = 1.0, float(side), 0.0
+                    foot = x[_FOOT[j]]
+                    x[_SWING0] = [foot[0], foot[1], foot[3]]
                     # The landing target starts where the foot is and moves to the estimate.
-                    x[S_TARGET : S_TARGET + 3] = [foot[0], foot[1], foot[3]]
-                    self._switch_ramp(x, j, plan["weights"][j], t)
-                    x[S_T_SWITCH] = t
+                    x[_TARGET] = [foot[0], foot[1], foot[3]]
+                    self._switch_ramp(x, j, plan.weights[j], t)
+                    x.t_switch = t
                     break
-        if x[S_WALKING] < 0.5 and x[S_STOPPING] < 0.5 and x[S_SWING] < 0.5:
+        if x.walking < 0.5 and x.stopping < 0.5 and x.swing < 0.5:
             # Standing: regulate to the middle of the soles.
-            x[S_CX : S_CY + 1] = self._feet_centre(x)
-        return x
+            x[_C] = self._feet_centre(x)
+        return x[:]
 
     @staticmethod
     def _switch_ramp(x: np.ndarray, foot: int, current_weight: float, t: float) -> None:
-        x[S_RAMP + 2 * foot] = current_weight
-        x[S_RAMP + 2 * foot + 1] = t
+        setattr(x, _RAMP_WEIGHT[foot], current_weight)
+        setattr(x, _RAMP_TIME[foot], t)

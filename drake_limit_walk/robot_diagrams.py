@@ -1,0 +1,116 @@
+"""The robot as a swappable sub-diagram: `MakePhysicsRobot` and `MakeIdealRobot`.
+
+As manipulation's ``MakeHardwareStation(hardware=...)``, both builders return a Diagram named
+"robot" with the same measured outputs, so the control loop is wired once:
+
+    desired_joint_positions ──►┌──────────────────────────┐──► state [q; v]
+    desired_joint_velocities ─►│ robot                    │──► measured_com_position, _velocity
+    ik_positions ─────────────►│ (physics: servo + plant; │──► sole_corner_positions, _contact
+                               │  ideal: state = IK)      │──► (physics) sole_corner_normal_forces,
+                               └──────────────────────────┘      non_sole_normal_force
+
+Inputs: the physics robot has a servo, so it takes the joint targets (``desired_joint_positions``
+and the optional feed-forward ``desired_joint_velocities``); the ideal robot has none and takes
+the IK's full solution (``ik_positions``), which becomes its state. Each exports only the
+inputs it uses; `ConnectRobotInputs` connects what the robot has. Outputs: the estimators live
+inside the robot (they read its state), so ``measured_*`` and the sole corners are the same
+ports on both; the contact forces exist on the physics robot only.
+
+Both set the plant's default positions to the standing posture ``q0``, so every fresh context
+starts standing.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from pydrake.geometry import Meshcat
+from pydrake.multibody.plant import MultibodyPlant
+from pydrake.systems.framework import Diagram, DiagramBuilder, OutputPort
+
+from drake_limit_walk.robot.plant import AddMightyPlant, RobotConfig
+from drake_limit_walk.systems.com_state_estimator import ComStateEstimator
+from drake_limit_walk.systems.contact_monitor import ContactMonitor
+from drake_limit_walk.systems.ideal_robot import IdealRobot
+from drake_limit_walk.systems.joint_servo import JointServo, JointServoConfig
+from drake_limit_walk.systems.sole_corner_estimator import SoleCornerEstimator
+
+# The outputs both robots export.
+MEASURED_OUTPUTS = ("state", "measured_com_position", "measured_com_velocity",
+                    "sole_corner_positions", "sole_corner_contact")
+
+
+def _AddEstimators(builder: DiagramBuilder, plant: MultibodyPlant, state: OutputPort, *,
+                   contact_height: float) -> None:
+    """The COM and sole-corner estimators on ``state``, their outputs exported."""
+    estimator = builder.AddNamedSystem("com_state_estimator", ComStateEstimator(plant))
+    builder.Connect(state, estimator.GetInputPort("measured_state"))
+    corners = builder.AddNamedSystem("sole_corner_estimator", SoleCornerEstimator(
+        plant, contact_height=contact_height))
+    builder.Connect(state, corners.GetInputPort("measured_state"))
+    builder.ExportOutput(state, "state")
+    for name in ("measured_com_position", "measured_com_velocity"):
+        builder.ExportOutput(estimator.GetOutputPort(name), name)
+    for name in ("sole_corner_positions", "sole_corner_contact"):
+        builder.ExportOutput(corners.GetOutputPort(name), name)
+
+
+def MakePhysicsRobot(robot: RobotConfig, servo: JointServoConfig, q0: np.ndarray, *,
+                     contact_height: float, meshcat: Meshcat | None = None,
+                     visualizer_publish_period: float = 1.0 / 30) -> Diagram:
+    """mighty in MultibodyPlant with contact, the `JointServo` and the estimators.
+
+    Args:
+        robot: the robot's settings (plant, contact, model).
+        servo: the servo's gains and motor limits.
+        q0: the standing posture (the plant's default positions).
+        contact_height: corner height below which a sole corner is in contact [m].
+        meshcat: optional Meshcat to draw in (the caller binds it to localhost).
+        visualizer_publish_period: Meshcat's publish period [s].
+    """
+    builder = DiagramBuilder()
+    handles = AddMightyPlant(builder, robot, meshcat=meshcat,
+                             visualizer_publish_period=visualizer_publish_period)
+    plant = handles.plant
+    plant.SetDefaultPositions(q0)
+    joint_servo = builder.AddNamedSystem("joint_servo", JointServo(plant, servo))
+    builder.Connect(plant.get_state_output_port(), joint_servo.GetInputPort("measured_state"))
+    builder.Connect(joint_servo.GetOutputPort("actuation"), plant.get_actuation_input_port())
+    for name in ("desired_joint_positions", "desired_joint_velocities"):
+        builder.ExportInput(joint_servo.GetInputPort(name), name)
+    _AddEstimators(builder, plant, plant.get_state_output_port(), contact_height=contact_height)
+    monitor = builder.AddNamedSystem("contact_monitor", ContactMonitor(
+        plant, handles.scene_graph, handles.model_instance))
+    builder.Connect(plant.get_contact_results_output_port(), monitor.GetInputPort("contact_results"))
+    for name in ("sole_corner_normal_forces", "non_sole_normal_force"):
+        builder.ExportOutput(monitor.GetOutputPort(name), name)
+    diagram = builder.Build()
+    diagram.set_name("robot")
+    return diagram
+
+
+def MakeIdealRobot(plant: MultibodyPlant, q0: np.ndarray, *, period: float, offset: float,
+                   contact_height: float) -> Diagram:
+    """The kinematic robot of the paper's simulation: its state is the IK solution.
+
+    Args:
+        plant: a finalized kinematic plant (its default positions are set to ``q0``).
+        q0: the standing posture.
+        period, offset: of the `IdealRobot`'s copy of the IK [s].
+        contact_height: corner height below which a sole corner is in contact [m].
+    """
+    plant.SetDefaultPositions(q0)
+    builder = DiagramBuilder()
+    ideal = builder.AddNamedSystem("ideal_robot", IdealRobot(
+        plant, period=period, offset=offset, initial_positions=q0))
+    builder.ExportInput(ideal.GetInputPort("ik_positions"), "ik_positions")
+    _AddEstimators(builder, plant, ideal.GetOutputPort("state"), contact_height=contact_height)
+    diagram = builder.Build()
+    diagram.set_name("robot")
+    return diagram
+
+
+def ConnectRobotInputs(builder: DiagramBuilder, robot: Diagram, sources: dict[str, OutputPort]) -> None:
+    """Connects each input the robot has from ``sources`` (input name -> output port)."""
+    for name, port in sources.items():
+        if robot.HasInputPort(name):
+            builder.Connect(port, robot.GetInputPort(name))
