@@ -2,7 +2,7 @@
 
 `derived_series(plant, logs)` adds kinematic series computed from the logged plant state:
 sole-corner heights, torso tilt and yaw, knee angles. `compute_metrics` turns the logs into the
-keys of ``docs/architecture.md`` (SI units); a key that does not apply to a run (e.g. the IK's
+keys listed in ``docs/architecture.md`` (SI units); a key that does not apply to a run (e.g. the IK's
 cost in a servo-only run) is ``None`` (``null`` in JSON), never left out.
 """
 
