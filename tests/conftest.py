@@ -27,3 +27,13 @@ def com_height_limits(plant):
     from drake_limit_walk.ik.posture import FindComHeightLimits
 
     return FindComHeightLimits(plant)
+
+
+@pytest.fixture(scope="session")
+def kin():
+    """(plant, standing posture at COM 0.27 m): the small blocks' common set-up."""
+    from drake_limit_walk.ik.posture import SolveStandingPosture
+    from drake_limit_walk.robot.plant import MakeMightyPlant
+
+    plant = MakeMightyPlant()
+    return plant, SolveStandingPosture(plant, 0.27)

@@ -231,15 +231,24 @@ def load_scenario_text(text: str, *, source: str = "<string>") -> Scenario:
         _check_keys(raw or {}, Scenario)
     except ScenarioError as e:
         raise ScenarioError(f"{source}: {e}") from e
+    return _validated(_load_typed(text, source), source)
+
+
+def _load_typed(text: str, where: str, defaults: Scenario | None = None) -> Scenario:
+    """Drake's typed loader; its errors (bad types: RuntimeError, ValueError) on one line."""
     try:
-        scenario = yaml_load_typed(schema=Scenario, data=text)
-    except Exception as e:  # yaml errors, unknown fields (RuntimeError), bad types (ValueError)
-        msg = " ".join(str(e).split())
-        raise ScenarioError(f"{source}: {msg}") from e
+        if defaults is None:
+            return yaml_load_typed(schema=Scenario, data=text)
+        return yaml_load_typed(schema=Scenario, data=text, defaults=defaults)
+    except Exception as e:
+        raise ScenarioError(f"{where}: {' '.join(str(e).split())}") from e
+
+
+def _validated(scenario: Scenario, where: str) -> Scenario:
     try:
         scenario.validate()
     except ScenarioError as e:
-        raise ScenarioError(f"{source}: {e}") from e
+        raise ScenarioError(f"{where}: {e}") from e
     return scenario
 
 
@@ -276,16 +285,8 @@ def apply_overrides(scenario: Scenario, overrides: list[str] | tuple[str, ...], 
             _check_keys(snippet, Scenario)
         except ScenarioError as e:
             raise ScenarioError(f"--set {override!r}: {e}") from e
-        try:
-            result = yaml_load_typed(schema=Scenario, data=yaml.safe_dump(snippet), defaults=result)
-        except Exception as e:  # bad types (RuntimeError, ValueError) from the typed loader
-            msg = " ".join(str(e).split())
-            raise ScenarioError(f"--set {override!r}: {msg}") from e
-    try:
-        result.validate()
-    except ScenarioError as e:
-        raise ScenarioError(f"{source} with --set {' '.join(overrides)}: {e}") from e
-    return result
+        result = _load_typed(yaml.safe_dump(snippet), f"--set {override!r}", defaults=result)
+    return _validated(result, f"{source} with --set {' '.join(overrides)}")
 
 
 def load_scenario(name_or_path: str, overrides: list[str] | tuple[str, ...] = ()) -> Scenario:
