@@ -27,6 +27,8 @@ REPO = HERE.parent
 # The modes measured (the first is the walking loop's default).
 MODES = {
     "multiplier/corners + COM x-y (walking default)": dict(com_horizontal_multiplier=True),
+    "walking default + constant-velocity warm start": dict(com_horizontal_multiplier=True,
+                                                            warm_start_extrapolation=True),
     "multiplier/corners": {},
     "multiplier/attitude": dict(foot_task="attitude"),
     "weighted/corners": dict(priority="weighted"),
@@ -65,14 +67,19 @@ def _worker() -> None:
         sequence.append(IkTargets(feet, np.array([centre[0], y, z])))
     out = {}
     for name, extra in MODES.items():
-        solver = PrioritizedIkSolver(plant, IkConfig(**extra))
-        q, acc = q0, None
+        try:
+            config = IkConfig(**extra)
+        except TypeError:  # a setting this version does not have
+            continue
+        solver = PrioritizedIkSolver(plant, config)
+        q, acc, q_before = q0, None, None
         times, iters, feet, qs = [], [], [], []
         for targets in sequence:
+            extra_args = {"q_previous": q_before} if q_before is not None else {}
             start = time.perf_counter()
-            result = solver.solve(q, targets, dt=dt, multipliers=acc)
+            result = solver.solve(q, targets, dt=dt, multipliers=acc, **extra_args)
             times.append(time.perf_counter() - start)
-            q, acc = result.q, result.multipliers
+            q_before, q, acc = q, result.q, result.multipliers
             iters.append(result.iterations)
             feet.append(float(result.residuals[:2].max()))
             qs.append(q.tolist())
@@ -116,11 +123,13 @@ def main(argv=None) -> None:
     print("| IK mode | version | median ms/tick (spread) | p99 ms/tick | iterations/tick (median, "
           "max) | max foot residual [m] | max joint difference to the other version [rad] |")
     print("|---|---|---|---|---|---|---|")
+    reference_median = None  # the rev's default mode, for modes the rev does not have
     for mode in MODES:
-        q = {k: np.array(v[0][mode]["q"]) for k, v in runs.items()}
-        diff = float(np.abs(q["this"] - q["rev"]).max())
+        have = [k for k in ("rev", "this") if mode in runs[k][0]]
+        q = {k: np.array(runs[k][0][mode]["q"]) for k in have}
+        diff = float(np.abs(q["this"] - q["rev"]).max()) if len(have) == 2 else float("nan")
         medians = {}
-        for key in ("rev", "this"):
+        for key in have:
             t = np.min([r[mode]["times"] for r in runs[key]], axis=0) * 1e3
             per_round = [np.median(r[mode]["times"]) * 1e3 for r in runs[key]]
             it = np.array(runs[key][0][mode]["iterations"])
@@ -128,7 +137,11 @@ def main(argv=None) -> None:
             print(f"| {mode} | {label[key]} | {np.median(t):.3f} ({min(per_round):.3f}..{max(per_round):.3f}) | "
                   f"{np.percentile(t, 99):.3f} | {np.median(it):.0f}, {it.max()} | "
                   f"{max(runs[key][0][mode]['feet']):.2e} | {diff:.1e} |")
-        print(f"| {mode} | ratio this / rev | {medians['this'] / medians['rev']:.2f} | | | | |")
+        ref = medians["rev"] if "rev" in medians else reference_median
+        print(f"| {mode} | ratio this / rev{'' if 'rev' in medians else ' (default mode)'} | "
+              f"{medians['this'] / ref:.2f} | | | | |")
+        if mode == next(iter(MODES)):
+            reference_median = medians["rev"]
 
 
 if __name__ == "__main__":

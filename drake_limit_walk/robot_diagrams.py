@@ -31,7 +31,7 @@ from drake_limit_walk.robot.plant import AddMightyPlant, RobotConfig
 from drake_limit_walk.systems.com_state_estimator import ComStateEstimator
 from drake_limit_walk.systems.contact_monitor import ContactMonitor
 from drake_limit_walk.systems.ideal_robot import IdealRobot
-from drake_limit_walk.systems.joint_servo import JointServo, JointServoConfig
+from drake_limit_walk.systems.joint_servo import ConfigurePlantPd, JointServo, JointServoConfig
 from drake_limit_walk.systems.sole_corner_estimator import SoleCornerEstimator
 
 # The outputs both robots export.
@@ -59,6 +59,10 @@ def MakePhysicsRobot(robot: RobotConfig, servo: JointServoConfig, q0: np.ndarray
                      visualizer_publish_period: float = 1.0 / 30) -> Diagram:
     """mighty in MultibodyPlant with contact, the `JointServo` and the estimators.
 
+    With ``servo.implementation == "plant"`` the servo feeds the plant's desired-state input
+    (the plant's own PD controllers, configured before Finalize); with ``"python"`` it computes
+    the actuation at every plant step.
+
     Args:
         robot: the robot's settings (plant, contact, model).
         servo: the servo's gains and motor limits.
@@ -68,13 +72,19 @@ def MakePhysicsRobot(robot: RobotConfig, servo: JointServoConfig, q0: np.ndarray
         visualizer_publish_period: Meshcat's publish period [s].
     """
     builder = DiagramBuilder()
-    handles = AddMightyPlant(builder, robot, meshcat=meshcat,
-                             visualizer_publish_period=visualizer_publish_period)
+    pd = servo.implementation == "plant"
+    handles = AddMightyPlant(
+        builder, robot, meshcat=meshcat, visualizer_publish_period=visualizer_publish_period,
+        before_finalize=(lambda p, instance: ConfigurePlantPd(p, instance, servo)) if pd else None)
     plant = handles.plant
     plant.SetDefaultPositions(q0)
     joint_servo = builder.AddNamedSystem("joint_servo", JointServo(plant, servo))
-    builder.Connect(plant.get_state_output_port(), joint_servo.GetInputPort("measured_state"))
-    builder.Connect(joint_servo.GetOutputPort("actuation"), plant.get_actuation_input_port())
+    if pd:
+        builder.Connect(joint_servo.GetOutputPort("desired_state"),
+                        plant.get_desired_state_input_port(handles.model_instance))
+    else:
+        builder.Connect(plant.get_state_output_port(), joint_servo.GetInputPort("measured_state"))
+        builder.Connect(joint_servo.GetOutputPort("actuation"), plant.get_actuation_input_port())
     for name in ("desired_joint_positions", "desired_joint_velocities"):
         builder.ExportInput(joint_servo.GetInputPort(name), name)
     _AddEstimators(builder, plant, plant.get_state_output_port(), contact_height=contact_height)

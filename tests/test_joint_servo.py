@@ -126,3 +126,53 @@ def test_knee_step_response_on_a_hanging_robot():
     assert abs(q[-1] - 50.0) < 0.3
     # The motor saturated: the servo never asked more than the stall torque.
     assert np.abs(tau).max() == pytest.approx(servo.stall_torque[i], rel=1e-9)
+
+
+def test_plant_pd_servo_keeps_the_step_response():
+    """servo.implementation="plant": the same knee step through MultibodyPlant's PD controllers
+    (gains kp, kd - b; back-EMF as joint damping b = stall torque / no-load speed).
+
+    Same bounds as the reference test above (rise 50-100 ms, overshoot < 1.5 %, steady error
+    < 0.3 deg), and the two knee trajectories within 1 deg of each other at every millisecond
+    (measured: see the module docstring of joint_servo; only braking beyond stall differs).
+    """
+    from drake_limit_walk.systems.joint_servo import ConfigurePlantPd
+
+    trajectories = {}
+    for implementation in ("python", "plant"):
+        config = JointServoConfig(implementation=implementation)
+        builder = DiagramBuilder()
+        robot = AddMightyPlant(
+            builder, RobotConfig(welded_base_height=0.6),
+            before_finalize=(lambda p, inst: ConfigurePlantPd(p, inst, config))
+            if implementation == "plant" else None)
+        plant = robot.plant
+        names = actuated_joint_names(plant)
+        i = names.index("left_knee_flexion_joint")
+        q_d = nominal_joint_positions(plant)
+        q_d[i] = np.deg2rad(50)
+        servo = builder.AddSystem(JointServo(plant, config))
+        source = builder.AddSystem(ConstantVectorSource(q_d))
+        builder.Connect(source.get_output_port(), servo.GetInputPort("desired_joint_positions"))
+        if implementation == "plant":
+            builder.Connect(servo.GetOutputPort("desired_state"),
+                            plant.get_desired_state_input_port(robot.model_instance))
+        else:
+            builder.Connect(plant.get_state_output_port(), servo.GetInputPort("measured_state"))
+            builder.Connect(servo.GetOutputPort("actuation"), plant.get_actuation_input_port())
+        state_log = LogVectorOutput(plant.get_state_output_port(), builder, 1e-3)
+        diagram = builder.Build()
+        simulator = Simulator(diagram)
+        context = simulator.get_mutable_context()
+        knee = plant.GetJointByName("left_knee_flexion_joint")
+        knee.set_angle(plant.GetMyMutableContextFromRoot(context), np.deg2rad(20))
+        simulator.AdvanceTo(1.0)
+        log = state_log.FindLog(context)
+        trajectories[implementation] = (log.sample_times(), np.rad2deg(log.data()[knee.position_start()]))
+    t, q = trajectories["plant"]
+    r = (q - 20.0) / 30.0
+    rise = t[np.argmax(r >= 0.9)] - t[np.argmax(r >= 0.1)]
+    assert 0.05 < rise < 0.10
+    assert (r.max() - 1.0) * 100 < 1.5
+    assert abs(q[-1] - 50.0) < 0.3
+    assert np.abs(q - trajectories["python"][1]).max() < 1.0

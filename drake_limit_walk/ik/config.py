@@ -38,6 +38,20 @@ class IkConfig:
     # keeps them in its state). False resets them every solve (RoKi's forced cells); then a
     # tick needs ~15 iterations instead of ~3 to bring the feet back within foot_tolerance.
     warm_start_multipliers: bool = True
+    # Warm start at constant velocity: given the tick-before's solution (``q_previous`` of
+    # `PrioritizedIkSolver.solve`), start from q0 + (q0 - q_previous) (legs, base position and
+    # attitude) instead of q0 (ours). Off by default: it halves the iterations of the IK
+    # benchmark, but in walk_forward (physics) it shortened the single supports from ~0.20 s
+    # to ~0.18 s, which moves the scenario's per-stance knee metric (docs/speed.md).
+    warm_start_extrapolation: bool = False
+    # Stop when the next step, predicted with this iteration's Jacobian, is below
+    # step_tolerance (and the feet are met), instead of computing a new Jacobian for a step
+    # that small (ours: saves the last iteration of most ticks).
+    predict_convergence: bool = True
+    # Multiplier mode: also stop when the feet are met and an iteration lowered E by less than
+    # this fraction of E (ours: at the stretched-knee singularity the LM creeps for the whole
+    # iteration cap; the warm start carries the creep on at the next tick). 0: off.
+    energy_stall_fraction: float = 0.01
     # Multiplier mode: a foot whose weight is below this fraction of the larger foot weight
     # (the swing foot, see the contact weights of the walking controller) has no accumulator.
     multiplier_weight_fraction: float = 0.99
@@ -88,7 +102,7 @@ class IkConfig:
         if not isinstance(self.max_iterations, int) or self.max_iterations < 1:
             raise ValueError(f"ik.max_iterations={self.max_iterations!r} must be an integer >= 1")
         for name in ("energy_tolerance", "step_tolerance", "posture_weight",
-                     "attitude_weight_scale", "max_joint_speed"):
+                     "attitude_weight_scale", "max_joint_speed", "energy_stall_fraction"):
             v = getattr(self, name)
             if not np.isfinite(v) or v < 0:
                 raise ValueError(f"ik.{name}={v!r} must be a finite number >= 0")

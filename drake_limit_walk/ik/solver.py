@@ -296,6 +296,7 @@ class PrioritizedIkSolver:
         dt: float | None = None,
         multipliers: np.ndarray | None = None,
         diagnostics: bool = False,
+        q_previous: np.ndarray | None = None,
     ) -> IkResult:
         """Runs the LM iteration from the warm start ``q0``.
 
@@ -309,6 +310,10 @@ class PrioritizedIkSolver:
             multipliers: multiplier mode: the foot-row accumulators to start from (the previous
                 tick's `IkResult.multipliers`); None starts from zero (RoKi's reset per solve).
             diagnostics: also compute `IkResult.sole_tilt` (else None; it costs ~25 us).
+            q_previous: the solution of the tick before ``q0``; with
+                ``config.warm_start_extrapolation`` the iteration starts from the constant-
+                velocity prediction q0 + (q0 - q_previous) (the joint-speed bound, if any, still
+                counts from q0).
         """
         cfg = self.config
         weights = cfg.default_weights() if task_weights is None else np.asarray(task_weights, float)
@@ -317,9 +322,10 @@ class PrioritizedIkSolver:
         n_iter = cfg.max_iterations if max_iterations is None else max_iterations
         q = self.sanitize(q0)
         lower, upper = self.lower, self.upper
+        q_bound_from = q
         if dt is not None and cfg.max_joint_speed > 0:
             bound = cfg.max_joint_speed * dt
-            q_leg0 = q[self._leg_q]
+            q_leg0 = q_bound_from[self._leg_q]
             lower = np.maximum(lower, q_leg0 - bound)
             upper = np.minimum(upper, q_leg0 + bound)
         w = self.row_weights(weights)
@@ -342,6 +348,8 @@ class PrioritizedIkSolver:
             acc = np.asarray(multipliers, float)
             if acc.shape != (len(acc_rows),) or not np.all(np.isfinite(acc)):
                 acc = np.zeros(len(acc_rows))
+        if q_previous is not None and cfg.warm_start_extrapolation:
+            q = self._extrapolate(q, self.sanitize(q_previous), lower, upper)
         self._set_targets(targets)
         e = self._errors(q)
         iterations = 0
@@ -359,7 +367,7 @@ class PrioritizedIkSolver:
             JtW = J.T * w
             H = JtW @ J + (E + cfg.damping) * eye
             g = JtW @ e_eff
-            dv = self._solve_with_limits(H, g, q, lower, upper)
+            dv, free = self._solve_with_limits(H, g, q, lower, upper)
             step = np.abs(dv).max()
             if step > cfg.max_step:
                 dv *= cfg.max_step / step
@@ -371,10 +379,29 @@ class PrioritizedIkSolver:
                 acc = np.where(gains > 0, acc + gains * e[acc_rows], 0.5 * acc)
                 acc = np.clip(acc, -limit, limit)
             # Converged: the step became negligible and (multiplier) the feet are met.
-            if step <= cfg.step_tolerance and (
-                not multiplier or np.abs(e[:n_high]).max() <= cfg.foot_tolerance
-            ):
+            if multiplier and np.abs(e[:n_high]).max() > cfg.foot_tolerance:
+                continue
+            if step <= cfg.step_tolerance:
                 break
+            if multiplier and cfg.energy_stall_fraction > 0:
+                e_eff = e
+                if multiplier:
+                    e_eff = e.copy()
+                    e_eff[acc_rows] += acc
+                if E - 0.5 * float(e_eff @ (w * e_eff)) < cfg.energy_stall_fraction * E:
+                    break
+            if cfg.predict_convergence:
+                # The next step with this iteration's Jacobian (it changes little over a step
+                # this small): if it is negligible too, stop without a new Jacobian.
+                e_eff = e
+                if multiplier:
+                    e_eff = e.copy()
+                    e_eff[acc_rows] += acc
+                E_new = 0.5 * float(e_eff @ (w * e_eff))
+                H += (E_new - E) * eye
+                dv_next = self._solve_free(H, JtW @ e_eff, free)
+                if np.abs(dv_next).max() <= cfg.step_tolerance:
+                    break
         E_final = 0.5 * float(e @ (w * e))
         return IkResult(
             q=q,
@@ -386,16 +413,45 @@ class PrioritizedIkSolver:
             multipliers=acc,
         )
 
+    def _extrapolate(self, q: np.ndarray, q_prev: np.ndarray, lower: np.ndarray,
+                     upper: np.ndarray) -> np.ndarray:
+        """q + (q - q_prev): legs (clipped into [lower, upper]), base position and attitude."""
+        out = q.copy()
+        qb = self._qb
+        quat, quat_prev = q[qb : qb + 4], q_prev[qb : qb + 4]
+        # The base's rotation over the last tick, applied once more: (q q_prev^-1) q.
+        conj = quat_prev * np.array([1.0, -1.0, -1.0, -1.0])
+        turn = quat_multiply(quat, conj)
+        new = quat_multiply(turn, quat)
+        out[qb : qb + 4] = new / math.sqrt(new @ new)
+        out[qb + 4 : qb + 7] = 2.0 * q[qb + 4 : qb + 7] - q_prev[qb + 4 : qb + 7]
+        legs = 2.0 * q[self._leg_q] - q_prev[self._leg_q]
+        out[self._leg_q] = np.minimum(np.maximum(legs, lower), upper)
+        return out
+
+    def _solve_free(self, H: np.ndarray, g: np.ndarray, free: np.ndarray | None) -> np.ndarray:
+        """H dv = g over the free variables (None: all), the others zero."""
+        if free is None:
+            return np.linalg.solve(H, g)
+        dv = np.zeros(self.n_var)
+        idx = np.flatnonzero(free)
+        dv[idx] = np.linalg.solve(H[np.ix_(idx, idx)], g[idx])
+        return dv
+
     def _solve_with_limits(
         self, H: np.ndarray, g: np.ndarray, q: np.ndarray, lower: np.ndarray, upper: np.ndarray
-    ) -> np.ndarray:
-        """Solves H dv = g with leg joints at a bound, stepping outward, held fixed."""
+    ) -> tuple[np.ndarray, np.ndarray | None]:
+        """Solves H dv = g with leg joints at a bound, stepping outward, held fixed.
+
+        Returns:
+            (dv, the free-variable mask; None when every variable is free).
+        """
         dv = np.linalg.solve(H, g)
         q_leg = q[self._leg_q]
         at_lower = q_leg <= lower + 1e-12
         at_upper = q_leg >= upper - 1e-12
         if not (at_lower.any() or at_upper.any()):
-            return dv
+            return dv, None
         free = np.ones(self.n_var, dtype=bool)
         for _ in range(3):
             blocked = (at_lower & (dv[6:] < 0)) | (at_upper & (dv[6:] > 0))
@@ -404,10 +460,8 @@ class PrioritizedIkSolver:
             if np.array_equal(new_free, free):
                 break
             free = new_free
-            dv = np.zeros(self.n_var)
-            idx = np.flatnonzero(free)
-            dv[idx] = np.linalg.solve(H[np.ix_(idx, idx)], g[idx])
-        return dv
+            dv = self._solve_free(H, g, free)
+        return dv, (None if free.all() else free)
 
     # ----------------------------------------------------------------------------------
     def foot_poses_from_q(self, q: np.ndarray) -> tuple[RigidTransform, RigidTransform]:

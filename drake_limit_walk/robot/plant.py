@@ -232,6 +232,7 @@ def AddMightyPlant(
     *,
     meshcat: Meshcat | None = None,
     visualizer_publish_period: float = 1.0 / 32,
+    before_finalize: typing.Callable[[MultibodyPlant, ModelInstanceIndex], None] | None = None,
 ) -> MightyHandles:
     """Adds mighty + ground to ``builder`` (plant and scene graph named "plant", "scene_graph").
 
@@ -240,6 +241,8 @@ def AddMightyPlant(
         config: robot, plant and contact settings (validated here).
         meshcat: a Meshcat to draw the robot in (illustration geometry), or None.
         visualizer_publish_period: Meshcat publish period [s].
+        before_finalize: called with (plant, model instance) just before ``Finalize``, for
+            settings Drake accepts only then (e.g. the actuators' PD gains, joint damping).
 
     Returns:
         MightyHandles with the finalized plant.
@@ -287,6 +290,8 @@ def AddMightyPlant(
             plant.GetBodyByName(ROOT_BODY, instance).body_frame(),
             RigidTransform([0.0, 0.0, config.welded_base_height]),
         )
+    if before_finalize is not None:
+        before_finalize(plant, instance)
     plant.Finalize()
     visualizer = None
     if meshcat is not None:

@@ -19,8 +19,34 @@ So driving torque (same sign as v) follows the back-EMF line G k (V_max − G k 
 braking torque is capped at the stall torque. This is what a ±V_max H-bridge with a current
 limit at stall current delivers. A joint whose actuator has no effort limit is not clipped.
 
-The block is direct-feedthrough and stateless; the plant samples its output every plant step,
-so it runs at the plant rate. `desired_joint_velocities` may be left unconnected (zero).
+Two implementations of this one law (``JointServoConfig.implementation``):
+
+- ``"plant"`` (ours): MultibodyPlant's own PD controllers on the actuators
+  (C++, implicit in the SAP-family solvers, the effort limit = stall torque applied by the plant)
+  plus a joint damping b = τ_s / ω_0 = G²k²/R (the motor's back-EMF as a viscous term). The block
+  then only turns the targets into the plant's desired state [q_d; v_d'], with the PD's damping
+  gain kd' = kd − b and v_d' = kd v_d / kd', so that in the linear range
+  kd' (v_d' − v) − b v = kd (v_d − v): the same PD law. Driving saturation is the same line
+  τ_s − b v; **what changes**: braking torque may exceed the stall torque by b |v| (a voltage-
+  saturated motor without the current limit). Its output reads only the targets (which change
+  at the control rate), so Drake caches it between control ticks: no Python at the plant rate.
+- ``"python"`` (default): the law above computed here at every plant step (the reference; the
+  braking cap at stall included), output ``actuation`` into the plant's actuation input.
+
+Measured (benchmarks/walk_benchmark.py): the "plant" servo is not faster here: SAP's PD
+constraints cost about what this block's Python costs at 1 kHz (~7 % of a standing run), so the
+default stays the reference law; "plant" is kept, tested, for drake versions or machines where
+the balance differs.
+
+Ports by implementation:
+
+- ``plant``: in desired_joint_positions, desired_joint_velocities (optional); out desired_state
+  [q_d; v_d'] (to the plant's desired-state input).
+- ``python``: in desired_joint_positions, desired_joint_velocities (optional), measured_state;
+  out actuation (to the plant's actuation input).
+
+`ConfigurePlantPd` sets the plant's gains and damping (before ``Finalize``; `MakePhysicsRobot`
+passes it to `AddMightyPlant`). `desired_joint_velocities` may be left unconnected (zero).
 """
 
 
@@ -28,7 +54,10 @@ import dataclasses as dc
 
 import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
+from pydrake.multibody.tree import ModelInstanceIndex, PdControllerGains
 from pydrake.systems.framework import BasicVector, Context, LeafSystem
+
+SERVO_IMPLEMENTATIONS = ("plant", "python")
 
 
 @dc.dataclass
@@ -43,11 +72,17 @@ class JointServoConfig:
     overrides: dict[str, list[float]] = dc.field(default_factory=dict)
     # Apply the motors' torque limits (stall and back-EMF). Off only for diagnosis.
     motor_limits: bool = True
+    # "python": this block's torque at every plant step (the reference law) | "plant":
+    # MultibodyPlant's PD controllers + back-EMF damping (C++; ours). See the module docstring.
+    implementation: str = "python"
     # Walking loop: feed the IK's joint velocities (q_d change per period) to the D term, so the
     # damping does not resist the commanded motion (ours; the hold diagram has none to feed).
     velocity_feedforward: bool = True
 
     def validate(self, joint_names: list[str] | None = None) -> None:
+        if self.implementation not in SERVO_IMPLEMENTATIONS:
+            raise ValueError(f"servo.implementation={self.implementation!r} is not one of "
+                             f"{SERVO_IMPLEMENTATIONS}")
         for name, value in (("kp", self.kp), ("kd", self.kd)):
             if not np.isfinite(value) or value < 0:
                 raise ValueError(f"servo.{name}={value!r} must be a finite number >= 0")
@@ -98,12 +133,27 @@ class JointServo(LeafSystem):
         self._limited = limited
         self._stall = np.where(np.isfinite(self.stall_torque), self.stall_torque, np.inf)
         self._slope = np.where(limited, self.stall_torque / np.where(limited, self.no_load_speed, 1.0), 0.0)
+        self.implementation = config.implementation
+        if self.implementation == "plant":
+            # The plant's PD damping gain, the back-EMF joint damping and the v_d scale.
+            self.back_emf_damping, self.plant_kd, self._v_d_scale = _plant_pd_damping(
+                self.kd, self.stall_torque, self.no_load_speed, self.joint_names)
         self._desired_q = self.DeclareVectorInputPort("desired_joint_positions", n)
         self._desired_v = self.DeclareVectorInputPort("desired_joint_velocities", n)
-        self._state = self.DeclareVectorInputPort(
-            "measured_state", plant.num_positions() + plant.num_velocities()
-        )
-        self.DeclareVectorOutputPort("actuation", n, self._calc_actuation)
+        if self.implementation == "python":
+            self._state = self.DeclareVectorInputPort(
+                "measured_state", plant.num_positions() + plant.num_velocities()
+            )
+            self.DeclareVectorOutputPort("actuation", n, self._calc_actuation)
+        else:
+            self.DeclareVectorOutputPort(
+                "desired_state", 2 * n, self._calc_desired_state,
+                prerequisites_of_calc={self._desired_q.ticket(), self._desired_v.ticket()})
+
+    def _calc_desired_state(self, context: Context, output: BasicVector) -> None:
+        q_d = self._desired_q.Eval(context)
+        v_d = self._desired_v.Eval(context) if self._desired_v.HasValue(context) else 0.0
+        output.SetFromVector(np.concatenate([q_d, self._v_d_scale * v_d]))
 
     def torque_limits(self, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Lower and upper torque limits [N m] at joint speeds v [rad/s] (see module docs)."""
@@ -129,3 +179,41 @@ class JointServo(LeafSystem):
         hi = np.minimum(self._stall, self._stall - back_emf)
         lo = np.maximum(-self._stall, -self._stall - back_emf)
         output.SetFromVector(np.minimum(np.maximum(tau, lo), hi))
+
+
+def _plant_pd_damping(kd: np.ndarray, stall_torque: np.ndarray, no_load_speed: np.ndarray,
+                      joint_names: list[str]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(back-EMF damping b = τ_s / ω_0, the plant PD's kd' = kd − b, the v_d scale kd / kd')."""
+    limited = np.isfinite(stall_torque) & np.isfinite(no_load_speed) & (no_load_speed > 0)
+    b = np.where(limited, stall_torque / np.where(limited, no_load_speed, 1.0), 0.0)
+    kd_plant = kd - b
+    for name, k, bb in zip(joint_names, kd, b):
+        if k > 0 and not k > bb:
+            raise ValueError(f"servo kd={k!r} of {name!r} must exceed its motor's back-EMF damping "
+                             f"{bb:.3f} N m s/rad for servo.implementation='plant'")
+    scale = np.where(kd_plant > 0, kd / np.where(kd_plant > 0, kd_plant, 1.0), 1.0)
+    return b, kd_plant, scale
+
+
+def ConfigurePlantPd(plant: MultibodyPlant, instance: ModelInstanceIndex,
+                     config: JointServoConfig) -> None:
+    """Gives every actuator of ``instance`` the PD gains (kp, kd − b) and its joint the damping b.
+
+    Call before ``plant.Finalize()`` (e.g. as `AddMightyPlant`'s ``before_finalize``). With
+    ``config.motor_limits`` False the effort limits are lifted and b = 0.
+    """
+    config.validate()
+    # (GetJointActuatorIndices(instance) is empty before Finalize: filter all of them.)
+    actuators = [plant.get_joint_actuator(a) for a in plant.GetJointActuatorIndices()
+                 if plant.get_joint_actuator(a).model_instance() == instance]
+    names = [a.joint().name() for a in actuators]
+    kp = np.array([config.overrides.get(n, [config.kp, config.kd])[0] for n in names], float)
+    kd = np.array([config.overrides.get(n, [config.kp, config.kd])[1] for n in names], float)
+    stall = np.array([a.effort_limit() if config.motor_limits else np.inf for a in actuators])
+    speed = np.array([abs(a.joint().velocity_upper_limits()[0]) for a in actuators])
+    b, kd_plant, _ = _plant_pd_damping(kd, stall, speed, names)
+    for actuator, p_gain, d_gain, damping in zip(actuators, kp, kd_plant, b):
+        actuator.set_controller_gains(PdControllerGains(p=p_gain, d=d_gain))
+        if not config.motor_limits:
+            actuator.set_effort_limit(np.inf)
+        actuator.joint().set_default_damping_vector([damping])

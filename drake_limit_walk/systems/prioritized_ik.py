@@ -165,9 +165,12 @@ class PrioritizedIK(LeafSystem):
         multipliers = None
         if self._config.warm_start_multipliers:
             multipliers = context.get_discrete_state(self._multiplier_state).value()
+        # The solution of the tick before (for the constant-velocity warm start).
+        q_before = context.get_discrete_state(self._q_prev_state).value() if dt is not None else None
         start = time.perf_counter()
         result = self._solver.solve(
-            q_prev, targets, weights, max_iterations=iterations, dt=dt, multipliers=multipliers
+            q_prev, targets, weights, max_iterations=iterations, dt=dt, multipliers=multipliers,
+            q_previous=q_before,
         )
         solves, iterations_used = 1, result.iterations
         limit = self._recompute_body_speed
@@ -181,7 +184,7 @@ class PrioritizedIK(LeafSystem):
                                     targets.torso)
                 result = self._solver.solve(
                     q_prev, targets, weights, max_iterations=iterations, dt=dt,
-                    multipliers=multipliers,
+                    multipliers=multipliers, q_previous=q_before,
                 )
                 solves += 1
                 iterations_used += result.iterations
