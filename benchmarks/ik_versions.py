@@ -75,7 +75,8 @@ def _worker() -> None:
         q, acc, q_before = q0, None, None
         times, iters, feet, qs = [], [], [], []
         for targets in sequence:
-            extra_args = {"q_previous": q_before} if q_before is not None else {}
+            use_previous = getattr(config, "warm_start_extrapolation", False) and q_before is not None
+            extra_args = {"q_previous": q_before} if use_previous else {}
             start = time.perf_counter()
             result = solver.solve(q, targets, dt=dt, multipliers=acc, **extra_args)
             times.append(time.perf_counter() - start)
