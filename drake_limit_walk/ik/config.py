@@ -49,9 +49,11 @@ class IkConfig:
     # that small (ours: saves the last iteration of most ticks).
     predict_convergence: bool = True
     # Multiplier mode: also stop when the feet are met and an iteration lowered E by less than
-    # this fraction of E (ours: at the stretched-knee singularity the LM creeps for the whole
-    # iteration cap; the warm start carries the creep on at the next tick). 0: off.
-    energy_stall_fraction: float = 0.01
+    # this fraction of E (ours; 0: off). Off by default: at the stretched-knee singularity it
+    # cuts the creeping iterations (mean 2.6 -> 1.7 per tick on the IK benchmark), but measured
+    # in physics it made walk_crouched fall (without predict_convergence) or slowed it to
+    # 0.081 m/s (with it) instead of 0.090 (docs/speed.md).
+    energy_stall_fraction: float = 0.0
     # Multiplier mode: a foot whose weight is below this fraction of the larger foot weight
     # (the swing foot, see the contact weights of the walking controller) has no accumulator.
     multiplier_weight_fraction: float = 0.99
