@@ -124,7 +124,8 @@ def main(argv=None) -> None:
     print("| IK mode | version | median ms/tick (spread) | p99 ms/tick | iterations/tick (median, "
           "max) | max foot residual [m] | max joint difference to the other version [rad] |")
     print("|---|---|---|---|---|---|---|")
-    reference_median = None  # the rev's default mode, for modes the rev does not have
+    # A mode the revision lacks is compared with the revision's default (first) mode.
+    default = next(iter(MODES))
     for mode in MODES:
         have = [k for k in ("rev", "this") if mode in runs[k][0]]
         q = {k: np.array(runs[k][0][mode]["q"]) for k in have}
@@ -138,12 +139,10 @@ def main(argv=None) -> None:
             print(f"| {mode} | {label[key]} | {np.median(t):.3f} ({min(per_round):.3f}..{max(per_round):.3f}) | "
                   f"{np.percentile(t, 99):.3f} | {np.median(it):.0f}, {it.max()} | "
                   f"{max(runs[key][0][mode]['feet']):.2e} | {diff:.1e} |")
-        ref = medians["rev"] if "rev" in medians else reference_median
-        print(f"| {mode} | ratio this / rev{'' if 'rev' in medians else ' (default mode)'} | "
+        ref_mode = mode if "rev" in medians else default
+        ref = np.median(np.min([r[ref_mode]["times"] for r in runs["rev"]], axis=0)) * 1e3
+        print(f"| {mode} | ratio this / rev{'' if ref_mode == mode else ' (default mode)'} | "
               f"{medians['this'] / ref:.2f} | | | | |")
-        if mode == next(iter(MODES)):
-            reference_median = medians["rev"]
-
 
 if __name__ == "__main__":
     if sys.argv[1:] == ["--worker"]:

@@ -109,6 +109,17 @@ def _AddControlBlocks(builder: DiagramBuilder, scenario: Scenario, kin_plant: Mu
         offset=STAGE_OFFSET, recompute_body_speed=recompute))
 
 
+def _ActualCom(builder: DiagramBuilder, scenario: Scenario, robot: Diagram) -> tuple[OutputPort, OutputPort]:
+    """The "actual" COM position and velocity ports: the IK's achieved COM (``actual_com: ik``,
+    the kinematic saturation) or the robot's measured one (``measured``)."""
+    if scenario.walking.actual_com == "ik":
+        source, prefix = builder.GetSubsystemByName("prioritized_ik"), "achieved"
+    else:
+        source, prefix = robot, "measured"
+    return (source.GetOutputPort(f"{prefix}_com_position"),
+            source.GetOutputPort(f"{prefix}_com_velocity"))
+
+
 def _ConnectControlLoop(builder: DiagramBuilder, scenario: Scenario, robot: Diagram) -> None:
     """Fig. 2's arrows, by port name. The "actual COM" is the IK's achieved one or the robot's
     measured one (``walking.actual_com``); the integrator, the mitigation, the weights and the
@@ -117,10 +128,7 @@ def _ConnectControlLoop(builder: DiagramBuilder, scenario: Scenario, robot: Diag
     ik, controller = s("prioritized_ik"), s("walking_controller")
     integrator, mitigation, weights = (s("reference_com_integrator"), s("velocity_mitigation"),
                                        s("task_weights"))
-    source = ik if scenario.walking.actual_com == "ik" else robot
-    prefix = "achieved" if scenario.walking.actual_com == "ik" else "measured"
-    actual_p = source.GetOutputPort(f"{prefix}_com_position")
-    actual_v = source.GetOutputPort(f"{prefix}_com_velocity")
+    actual_p, actual_v = _ActualCom(builder, scenario, robot)
     c = builder.Connect
     c(s("command_schedule").GetOutputPort("walking_command"), controller.GetInputPort("walking_command"))
     for block in (controller, integrator):
@@ -167,9 +175,7 @@ def _LoggedPorts(builder: DiagramBuilder, scenario: Scenario, robot: Diagram) ->
     ports["corner_contact"] = robot.GetOutputPort("sole_corner_contact")
     for key, (system, port) in CONTROL_LOGS.items():
         ports[key] = builder.GetSubsystemByName(system).GetOutputPort(port)
-    source = "prioritized_ik" if scenario.walking.actual_com == "ik" else None
-    ports["actual_com"] = (builder.GetSubsystemByName(source).GetOutputPort("achieved_com_position")
-                           if source else robot.GetOutputPort("measured_com_position"))
+    ports["actual_com"] = _ActualCom(builder, scenario, robot)[0]
     return ports
 
 

@@ -351,23 +351,25 @@ class PrioritizedIkSolver:
         if q_previous is not None and cfg.warm_start_extrapolation:
             q = self._extrapolate(q, self.sanitize(q_previous), lower, upper)
         self._set_targets(targets)
+        def effective(e: np.ndarray) -> tuple[np.ndarray, float]:
+            """e + the accumulators on their rows (multiplier mode), and its energy E."""
+            if multiplier:
+                e = e.copy()
+                e[acc_rows] += acc
+            return e, 0.5 * float(e @ (w * e))
+
         e = self._errors(q)
+        e_eff, E = effective(e)
         iterations = 0
         eye = np.eye(self.n_var)
         for iterations in range(1, n_iter + 1):
-            e_eff = e
-            if multiplier:
-                e_eff = e.copy()
-                e_eff[acc_rows] += acc
-            E = 0.5 * float(e_eff @ (w * e_eff))
             if E < cfg.energy_tolerance:
                 iterations -= 1
                 break
             J = self._jacobian()
             JtW = J.T * w
             H = JtW @ J + (E + cfg.damping) * eye
-            g = JtW @ e_eff
-            dv, free = self._solve_with_limits(H, g, q, lower, upper)
+            dv, free = self._solve_with_limits(H, JtW @ e_eff, q, lower, upper)
             step = np.abs(dv).max()
             if step > cfg.max_step:
                 dv *= cfg.max_step / step
@@ -378,30 +380,22 @@ class PrioritizedIkSolver:
                 # point the feet error is zero and acc balances the low-priority pull.
                 acc = np.where(gains > 0, acc + gains * e[acc_rows], 0.5 * acc)
                 acc = np.clip(acc, -limit, limit)
+            e_eff, E_new = effective(e)
             # Converged: the step became negligible and (multiplier) the feet are met.
-            if multiplier and np.abs(e[:n_high]).max() > cfg.foot_tolerance:
-                continue
-            if step <= cfg.step_tolerance:
-                break
-            if multiplier and cfg.energy_stall_fraction > 0:
-                e_eff = e
-                if multiplier:
-                    e_eff = e.copy()
-                    e_eff[acc_rows] += acc
-                if E - 0.5 * float(e_eff @ (w * e_eff)) < cfg.energy_stall_fraction * E:
+            feet_met = not multiplier or np.abs(e[:n_high]).max() <= cfg.foot_tolerance
+            if feet_met:
+                if step <= cfg.step_tolerance:
                     break
-            if cfg.predict_convergence:
-                # The next step with this iteration's Jacobian (it changes little over a step
-                # this small): if it is negligible too, stop without a new Jacobian.
-                e_eff = e
-                if multiplier:
-                    e_eff = e.copy()
-                    e_eff[acc_rows] += acc
-                E_new = 0.5 * float(e_eff @ (w * e_eff))
-                H += (E_new - E) * eye
-                dv_next = self._solve_free(H, JtW @ e_eff, free)
-                if np.abs(dv_next).max() <= cfg.step_tolerance:
+                if multiplier and cfg.energy_stall_fraction > 0 and (
+                        E - E_new < cfg.energy_stall_fraction * E):
                     break
+                if cfg.predict_convergence:
+                    # The next step with this iteration's Jacobian (it changes little over a
+                    # step this small): if it is negligible too, stop without a new Jacobian.
+                    H += (E_new - E) * eye
+                    if np.abs(self._solve_free(H, JtW @ e_eff, free)).max() <= cfg.step_tolerance:
+                        break
+            E = E_new
         E_final = 0.5 * float(e @ (w * e))
         return IkResult(
             q=q,

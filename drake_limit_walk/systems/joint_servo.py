@@ -116,28 +116,15 @@ class JointServo(LeafSystem):
         self._nq = plant.num_positions()
         self._q_index = np.array([a.joint().position_start() for a in actuators], dtype=int)
         self._v_index = np.array([a.joint().velocity_start() for a in actuators], dtype=int)
-        self.kp = np.full(n, config.kp)
-        self.kd = np.full(n, config.kd)
-        for i, name in enumerate(self.joint_names):
-            if name in config.overrides:
-                self.kp[i], self.kd[i] = config.overrides[name]
-        # Stall torque [N m] and no-load speed [rad/s] per joint (inf: no limit).
-        self.stall_torque = np.array(
-            [a.effort_limit() if config.motor_limits else np.inf for a in actuators]
-        )
-        self.no_load_speed = np.array(
-            [abs(a.joint().velocity_upper_limits()[0]) for a in actuators]
-        )
-        # Precomputed for the hot path (evaluated every plant step).
-        limited = np.isfinite(self.stall_torque) & np.isfinite(self.no_load_speed) & (self.no_load_speed > 0)
-        self._limited = limited
-        self._stall = np.where(np.isfinite(self.stall_torque), self.stall_torque, np.inf)
-        self._slope = np.where(limited, self.stall_torque / np.where(limited, self.no_load_speed, 1.0), 0.0)
+        # Gains, stall torque [N m] and no-load speed [rad/s] per joint (inf: no limit), and the
+        # back-EMF slope b = stall / no-load speed [N m s/rad] (0 where unlimited).
+        self.kp, self.kd, self.stall_torque, self.no_load_speed, self.back_emf_damping = (
+            _motor_constants(actuators, config))
         self.implementation = config.implementation
         if self.implementation == "plant":
-            # The plant's PD damping gain, the back-EMF joint damping and the v_d scale.
-            self.back_emf_damping, self.plant_kd, self._v_d_scale = _plant_pd_damping(
-                self.kd, self.stall_torque, self.no_load_speed, self.joint_names)
+            # The plant PD's damping gain and the v_d scale.
+            self.plant_kd, self._v_d_scale = _plant_pd_gains(self.kd, self.back_emf_damping,
+                                                             self.joint_names)
         self._desired_q = self.DeclareVectorInputPort("desired_joint_positions", n)
         self._desired_v = self.DeclareVectorInputPort("desired_joint_velocities", n)
         if self.implementation == "python":
@@ -175,24 +162,33 @@ class JointServo(LeafSystem):
         v_d = self._desired_v.Eval(context) if self._desired_v.HasValue(context) else 0.0
         tau = self.kp * (q_d - q) + self.kd * (v_d - v)
         # The limits of torque_limits(v), inlined: min(ts, ts - slope v), max(-ts, -ts - slope v).
-        back_emf = self._slope * v
-        hi = np.minimum(self._stall, self._stall - back_emf)
-        lo = np.maximum(-self._stall, -self._stall - back_emf)
+        ts = self.stall_torque
+        back_emf = self.back_emf_damping * v
+        hi = np.minimum(ts, ts - back_emf)
+        lo = np.maximum(-ts, -ts - back_emf)
         output.SetFromVector(np.minimum(np.maximum(tau, lo), hi))
 
 
-def _plant_pd_damping(kd: np.ndarray, stall_torque: np.ndarray, no_load_speed: np.ndarray,
-                      joint_names: list[str]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(back-EMF damping b = τ_s / ω_0, the plant PD's kd' = kd − b, the v_d scale kd / kd')."""
-    limited = np.isfinite(stall_torque) & np.isfinite(no_load_speed) & (no_load_speed > 0)
-    b = np.where(limited, stall_torque / np.where(limited, no_load_speed, 1.0), 0.0)
+def _motor_constants(actuators, config: JointServoConfig):
+    """Per actuator: kp, kd (overrides applied), stall torque, no-load speed, back-EMF slope b."""
+    names = [a.joint().name() for a in actuators]
+    gains = np.array([config.overrides.get(n, [config.kp, config.kd]) for n in names], float)
+    stall = np.array([a.effort_limit() if config.motor_limits else np.inf for a in actuators])
+    speed = np.array([abs(a.joint().velocity_upper_limits()[0]) for a in actuators])
+    limited = np.isfinite(stall) & np.isfinite(speed) & (speed > 0)
+    b = np.where(limited, stall / np.where(limited, speed, 1.0), 0.0)
+    return gains[:, 0].copy(), gains[:, 1].copy(), stall, speed, b
+
+
+def _plant_pd_gains(kd: np.ndarray, b: np.ndarray, joint_names: list[str]) -> tuple[np.ndarray, np.ndarray]:
+    """(the plant PD's kd' = kd − b, the v_d scale kd / kd')."""
     kd_plant = kd - b
     for name, k, bb in zip(joint_names, kd, b):
         if k > 0 and not k > bb:
             raise ValueError(f"servo kd={k!r} of {name!r} must exceed its motor's back-EMF damping "
                              f"{bb:.3f} N m s/rad for servo.implementation='plant'")
     scale = np.where(kd_plant > 0, kd / np.where(kd_plant > 0, kd_plant, 1.0), 1.0)
-    return b, kd_plant, scale
+    return kd_plant, scale
 
 
 def ConfigurePlantPd(plant: MultibodyPlant, instance: ModelInstanceIndex,
@@ -206,12 +202,8 @@ def ConfigurePlantPd(plant: MultibodyPlant, instance: ModelInstanceIndex,
     # (GetJointActuatorIndices(instance) is empty before Finalize: filter all of them.)
     actuators = [plant.get_joint_actuator(a) for a in plant.GetJointActuatorIndices()
                  if plant.get_joint_actuator(a).model_instance() == instance]
-    names = [a.joint().name() for a in actuators]
-    kp = np.array([config.overrides.get(n, [config.kp, config.kd])[0] for n in names], float)
-    kd = np.array([config.overrides.get(n, [config.kp, config.kd])[1] for n in names], float)
-    stall = np.array([a.effort_limit() if config.motor_limits else np.inf for a in actuators])
-    speed = np.array([abs(a.joint().velocity_upper_limits()[0]) for a in actuators])
-    b, kd_plant, _ = _plant_pd_damping(kd, stall, speed, names)
+    kp, kd, _, _, b = _motor_constants(actuators, config)
+    kd_plant, _ = _plant_pd_gains(kd, b, [a.joint().name() for a in actuators])
     for actuator, p_gain, d_gain, damping in zip(actuators, kp, kd_plant, b):
         actuator.set_controller_gains(PdControllerGains(p=p_gain, d=d_gain))
         if not config.motor_limits:

@@ -17,6 +17,17 @@ from drake_limit_walk.robot.plant import corner_frame_names, sole_frame_name
 _SIDE_TASK = {"left": "left_foot", "right": "right_foot"}
 
 
+def sole_geometry(plant, side: str):
+    """(sole frame, its body, the four corners in the sole frame as 3 x 4) of one foot."""
+    sole = plant.GetFrameByName(sole_frame_name(side))
+    if not sole.GetFixedPoseInBodyFrame().IsExactlyIdentity():
+        raise ValueError(f"frame {sole.name()!r} must coincide with its body's frame")
+    default = plant.CreateDefaultContext()
+    p_SC = np.array([plant.GetFrameByName(n).CalcPose(default, sole).translation()
+                     for n in corner_frame_names(side)]).T
+    return sole, sole.body(), p_SC
+
+
 class FootCornersTask(Task):
     rows = 12
     high_priority = True
@@ -26,14 +37,8 @@ class FootCornersTask(Task):
         super().__init__(plant, context, columns)
         self.side = side
         self.foot_index = foot_index
-        self.sole = plant.GetFrameByName(sole_frame_name(side))
-        self.body = self.sole.body()
-        if not self.sole.GetFixedPoseInBodyFrame().IsExactlyIdentity():
-            raise ValueError(f"frame {self.sole.name()!r} must coincide with its body's frame")
-        default = plant.CreateDefaultContext()
-        # Corner positions in the sole frame, 3 x 4.
-        self.p_SC = np.array([plant.GetFrameByName(n).CalcPose(default, self.sole).translation()
-                              for n in corner_frame_names(side)]).T
+        # The sole frame, its body, and the corner positions in the sole frame (3 x 4).
+        self.sole, self.body, self.p_SC = sole_geometry(plant, side)
         self._world = plant.world_frame()
         self._target = np.zeros(12)
         self._R_target = np.eye(3)

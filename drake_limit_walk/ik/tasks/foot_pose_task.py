@@ -12,7 +12,7 @@ import numpy as np
 from pydrake.multibody.tree import JacobianWrtVariable
 
 from drake_limit_walk.ik.config import IkTargets
-from drake_limit_walk.ik.tasks.foot_corners_task import _SIDE_TASK, FootCornersTask
+from drake_limit_walk.ik.tasks.foot_corners_task import _SIDE_TASK, sole_geometry
 from drake_limit_walk.ik.tasks.task import Task
 from drake_limit_walk.math.rotation import rotation_error
 
@@ -26,10 +26,9 @@ class FootPoseTask(Task):
                  attitude_weight_scale: float = 0.0):
         self.name = _SIDE_TASK[side]
         super().__init__(plant, context, columns)
-        corners = FootCornersTask(plant, context, columns, side, foot_index=foot_index)
         self.side, self.foot_index = side, foot_index
-        self.sole, self.body = corners.sole, corners.body
-        scale = attitude_weight_scale or float(np.sum(corners.p_SC ** 2))
+        self.sole, self.body, p_SC = sole_geometry(plant, side)
+        scale = attitude_weight_scale or float(np.sum(p_SC ** 2))
         self._row_scale = np.concatenate([np.full(3, scale), np.full(3, 4.0)])
         self._world = plant.world_frame()
         self._zero3 = np.zeros(3)

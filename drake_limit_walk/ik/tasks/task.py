@@ -22,7 +22,7 @@ import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import Context
 
-from drake_limit_walk.ik.config import IkTargets
+from drake_limit_walk.ik.config import TASKS, IkTargets
 
 
 class Task(abc.ABC):
@@ -47,16 +47,12 @@ class Task(abc.ABC):
         self.plant = plant
         self.context = context
         self.columns = columns
+        # The task's weight (and residual slot) among the five task weights.
+        self.weight_index = TASKS.index(self.name)
         self.multiplier_rows = np.arange(self.rows) if self.high_priority else np.zeros(0, int)
         self.multiplier_limit = 0.0
         self._e = np.zeros(self.rows)
         self._J = np.zeros((self.rows, len(columns)))
-
-    @property
-    def weight_index(self) -> int:
-        from drake_limit_walk.ik.config import TASKS
-
-        return TASKS.index(self.name)
 
     def bind(self, e: np.ndarray, J: np.ndarray) -> None:
         """Writes go to these views of the solver's stacked arrays from now on."""
