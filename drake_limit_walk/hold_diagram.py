@@ -15,7 +15,7 @@ from drake_limit_walk.built_diagram import AddLoggers, BuiltDiagram, joint_posit
 from drake_limit_walk.experiments.scenario import Scenario
 from drake_limit_walk.ik.posture import SolveStandingPosture
 from drake_limit_walk.robot.plant import MakeMightyPlant
-from drake_limit_walk.robot_diagrams import MakePhysicsRobot
+from drake_limit_walk.robot_diagrams import AddDisturbances, MakePhysicsRobot
 
 # The ports every robot run logs (the robot's measured outputs and its contact forces).
 ROBOT_LOGS = {"state": "state", "com_position": "measured_com_position",
@@ -39,8 +39,11 @@ def MakeHoldDiagram(scenario: Scenario, meshcat: Meshcat | None = None) -> Built
     target = builder.AddNamedSystem(
         "posture_command", ConstantVectorSource(joint_positions_from_q(plant, q0)))
     builder.Connect(target.get_output_port(), robot.GetInputPort("desired_joint_positions"))
-    loggers = AddLoggers(builder, {k: robot.GetOutputPort(v) for k, v in ROBOT_LOGS.items()},
-                         scenario.record.log_period)
+    logged = {k: robot.GetOutputPort(v) for k, v in ROBOT_LOGS.items()}
+    push_force = AddDisturbances(builder, robot, scenario.disturbances)
+    if push_force is not None:
+        logged["push_force"] = push_force
+    loggers = AddLoggers(builder, logged, scenario.record.log_period)
     diagram = builder.Build()
     diagram.set_name("mighty_hold")
     return BuiltDiagram(diagram, plant, loggers, q0, scenario.robot)

@@ -6,11 +6,13 @@ As manipulation's ``MakeHardwareStation(hardware=...)``, both builders return a 
     desired_joint_positions ──►┌──────────────────────────┐──► state [q; v]
     desired_joint_velocities ─►│ robot                    │──► measured_com_position, _velocity
     ik_positions ─────────────►│ (physics: servo + plant; │──► sole_corner_positions, _contact
+    applied_spatial_forces ───►│                          │
                                │  ideal: state = IK)      │──► (physics) sole_corner_normal_forces,
                                └──────────────────────────┘      non_sole_normal_force
 
 Inputs: the physics robot has a servo, so it takes the joint targets (``desired_joint_positions``
-and the optional feed-forward ``desired_joint_velocities``); the ideal robot has none and takes
+and the optional feed-forward ``desired_joint_velocities``, and the pushes of `AddDisturbances`
+on ``applied_spatial_forces``); the ideal robot has none and takes
 the IK's full solution (``ik_positions``), which becomes its state. Each exports only the
 inputs it uses; `ConnectRobotInputs` connects what the robot has. Outputs: the estimators live
 inside the robot (they read its state), so ``measured_*`` and the sole corners are the same
@@ -30,6 +32,7 @@ from pydrake.systems.framework import Diagram, DiagramBuilder, OutputPort
 from drake_limit_walk.robot.plant import AddMightyPlant, RobotConfig
 from drake_limit_walk.systems.com_state_estimator import ComStateEstimator
 from drake_limit_walk.systems.contact_monitor import ContactMonitor
+from drake_limit_walk.systems.disturbance_source import Disturbance, DisturbanceSource
 from drake_limit_walk.systems.ideal_robot import IdealRobot
 from drake_limit_walk.systems.joint_servo import ConfigurePlantPd, JointServo, JointServoConfig
 from drake_limit_walk.systems.sole_corner_estimator import SoleCornerEstimator
@@ -87,6 +90,7 @@ def MakePhysicsRobot(robot: RobotConfig, servo: JointServoConfig, q0: np.ndarray
         builder.Connect(joint_servo.GetOutputPort("actuation"), plant.get_actuation_input_port())
     for name in ("desired_joint_positions", "desired_joint_velocities"):
         builder.ExportInput(joint_servo.GetInputPort(name), name)
+    builder.ExportInput(plant.get_applied_spatial_force_input_port(), "applied_spatial_forces")
     _AddEstimators(builder, plant, plant.get_state_output_port(), contact_height=contact_height)
     monitor = builder.AddNamedSystem("contact_monitor", ContactMonitor(
         plant, handles.scene_graph, handles.model_instance))
@@ -117,6 +121,23 @@ def MakeIdealRobot(plant: MultibodyPlant, q0: np.ndarray, *, period: float, offs
     diagram = builder.Build()
     diagram.set_name("robot")
     return diagram
+
+
+def AddDisturbances(builder: DiagramBuilder, robot: Diagram,
+                    disturbances: list[Disturbance]) -> OutputPort | None:
+    """The scenario's pushes on the physics robot; returns the ``push_force`` port to log (None
+    when there are none). The ideal robot has no dynamics to push: an error names the setting."""
+    if not disturbances:
+        return None
+    if not robot.HasInputPort("applied_spatial_forces"):
+        raise ValueError("disturbances act on the physics robot only; set walking.robot=physics "
+                         "or remove the disturbances")
+    source = builder.AddNamedSystem("disturbance_source", DisturbanceSource(
+        robot.GetSubsystemByName("plant"), disturbances))
+    builder.Connect(robot.GetOutputPort("state"), source.GetInputPort("state"))
+    builder.Connect(source.GetOutputPort("applied_spatial_forces"),
+                    robot.GetInputPort("applied_spatial_forces"))
+    return source.GetOutputPort("push_force")
 
 
 def ConnectRobotInputs(builder: DiagramBuilder, robot: Diagram, sources: dict[str, OutputPort]) -> None:

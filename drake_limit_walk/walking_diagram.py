@@ -41,7 +41,7 @@ from drake_limit_walk.hold_diagram import ROBOT_LOGS
 from drake_limit_walk.ik.posture import SolveStandingPosture
 from drake_limit_walk.ik.solver import PrioritizedIkSolver
 from drake_limit_walk.robot.plant import MakeMightyPlant, actuated_joint_names
-from drake_limit_walk.robot_diagrams import ConnectRobotInputs, MakeIdealRobot, MakePhysicsRobot
+from drake_limit_walk.robot_diagrams import AddDisturbances, ConnectRobotInputs, MakeIdealRobot, MakePhysicsRobot
 from drake_limit_walk.systems.command_schedule import CommandSchedule
 from drake_limit_walk.systems.prioritized_ik import PrioritizedIK
 from drake_limit_walk.systems.reference_com_integrator import ReferenceComIntegrator
@@ -213,8 +213,11 @@ def MakeWalkingDiagram(scenario: Scenario, meshcat: Meshcat | None = None, *,
     if scenario.servo.velocity_feedforward:
         sources["desired_joint_velocities"] = ik.GetOutputPort("desired_joint_velocities")
     ConnectRobotInputs(builder, robot, sources)
-    loggers = (AddLoggers(builder, _LoggedPorts(builder, scenario, robot),
-                          max(scenario.record.log_period, w.period)) if log else {})
+    push_force = AddDisturbances(builder, robot, scenario.disturbances)
+    logged = _LoggedPorts(builder, scenario, robot) if log else {}
+    if log and push_force is not None:
+        logged["push_force"] = push_force
+    loggers = AddLoggers(builder, logged, max(scenario.record.log_period, w.period)) if log else {}
     diagram = builder.Build()
     diagram.set_name("walking_at_the_kinematic_limit")
     return BuiltDiagram(diagram, plant, loggers, q0, scenario.robot)

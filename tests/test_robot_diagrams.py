@@ -37,7 +37,7 @@ def test_both_robots_export_the_measured_ports():
         pc = plant.CreateDefaultContext()
         plant.SetPositions(pc, q0)
         assert np.allclose(p, plant.CalcCenterOfMassPositionInWorld(pc), atol=1e-12)
-    assert _ports(physics, "in") == {"desired_joint_positions", "desired_joint_velocities"}
+    assert _ports(physics, "in") == {"desired_joint_positions", "desired_joint_velocities", "applied_spatial_forces"}
     assert _ports(ideal, "in") == {"ik_positions"}
     assert {"sole_corner_normal_forces", "non_sole_normal_force"} <= _ports(physics, "out")
 

@@ -5,6 +5,8 @@
                          [--no-replay] [--meshcat] [--meshcat-host HOST]
     drake-limit-walk compare [SCENARIO ...] [--out DIR] [--duration S]
     drake-limit-walk figures [--out DIR] [--short]
+    drake-limit-walk sweep SPEC [--out DIR] [--jobs N | --scheduler ADDRESS] [--quick]
+                           [--timeout S] [--keep-runs] [--retry-failed] [--plot] [--no-progress]
 
 Bad input (an unknown scenario, a bad ``--set`` key or value, an unwritable ``--out``) prints one
 line starting with ``drake-limit-walk: error:`` and exits with status 2; a failed run exits with
@@ -39,6 +41,16 @@ def _positive_float(text: str) -> float:
     return value
 
 
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"{text!r} must be >= 1")
+    return value
+
+
 def make_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog=PROG, description="Walking at the kinematic limit, in Drake.")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
@@ -60,6 +72,20 @@ def make_parser() -> argparse.ArgumentParser:
     fig = sub.add_parser("figures", help="reproduce the paper's figures from fresh runs")
     fig.add_argument("--out", default="results/figures", help="folder for the figures")
     fig.add_argument("--short", action="store_true", help="shorter runs (for tests)")
+    sw = sub.add_parser("sweep", help="run a parameter sweep (built-in: envelope, directions, pushes, ...)")
+    sw.add_argument("spec", help="a built-in sweep name or a sweep YAML file")
+    sw.add_argument("--out", default=None, help="results folder (default: results/sweeps/NAME); reused to resume")
+    engine = sw.add_mutually_exclusive_group()
+    engine.add_argument("--jobs", type=_positive_int, default=None,
+                        help="local worker processes (default: the number of cores)")
+    engine.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                        help="run on a Dask scheduler, e.g. tcp://host:8786")
+    sw.add_argument("--quick", action="store_true", help="the sweep's small size (minutes)")
+    sw.add_argument("--timeout", type=_positive_float, default=None, help="per-point timeout [s]")
+    sw.add_argument("--keep-runs", action="store_true", help="also write each point's results folder")
+    sw.add_argument("--retry-failed", action="store_true", help="run failed and timed-out points again")
+    sw.add_argument("--plot", action="store_true", help="only redraw the maps of a finished table")
+    sw.add_argument("--no-progress", action="store_true", help="no progress bar")
     return parser
 
 
@@ -174,6 +200,51 @@ def _figures(args) -> int:
     return 0
 
 
+def _sweep(args) -> int:
+    from drake_limit_walk.experiments.sweep import (
+        DaskEngine,
+        LocalEngine,
+        SweepError,
+        expand,
+        load_sweep,
+        read_table,
+        run_sweep,
+        with_quick,
+    )
+    from drake_limit_walk.experiments.sweep_plots import write_maps
+
+    try:
+        spec = load_sweep(args.spec)
+        if args.quick:
+            spec = with_quick(spec)
+        out = Path(args.out) if args.out else Path("results") / "sweeps" / spec.name
+        if args.plot:
+            written = write_maps(read_table(out), spec, out / "maps")
+            print(f"{len(written)} map(s) in {out / 'maps'}")
+            return 0
+        if (code := _check_out(out)) is not None:
+            return code
+        expand(spec)  # every point's scenario checked before anything starts
+        engine = DaskEngine(args.scheduler) if args.scheduler else LocalEngine(args.jobs)
+    except SweepError as e:
+        return _error(str(e))
+    try:
+        outcome = run_sweep(spec, out, engine=engine, keep_runs=args.keep_runs,
+                            retry_failed=args.retry_failed, progress=not args.no_progress,
+                            timeout_s=args.timeout)
+        write_maps(outcome.table, spec, out / "maps")
+    except KeyboardInterrupt:
+        sys.stderr.write(f"{PROG}: sweep interrupted; finished points are in {out / 'points.jsonl'}, "
+                         "rerun the same command to go on\n")
+        return 130
+    finally:
+        if hasattr(engine, "close"):
+            engine.close()
+    print((out / "summary.md").read_text(encoding="utf-8"))
+    print(f"sweep in {out}")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     args = make_parser().parse_args(argv)
     if args.command == "list":
@@ -185,6 +256,8 @@ def main(argv: list[str] | None = None) -> int:
         return _run(args)
     if args.command == "compare":
         return _compare(args)
+    if args.command == "sweep":
+        return _sweep(args)
     return _figures(args)
 
 

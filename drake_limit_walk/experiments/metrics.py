@@ -31,6 +31,14 @@ METRIC_KEYS = (
     "mean_velocity_x_mps",
     "mean_velocity_y_mps",
     "mean_yaw_rate_radps",
+    "mean_forward_velocity_mps",
+    "mean_sideward_velocity_mps",
+    "commanded_forward_velocity_mps",
+    "commanded_sideward_velocity_mps",
+    "commanded_yaw_rate_radps",
+    "forward_tracking_ratio",
+    "sideward_tracking_ratio",
+    "yaw_tracking_ratio",
     "com_height_mean_m",
     "com_height_min_m",
     "com_height_max_m",
@@ -47,6 +55,13 @@ METRIC_KEYS = (
     "steps_taken",
     "ik_solves_per_tick_mean",
     "ik_time_per_tick_median_ms",
+    "push_start_s",
+    "push_peak_force_n",
+    "push_impulse_ns",
+    "push_phase",
+    "push_max_tilt_deg",
+    "push_recovery_time_s",
+    "push_recovery_steps",
     "wall_time_s",
     "real_time_factor",
 )
@@ -114,6 +129,86 @@ def stretched_knee_min_stance_fraction(t: np.ndarray, stance: np.ndarray,
     return min(fractions) if fractions else None
 
 
+# Commands smaller than this do not get a tracking ratio (achieved / commanded) [m/s, rad/s].
+MIN_COMMAND_FOR_RATIO = 1e-3
+
+
+def heading_frame_velocities(t: np.ndarray, com: np.ndarray, yaw: np.ndarray, k0: int) -> np.ndarray:
+    """Mean [forward, sideward] COM velocity over samples k0.. in the robot's heading frame [m/s].
+
+    Each COM increment is rotated by minus the torso yaw (unwrapped) at its midpoint and the
+    increments are summed, so a walk around a circle at a steady speed gives that speed forward
+    and ~0 sideward, where the world-frame mean of a circle is ~0 in both.
+    """
+    dp = np.diff(com[k0:, :2], axis=0)
+    psi = 0.5 * (yaw[k0:-1] + yaw[k0 + 1:])
+    c, s = np.cos(psi), np.sin(psi)
+    local = np.stack([c * dp[:, 0] + s * dp[:, 1], -s * dp[:, 0] + c * dp[:, 1]], axis=1)
+    return local.sum(axis=0) / max(t[-1] - t[k0], 1e-9)
+
+
+def tracking_metrics(command: np.ndarray, achieved: tuple[float, float, float]) -> dict[str, object]:
+    """Commanded (time-mean of the logged command [vx, vy, yaw_rate, refz] over the window) and
+    achieved ÷ commanded per axis (``achieved``: forward, sideward [m/s], yaw rate [rad/s]); a
+    ratio is None where the command is below MIN_COMMAND_FOR_RATIO."""
+    commanded = command[:, :3].mean(axis=0)
+
+    def ratio(i):
+        return float(achieved[i] / commanded[i]) if abs(commanded[i]) >= MIN_COMMAND_FOR_RATIO else None
+
+    return {
+        "commanded_forward_velocity_mps": float(commanded[0]),
+        "commanded_sideward_velocity_mps": float(commanded[1]),
+        "commanded_yaw_rate_radps": float(commanded[2]),
+        "forward_tracking_ratio": ratio(0),
+        "sideward_tracking_ratio": ratio(1),
+        "yaw_tracking_ratio": ratio(2),
+    }
+
+
+# Push recovery: the torso tilt must come back within this of its largest value in the second
+# before the push [rad], and stay there for at least PUSH_CALM_TIME until the end of the run [s].
+PUSH_TILT_MARGIN = np.deg2rad(1.0)
+PUSH_CALM_TIME = 1.0
+
+
+def push_metrics(logs: dict[str, np.ndarray], tilt: np.ndarray, fell: bool) -> dict[str, object]:
+    """Push and recovery keys from the logged ``push_force`` (all pushes taken as one event).
+
+    ``push_phase`` is the stepping controller's swing phase at the push's start (0 at lift-off,
+    1 at touchdown; walking runs). Recovered: the first sample after the push from which the
+    torso tilt stays within PUSH_TILT_MARGIN of its largest value in the second before the push,
+    at least PUSH_CALM_TIME before the end; time and steps are counted from the push's start.
+    None when the robot fell or never settled.
+    """
+    t = logs["t"]
+    force = np.linalg.norm(logs["push_force"], axis=1)
+    on = np.flatnonzero(force > 0)
+    if on.size == 0:
+        return {}
+    k_start, k_end = int(on[0]), int(on[-1])
+    dt = np.diff(t, prepend=t[0])
+    before = (t >= t[k_start] - 1.0) & (t < t[k_start])
+    baseline = tilt[before].max() if before.any() else tilt[k_start]
+    calm = tilt <= baseline + PUSH_TILT_MARGIN
+    # last_unsettled: the last sample (after the push) where the tilt is outside the margin.
+    after = np.arange(len(t)) > k_end
+    unsettled = np.flatnonzero(after & ~calm)
+    k_rec = (int(unsettled[-1]) + 1) if unsettled.size else k_end + 1
+    recovered = not fell and k_rec < len(t) and t[-1] - t[k_rec] >= PUSH_CALM_TIME
+    steps = logs.get("stepping_state")
+    return {
+        "push_start_s": float(t[k_start]),
+        "push_peak_force_n": float(force.max()),
+        "push_impulse_ns": float(np.sum(force * dt)),
+        "push_phase": float(steps[k_start, 2]) if steps is not None else None,
+        "push_max_tilt_deg": float(np.rad2deg(tilt[k_start:].max())),
+        "push_recovery_time_s": float(t[k_rec] - t[k_start]) if recovered else None,
+        "push_recovery_steps": (int(steps[k_rec, 3] - steps[k_start, 3])
+                                if recovered and steps is not None else None),
+    }
+
+
 def controller_metrics(logs: dict[str, np.ndarray]) -> dict[str, object]:
     """Keys that only the walking loop has (integrator gap, IK cost, ZMP saturation, steps)."""
     gap = logs["desired_com"] - logs["actual_com"]
@@ -157,6 +252,7 @@ def compute_metrics(
     yaw = np.unwrap(series["torso_yaw"])
     k0 = _window_start(t, evaluation_fraction)
     window = max(t[-1] - t[k0], 1e-9)
+    forward, sideward = heading_frame_velocities(t, com, yaw, k0)
     # A foot is in stance when all four of its corners carry load.
     stance = np.stack([in_contact[:, 4 * i : 4 * i + 4].all(axis=1) for i in range(2)], axis=1)
     knees = series["knee_angles"]
@@ -172,6 +268,8 @@ def compute_metrics(
         mean_velocity_x_mps=float((com[-1, 0] - com[k0, 0]) / window),
         mean_velocity_y_mps=float((com[-1, 1] - com[k0, 1]) / window),
         mean_yaw_rate_radps=float((yaw[-1] - yaw[k0]) / window),
+        mean_forward_velocity_mps=float(forward),
+        mean_sideward_velocity_mps=float(sideward),
         com_height_mean_m=float(com[:, 2].mean()),
         com_height_min_m=float(com[:, 2].min()),
         com_height_max_m=float(com[:, 2].max()),
@@ -189,6 +287,10 @@ def compute_metrics(
             if wall_time_s > 0 else None
         ),
     )
+    if "push_force" in logs:
+        m.update(push_metrics(logs, tilt, bool(m["fell"])))
+    if "command" in logs:
+        m.update(tracking_metrics(logs["command"][k0:], (forward, sideward, m["mean_yaw_rate_radps"])))
     if controller:
         unknown = set(controller) - set(METRIC_KEYS)
         if unknown:

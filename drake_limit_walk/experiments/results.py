@@ -82,6 +82,11 @@ def json_text(data) -> str:
     return json.dumps(_json_ready(data), indent=2) + "\n"
 
 
+def json_line(data) -> str:
+    """`json_text` on one line (no newline at the end), e.g. for a JSON-lines file."""
+    return json.dumps(_json_ready(data), separators=(",", ":"))
+
+
 def write_results(
     out_dir: str | Path,
     *,

@@ -18,12 +18,18 @@ from pydrake.geometry import Meshcat, MeshcatParams
 from pydrake.systems.analysis import ApplySimulatorConfig, Simulator, SimulatorConfig
 
 from drake_limit_walk.built_diagram import BuiltDiagram, read_logs
-from drake_limit_walk.experiments.metrics import compute_metrics, controller_metrics, derived_series
+from drake_limit_walk.experiments.metrics import (
+    FALL_TILT,
+    compute_metrics,
+    controller_metrics,
+    derived_series,
+)
 from drake_limit_walk.experiments.plots import plot_com_and_corners, plot_height, plot_support_com_zmp_feet
 from drake_limit_walk.experiments.replay import make_replay_html
 from drake_limit_walk.experiments.results import check_writable, write_results
 from drake_limit_walk.experiments.scenario import Scenario
 from drake_limit_walk.hold_diagram import MakeHoldDiagram
+from drake_limit_walk.robot.plant import ROOT_BODY
 
 # Runs longer than this (simulated seconds) show a progress bar.
 PROGRESS_MIN_DURATION = 2.0
@@ -92,8 +98,16 @@ def make_simulator(built, simulator_config: SimulatorConfig | None = None) -> Si
     return simulator
 
 
+def has_fallen(built, context) -> bool:
+    """The torso tilts beyond `FALL_TILT` (the fall test of the metrics, from the plant's state)."""
+    plant = built.plant
+    plant_context = plant.GetMyContextFromRoot(context)
+    R = plant.EvalBodyPoseInWorld(plant_context, plant.GetBodyByName(ROOT_BODY)).rotation().matrix()
+    return bool(np.arccos(np.clip(R[2, 2], -1.0, 1.0)) > FALL_TILT)
+
+
 def simulate(built, duration: float, *, progress: bool = False, chunk: float = 0.1,
-             simulator_config: SimulatorConfig | None = None):
+             simulator_config: SimulatorConfig | None = None, stop_on_fall: bool = False):
     """Simulates from the default context (standing); returns (root context, wall time [s]).
 
     Args:
@@ -103,6 +117,7 @@ def simulate(built, duration: float, *, progress: bool = False, chunk: float = 0
         chunk: simulated time between progress updates [s].
         simulator_config: Drake's simulator settings (`Scenario.simulator`), applied with
             ``ApplySimulatorConfig``; None keeps Drake's defaults.
+        stop_on_fall: stop after the first chunk that ends with the robot fallen (`has_fallen`).
     """
     simulator = make_simulator(built, simulator_config)
     context = simulator.get_mutable_context()
@@ -114,6 +129,8 @@ def simulate(built, duration: float, *, progress: bool = False, chunk: float = 0
         t = min(duration, t + chunk)
         simulator.AdvanceTo(t)
         bar.update(t)
+        if stop_on_fall and has_fallen(built, context):
+            break
     wall = time.perf_counter() - start
     bar.close()
     return context, wall
@@ -147,7 +164,7 @@ def run_scenario(
     if progress is None:
         progress = scenario.duration > PROGRESS_MIN_DURATION
     context, wall = simulate(built, scenario.duration, progress=progress,
-                             simulator_config=scenario.simulator)
+                             simulator_config=scenario.simulator, stop_on_fall=scenario.stop_on_fall)
     logs = read_logs(built, context)
     series = derived_series(built.plant, logs)
     metrics = compute_metrics(

@@ -10,6 +10,7 @@ takes either a built-in name or a path to a user's YAML file.
 
 
 import dataclasses as dc
+import re
 import typing
 from pathlib import Path
 
@@ -21,6 +22,7 @@ from pydrake.systems.analysis import SimulatorConfig
 from drake_limit_walk.ik.solver import IkConfig
 from drake_limit_walk.robot.plant import RobotConfig
 from drake_limit_walk.systems.command_schedule import CommandSegment, validate_schedule
+from drake_limit_walk.systems.disturbance_source import Disturbance
 from drake_limit_walk.systems.joint_servo import JointServoConfig
 from drake_limit_walk.systems.reference_com_integrator import ReferenceComIntegratorConfig
 from drake_limit_walk.systems.task_weight_scheduler import TaskWeightSchedulerConfig
@@ -123,6 +125,12 @@ class Scenario:
     simulator: SimulatorConfig = dc.field(default_factory=SimulatorConfig)
     # Evaluation window: the last fraction of the run over which mean velocities are taken.
     evaluation_fraction: float = 0.6
+    # Pushes on the physics robot (ours, beyond the paper): see `Disturbance`.
+    disturbances: list[Disturbance] = dc.field(default_factory=list)
+    # Stop simulating once the robot has fallen (torso tilt beyond 30 degrees, checked every
+    # 0.1 s of simulated time); the metrics then cover the time simulated. Ours: sweeps use it
+    # so a fallen point does not cost a whole run.
+    stop_on_fall: bool = False
 
     def validate(self) -> None:
         """Raises ScenarioError naming the field, the value and what is allowed."""
@@ -160,6 +168,14 @@ class Scenario:
             if not (np.isfinite(value) and ok):
                 raise ScenarioError(f"simulator.{name}={value!r} must be a finite number "
                                     f"{'>= 0' if name == 'target_realtime_rate' else '> 0'}")
+        for i, d in enumerate(self.disturbances):
+            try:
+                d.validate(f"disturbances[{i}]")
+            except ValueError as e:
+                raise ScenarioError(str(e)) from e
+        if self.disturbances and (self.controller == "walking" and self.walking.robot != "physics"):
+            raise ScenarioError("disturbances act on the physics robot only; with walking.robot="
+                                f"{self.walking.robot!r} remove them or set walking.robot=physics")
         if not 0 < self.evaluation_fraction <= 1:
             raise ScenarioError(
                 f"evaluation_fraction={self.evaluation_fraction!r} must be in (0, 1]"
@@ -252,21 +268,82 @@ def _validated(scenario: Scenario, where: str) -> Scenario:
     return scenario
 
 
-def _override_snippet(override: str) -> dict:
-    """``a.b.c=value`` -> ``{a: {b: {c: value}}}`` (the value parsed as YAML)."""
+_KEY_PART = re.compile(r"^([A-Za-z_][A-Za-z0-9_]*)(?:\[(\d+)\])?$")
+
+
+def _parse_key(override: str, key: str) -> list[tuple[str, int | None]]:
+    """``walking.schedule[0].vx`` -> [("walking", None), ("schedule", 0), ("vx", None)]."""
+    parts = []
+    for part in key.split("."):
+        match = _KEY_PART.match(part.strip())
+        if not match:
+            raise ScenarioError(
+                f"--set {override!r}: {part!r} is not a field name or NAME[INDEX] "
+                "(e.g. walking.integrator.mode or walking.schedule[0].vx)")
+        parts.append((match[1], None if match[2] is None else int(match[2])))
+    return parts
+
+
+def _override_snippet(override: str, scenario: Scenario) -> dict:
+    """``a.b.c=value`` -> ``{a: {b: {c: value}}}`` (the value parsed as YAML).
+
+    A list item is addressed by index, ``walking.schedule[0].vx=0.15``: the snippet then carries
+    the whole list (the scenario's current items, with that one field changed), because a list
+    is replaced whole when loaded.
+    """
     if "=" not in override:
         raise ScenarioError(f"--set {override!r}: expected KEY=VALUE, e.g. walking.integrator.mode=naive")
     key, text = override.split("=", 1)
     key = key.strip()
     if not key or any(not part for part in key.split(".")):
         raise ScenarioError(f"--set {override!r}: the key is empty or has an empty part")
+    parts = _parse_key(override, key)
     try:
         value = yaml.safe_load(text)
     except yaml.YAMLError as e:
         raise ScenarioError(f"--set {override!r}: the value is not valid YAML ({' '.join(str(e).split())})") from e
-    for part in reversed(key.split(".")):
-        value = {part: value}
+    first = next((i for i, (_, index) in enumerate(parts) if index is not None), None)
+    if first is not None:
+        value = _set_in_list(override, yaml.safe_load(yaml_dump_typed(scenario)), parts, first, value)
+        parts = parts[:first + 1]
+    for name, _ in reversed(parts):
+        value = {name: value}
     return value
+
+
+def _set_in_list(override: str, data: dict, parts: list, first: int, value: object) -> list:
+    """The whole list named by ``parts[first]`` (found in ``data``), with ``value`` set at the path."""
+    node: object = data
+    path = ""
+    for depth, (name, index) in enumerate(parts):
+        path += ("." if path else "") + name
+        if not isinstance(node, dict):
+            raise ScenarioError(f"--set {override!r}: {path.rsplit('.', 1)[0]!r} has no fields")
+        if depth == len(parts) - 1 and index is None:
+            node[name] = value  # an unknown name is reported by _check_keys with the allowed ones
+            break
+        if index is None:
+            node = node.setdefault(name, {})
+            continue
+        if name not in node:
+            raise ScenarioError(f"--set {override!r}: {path!r} is not a field of the scenario")
+        items = node[name]
+        if not isinstance(items, list):
+            raise ScenarioError(f"--set {override!r}: {path!r} is not a list, so it takes no [{index}]")
+        if index >= len(items):
+            raise ScenarioError(
+                f"--set {override!r}: {path}[{index}] is past the end; {path!r} has {len(items)} "
+                f"item(s), indices 0..{len(items) - 1}" if items else
+                f"--set {override!r}: {path!r} is empty; set the whole list instead")
+        path += f"[{index}]"
+        if depth == len(parts) - 1:
+            items[index] = value
+            break
+        node = items[index]
+    outer = data
+    for name, _ in parts[:first]:
+        outer = outer[name]
+    return outer[parts[first][0]]
 
 
 def apply_overrides(scenario: Scenario, overrides: list[str] | tuple[str, ...], *,
@@ -280,7 +357,7 @@ def apply_overrides(scenario: Scenario, overrides: list[str] | tuple[str, ...], 
     """
     result = scenario
     for override in overrides:
-        snippet = _override_snippet(override)
+        snippet = _override_snippet(override, result)
         try:
             _check_keys(snippet, Scenario)
         except ScenarioError as e:

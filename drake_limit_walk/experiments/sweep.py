@@ -1,0 +1,572 @@
+"""Parameter sweeps: a base scenario, axes over its fields, one run per point, one table.
+
+A sweep spec (YAML; built-ins in ``drake_limit_walk/sweeps/``) names a base scenario, overrides
+for every point (``set``, the ``--set`` form), and ``axes``: dotted scenario keys (as ``--set``,
+list items by index, e.g. ``walking.schedule[0].vx``) or ``method`` (a preset of
+`compare.VARIANTS`), each with a list of values or a range ``{low, high, num}``. ``sampling:
+grid`` takes every combination; ``random`` draws ``samples`` points (a range uniformly, a list by
+choice) from ``seed``. Every point's scenario is built and validated here, before anything runs,
+so a bad key or value stops the sweep at once with one message.
+
+Each point goes to a worker as its scenario YAML text and seed, and runs in a fresh process
+(`sweep_point`: hard timeout, crash isolation). Engines: `LocalEngine` (``jobs`` points at a
+time on this machine) and `DaskEngine` (a Dask ``distributed`` scheduler: a ``LocalCluster``,
+``dask-jobqueue`` or Kubernetes deployment; the worker processes run the same points).
+
+Results (``out_dir``): ``points.jsonl`` gets one line per finished point as it finishes (fsync'd;
+the record of what is done), and ``sweep.parquet`` / ``sweep.csv`` — one row per point of the
+spec: its axes, status (``ok`` | ``failed`` | ``timeout``), error text, wall time and every metric
+(`metrics.METRIC_KEYS`) — are rewritten atomically after each point. Rerun with the same folder:
+finished points (failed ones included, unless ``retry_failed``) are read back, not recomputed.
+"""
+
+from __future__ import annotations
+
+import dataclasses as dc
+import hashlib
+import itertools
+import json
+import os
+import re
+import subprocess
+import sys
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor, as_completed
+from pathlib import Path
+
+import numpy as np
+import yaml
+from pydrake.common.yaml import yaml_dump_typed
+
+from drake_limit_walk.experiments.compare import VARIANTS
+from drake_limit_walk.experiments.metrics import METRIC_KEYS
+from drake_limit_walk.experiments.results import json_line
+from drake_limit_walk.experiments.scenario import ScenarioError, apply_overrides, load_scenario
+
+SWEEP_DIR = Path(__file__).resolve().parents[1] / "sweeps"
+METHOD_AXIS = "method"
+STATUSES = ("ok", "failed", "timeout")
+# Columns that depend on the machine and its load, not on the point: left out when tables from
+# two engines are compared (everything else must be identical, the runs being deterministic).
+TIMING_COLUMNS = ("started_at", "point_wall_time_s", "wall_time_s", "real_time_factor",
+                  "ik_time_per_tick_median_ms")
+# Environment of every point's process: one BLAS/OpenMP thread (the engine runs points in
+# parallel; threaded BLAS inside each would oversubscribe the cores).
+PINNED_THREADS = {name: "1" for name in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS",
+                                         "NUMEXPR_NUM_THREADS", "VECLIB_MAXIMUM_THREADS")}
+SPEC_KEYS = ("name", "description", "base", "set", "axes", "sampling", "samples", "seed",
+             "timeout_s", "quick", "maps")
+MAP_KEYS = ("x", "y", "panels", "metrics", "marks")
+
+
+class SweepError(ValueError):
+    """A sweep spec or option is wrong: the message says what and what is allowed."""
+
+
+@dc.dataclass
+class MapsConfig:
+    """Which success maps to draw: metric over (x, y), one panel per value of ``panels``."""
+
+    x: str = ""
+    y: str = ""
+    panels: str = METHOD_AXIS
+    metrics: list[str] = dc.field(default_factory=lambda: ["fell", "forward_tracking_ratio", "max_com_gap_m",
+                                                           "com_height_mean_m", "zmp_outside_support_fraction"])
+    # Operating points to mark: {x, y, label}.
+    marks: list[dict] = dc.field(default_factory=list)
+
+
+@dc.dataclass
+class SweepSpec:
+    name: str
+    base: str
+    axes: dict[str, list]
+    description: str = ""
+    set: list[str] = dc.field(default_factory=list)
+    sampling: str = "grid"
+    samples: int = 0
+    seed: int = 0
+    timeout_s: float = 900.0
+    quick: dict = dc.field(default_factory=dict)
+    maps: MapsConfig = dc.field(default_factory=MapsConfig)
+    source: str = "<spec>"
+    text: str = ""
+
+
+@dc.dataclass
+class Point:
+    """One run of a sweep: its axis values and the scenario text the worker builds."""
+
+    index: int
+    axes: dict
+    seed: int
+    scenario_yaml: str
+
+    @property
+    def id(self) -> str:
+        digest = hashlib.sha1(f"{self.seed}\n{self.scenario_yaml}".encode()).hexdigest()
+        return digest[:16]
+
+
+# ------------------------------------------------------------------------------------------
+# Specs
+
+
+def builtin_sweeps() -> list[str]:
+    return sorted(p.stem for p in SWEEP_DIR.glob("*.yaml"))
+
+
+def load_sweep(name_or_path: str) -> SweepSpec:
+    """A built-in sweep by name, or a YAML file by path; raises SweepError on any bad field."""
+    path = Path(name_or_path)
+    if not (path.suffix in (".yaml", ".yml") or path.exists()):
+        path = SWEEP_DIR / f"{name_or_path}.yaml"
+        if not path.is_file():
+            raise SweepError(f"unknown sweep {name_or_path!r}; built-in sweeps are {builtin_sweeps()}, "
+                             "or give a path to a .yaml file")
+    elif not path.is_file():
+        raise SweepError(f"sweep file {name_or_path!r} does not exist")
+    return parse_sweep(path.read_text(encoding="utf-8"), source=str(name_or_path), folder=path.parent)
+
+
+def _type_error(where: str, value, expected: str) -> SweepError:
+    return SweepError(f"{where}={value!r} must be {expected}")
+
+
+def parse_sweep(text: str, *, source: str = "<spec>", folder: Path | None = None) -> SweepSpec:
+    """Parses and checks a sweep spec (its points are checked by `expand`)."""
+    try:
+        raw = yaml.safe_load(text)
+    except yaml.YAMLError as e:
+        raise SweepError(f"{source}: malformed YAML: {' '.join(str(e).split())}") from e
+    if not isinstance(raw, dict):
+        raise SweepError(f"{source}: a sweep must be a mapping with keys {list(SPEC_KEYS)}")
+    unknown = sorted(set(raw) - set(SPEC_KEYS))
+    if unknown:
+        raise SweepError(f"{source}: unknown key {unknown[0]!r}; allowed keys are {sorted(SPEC_KEYS)}")
+    for key in ("name", "base", "axes"):
+        if key not in raw:
+            raise SweepError(f"{source}: {key!r} is missing (a sweep needs name, base and axes)")
+    name, base = raw["name"], raw["base"]
+    if not isinstance(name, str) or not re.fullmatch(r"[A-Za-z0-9_.-]+", name):
+        raise _type_error(f"{source}: name", name, "letters, digits, '_', '-' or '.'")
+    if not isinstance(base, str):
+        raise _type_error(f"{source}: base", base, "a built-in scenario name or a YAML path")
+    if folder is not None and (folder / base).is_file():
+        base = str(folder / base)
+    overrides = raw.get("set", []) or []
+    if not isinstance(overrides, list) or not all(isinstance(o, str) for o in overrides):
+        raise _type_error(f"{source}: set", overrides, "a list of 'KEY=VALUE' strings")
+    sampling = raw.get("sampling", "grid")
+    if sampling not in ("grid", "random"):
+        raise _type_error(f"{source}: sampling", sampling, "'grid' or 'random'")
+    samples, seed = raw.get("samples", 0), raw.get("seed", 0)
+    for key, value in (("samples", samples), ("seed", seed)):
+        if not isinstance(value, int) or isinstance(value, bool) or value < 0:
+            raise _type_error(f"{source}: {key}", value, "an integer >= 0")
+    if sampling == "random" and samples < 1:
+        raise SweepError(f"{source}: sampling 'random' needs samples >= 1")
+    timeout = raw.get("timeout_s", 900.0)
+    if isinstance(timeout, bool) or not isinstance(timeout, (int, float)) or not 0 < timeout < float("inf"):
+        raise _type_error(f"{source}: timeout_s", timeout, "a positive number of seconds")
+    axes = _check_axes(raw["axes"], f"{source}: axes", sampling)
+    quick = raw.get("quick", {}) or {}
+    if not isinstance(quick, dict) or set(quick) - {"set", "axes", "samples"}:
+        raise _type_error(f"{source}: quick", quick, "a mapping with keys set, axes and/or samples")
+    if "axes" in quick:
+        extra = sorted(set(_check_axes(quick["axes"], f"{source}: quick.axes", sampling)) - set(axes))
+        if extra:
+            raise SweepError(f"{source}: quick.axes names {extra[0]!r}, which is not an axis of the sweep")
+    maps_raw = raw.get("maps", {}) or {}
+    if not isinstance(maps_raw, dict) or set(maps_raw) - set(MAP_KEYS):
+        raise _type_error(f"{source}: maps", maps_raw, f"a mapping with keys {list(MAP_KEYS)}")
+    maps = MapsConfig(**maps_raw)
+    for key in ("x", "y", "panels"):
+        value = getattr(maps, key)
+        if value and value not in axes:
+            raise SweepError(f"{source}: maps.{key}={value!r} is not an axis; axes are {list(axes)}")
+    bad = [m for m in maps.metrics if m not in METRIC_KEYS]
+    if bad:
+        raise SweepError(f"{source}: maps.metrics has {bad[0]!r}, not a metric; see metrics.METRIC_KEYS")
+    return SweepSpec(name=name, base=base, axes=axes, description=str(raw.get("description", "")),
+                     set=overrides, sampling=sampling, samples=samples, seed=seed,
+                     timeout_s=float(timeout), quick=quick, maps=maps, source=source, text=text)
+
+
+def _check_axes(axes, where: str, sampling: str) -> dict[str, list]:
+    if not isinstance(axes, dict) or not axes:
+        raise SweepError(f"{where} must be a non-empty mapping of KEY: [values] (e.g. "
+                         "walking.schedule[0].vx: [0.0, 0.1])")
+    out = {}
+    for key, values in axes.items():
+        if not isinstance(key, str) or not key:
+            raise SweepError(f"{where}: {key!r} is not a scenario key")
+        if isinstance(values, dict):
+            if set(values) - {"low", "high", "num"} or not {"low", "high"} <= set(values):
+                raise SweepError(f"{where}.{key}: a range is {{low: A, high: B, num: N}}, not {values!r}")
+            low, high = values["low"], values["high"]
+            if not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in (low, high)) \
+                    or not low <= high:
+                raise SweepError(f"{where}.{key}: low and high must be numbers with low <= high, not {values!r}")
+            if sampling == "grid":
+                num = values.get("num")
+                if not isinstance(num, int) or num < 1:
+                    raise SweepError(f"{where}.{key}: a grid range needs num >= 1, not {values.get('num')!r}")
+                values = [float(v) for v in np.round(np.linspace(low, high, num), 12)]
+            else:
+                values = {"low": float(low), "high": float(high)}
+        elif isinstance(values, list):
+            if not values:
+                raise SweepError(f"{where}.{key} is empty: give at least one value")
+        else:
+            raise SweepError(f"{where}.{key}={values!r} must be a list of values or {{low, high, num}}")
+        if key == METHOD_AXIS:
+            if not isinstance(values, list):
+                raise SweepError(f"{where}.{key} must be a list of presets {sorted(VARIANTS)}")
+            for value in values:
+                if value not in VARIANTS:
+                    raise SweepError(f"{where}.{key}: {value!r} is not a method; methods are {sorted(VARIANTS)}")
+        out[key] = values
+    return out
+
+
+def with_quick(spec: SweepSpec) -> SweepSpec:
+    """The spec at its ``quick`` size: its axes replaced, its ``set`` extended, its samples."""
+    if not spec.quick:
+        raise SweepError(f"{spec.source}: this sweep has no 'quick' size")
+    axes = dict(spec.axes)
+    if "axes" in spec.quick:
+        axes.update(_check_axes(spec.quick["axes"], f"{spec.source}: quick.axes", spec.sampling))
+    return dc.replace(spec, name=f"{spec.name}-quick", axes=axes,
+                      set=list(spec.set) + list(spec.quick.get("set", [])),
+                      samples=int(spec.quick.get("samples", spec.samples)))
+
+
+def _axis_overrides(key: str, value) -> list[str]:
+    if key == METHOD_AXIS:
+        return list(VARIANTS[value])
+    return [f"{key}={yaml.safe_dump(value, default_flow_style=True).strip().removesuffix('...').strip()}"]
+
+
+def expand(spec: SweepSpec) -> list[Point]:
+    """Every point of the spec, each scenario built and validated (SweepError on the first bad one)."""
+    try:
+        base = load_scenario(spec.base, spec.set)
+    except ScenarioError as e:
+        raise SweepError(f"{spec.source}: base {spec.base!r} with set {spec.set}: {e}") from e
+    keys = list(spec.axes)
+    if spec.sampling == "grid":
+        combos = list(itertools.product(*(spec.axes[k] for k in keys)))
+    else:
+        rng = np.random.default_rng(spec.seed)
+        combos = []
+        for _ in range(spec.samples):
+            combo = []
+            for k in keys:
+                v = spec.axes[k]
+                combo.append(float(rng.uniform(v["low"], v["high"])) if isinstance(v, dict)
+                             else v[int(rng.integers(len(v)))])
+            combos.append(tuple(combo))
+    # The method preset first: an axis may then change a field the preset also sets.
+    order = sorted(range(len(keys)), key=lambda i: keys[i] != METHOD_AXIS)
+    points, seen = [], set()
+    for index, combo in enumerate(combos):
+        overrides = [o for i in order for o in _axis_overrides(keys[i], combo[i])]
+        try:
+            scenario = apply_overrides(base, overrides, source=f"{spec.base} (point {index})")
+        except ScenarioError as e:
+            raise SweepError(f"{spec.source}: point {index} {dict(zip(keys, combo))}: {e}") from e
+        scenario.name = f"{spec.name}-{index:04d}"
+        point = Point(index=index, axes=dict(zip(keys, combo)), seed=spec.seed + index,
+                      scenario_yaml=yaml_dump_typed(scenario))
+        if point.id not in seen:  # (a random draw can repeat a point)
+            seen.add(point.id)
+            points.append(point)
+    return points
+
+
+# ------------------------------------------------------------------------------------------
+# Running one point (on any engine's worker)
+
+_LIVE: set[subprocess.Popen] = set()
+_LIVE_LOCK = threading.Lock()
+
+
+def run_task(task: dict) -> dict:
+    """Runs one point in a fresh process; returns its row (never raises for the point's sake).
+
+    ``task``: point, index, seed, axes, scenario_yaml, timeout_s, keep_dir (or None).
+    """
+    started = time.time()
+    t0 = time.perf_counter()
+    env = {**os.environ, **PINNED_THREADS}
+    proc = subprocess.Popen([sys.executable, "-m", "drake_limit_walk.experiments.sweep_point"],
+                            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True, env=env)
+    with _LIVE_LOCK:
+        _LIVE.add(proc)
+    payload = json.dumps({k: task[k] for k in ("point", "seed", "scenario_yaml", "keep_dir")})
+    status, error, metrics = "ok", "", {}
+    try:
+        out, err = proc.communicate(payload, timeout=task["timeout_s"])
+        from drake_limit_walk.experiments.sweep_point import RESULT_PREFIX
+
+        lines = [ln for ln in out.splitlines() if ln.startswith(RESULT_PREFIX)]
+        result = json.loads(lines[-1][len(RESULT_PREFIX):]) if lines else None
+        if result is None:
+            tail = " | ".join(err.strip().splitlines()[-3:])
+            status, error = "failed", f"the point's process exited with {proc.returncode} and no result: {tail}"
+        elif "error" in result:
+            status, error = "failed", result["error"]
+        else:
+            metrics = result["metrics"]
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.communicate()
+        status, error = "timeout", f"no result within timeout_s={task['timeout_s']:g} s; killed"
+    finally:
+        with _LIVE_LOCK:
+            _LIVE.discard(proc)
+    row = {"point": task["point"], "index": task["index"], "seed": task["seed"], **task["axes"],
+           "status": status, "error": error, "started_at": started,
+           "point_wall_time_s": time.perf_counter() - t0}
+    row.update({k: metrics.get(k) for k in METRIC_KEYS})
+    return row
+
+
+def kill_running_points() -> None:
+    """Kills the point processes this process started (an interrupted local sweep)."""
+    with _LIVE_LOCK:
+        for proc in list(_LIVE):
+            proc.kill()
+
+
+# ------------------------------------------------------------------------------------------
+# Engines: each runs tasks and yields rows as they finish.
+
+
+class LocalEngine:
+    """``jobs`` points at a time on this machine (threads that each wait on a point's process)."""
+
+    def __init__(self, jobs: int | None = None):
+        if jobs is None:
+            jobs = os.cpu_count() or 1
+        if not isinstance(jobs, int) or jobs < 1:
+            raise SweepError(f"--jobs={jobs!r} must be an integer >= 1")
+        self.jobs = jobs
+
+    def describe(self) -> str:
+        return f"local, {self.jobs} worker process(es)"
+
+    def run(self, tasks: list[dict]):
+        pool = ThreadPoolExecutor(max_workers=self.jobs)
+        try:
+            futures = [pool.submit(run_task, task) for task in tasks]
+            for future in as_completed(futures):
+                yield future.result()
+        finally:
+            pool.shutdown(wait=False, cancel_futures=True)
+            kill_running_points()
+
+
+SCHEDULER_ADDRESS = re.compile(r"^(tcp|tls|ucx|ws|wss)://[^\s:/]+:\d{1,5}$")
+
+
+class DaskEngine:
+    """The points on a Dask ``distributed`` scheduler: an address (``tcp://host:8786``) or a
+    ``distributed.Client`` / ``LocalCluster`` the caller made. Each worker runs one point at a time
+    per thread (start workers with ``--nthreads 1``); the point itself runs in a child process."""
+
+    def __init__(self, scheduler, *, connect_timeout: float = 10.0):
+        from distributed import Client
+
+        self._own = False
+        if isinstance(scheduler, str):
+            if not SCHEDULER_ADDRESS.match(scheduler):
+                raise SweepError(f"--scheduler {scheduler!r} is not a scheduler address; e.g. tcp://host:8786")
+            try:
+                self.client = Client(scheduler, timeout=f"{connect_timeout}s")
+            except (OSError, TimeoutError) as e:
+                raise SweepError(f"--scheduler {scheduler!r}: cannot reach a Dask scheduler within "
+                                 f"{connect_timeout:g} s ({type(e).__name__})") from None
+            self._own = True
+        elif isinstance(scheduler, Client):
+            self.client = scheduler
+        else:  # a cluster object (LocalCluster, a dask-jobqueue cluster, ...)
+            self.client = Client(scheduler)
+            self._own = True
+
+    def describe(self) -> str:
+        workers = self.client.scheduler_info().get("workers", {})
+        return f"Dask at {self.client.scheduler.address}, {len(workers)} worker(s)"
+
+    def run(self, tasks: list[dict]):
+        from distributed import as_completed as dask_as_completed
+
+        futures = [self.client.submit(run_task, task, key=f"sweep-point-{task['point']}", pure=False)
+                   for task in tasks]
+        try:
+            for future in dask_as_completed(futures):
+                yield future.result()
+        finally:
+            self.client.cancel(futures)
+
+    def close(self) -> None:
+        if self._own:
+            self.client.close()
+
+
+# ------------------------------------------------------------------------------------------
+# The results folder
+
+
+class SweepStore:
+    """``points.jsonl`` (append-only record) and the table, in ``out_dir``."""
+
+    def __init__(self, out_dir: str | Path):
+        self.out = Path(out_dir)
+        self.log = self.out / "points.jsonl"
+
+    def open(self, spec: SweepSpec, points: list[Point]) -> None:
+        self.out.mkdir(parents=True, exist_ok=True)
+        _atomic_text(self.out / "spec.yaml", spec.text or yaml.safe_dump({"name": spec.name}))
+        _atomic_text(self.out / "points.yaml", yaml.safe_dump(
+            [{"point": p.id, "index": p.index, "seed": p.seed, "axes": p.axes} for p in points], sort_keys=False))
+
+    def finished(self) -> dict[str, dict]:
+        """point id -> its last recorded row (a torn last line from a killed run is skipped)."""
+        rows = {}
+        if self.log.is_file():
+            for line in self.log.read_text(encoding="utf-8").splitlines():
+                try:
+                    row = json.loads(line)
+                except json.JSONDecodeError:
+                    continue
+                if isinstance(row, dict) and "point" in row:
+                    rows[row["point"]] = row
+        return rows
+
+    def append(self, row: dict) -> None:
+        with open(self.log, "a", encoding="utf-8") as f:
+            f.write(json_line(row) + "\n")
+            f.flush()
+            os.fsync(f.fileno())
+
+    def write_table(self, rows: list[dict]):
+        import pandas as pd
+
+        table = pd.DataFrame(sorted(rows, key=lambda r: r["index"]))
+        for name, write in (("sweep.parquet", lambda p: table.to_parquet(p, index=False)),
+                            ("sweep.csv", lambda p: table.to_csv(p, index=False))):
+            tmp = self.out / f".{name}.tmp"
+            write(tmp)
+            os.replace(tmp, self.out / name)
+        return table
+
+
+def _atomic_text(path: Path, text: str) -> None:
+    tmp = path.with_name(f".{path.name}.tmp")
+    tmp.write_text(text, encoding="utf-8")
+    os.replace(tmp, path)
+
+
+def read_table(out_dir: str | Path):
+    """The sweep table of a results folder (pandas DataFrame)."""
+    import pandas as pd
+
+    path = Path(out_dir) / "sweep.parquet"
+    if not path.is_file():
+        raise SweepError(f"{str(out_dir)!r} has no sweep.parquet: run the sweep first")
+    return pd.read_parquet(path)
+
+
+@dc.dataclass
+class SweepOutcome:
+    table: object  # pandas DataFrame
+    ran: int
+    reused: int
+    wall_time_s: float
+    engine: str
+
+
+def run_sweep(spec: SweepSpec, out_dir: str | Path, *, engine=None, keep_runs: bool = False,
+              retry_failed: bool = False, progress: bool = True,
+              timeout_s: float | None = None) -> SweepOutcome:
+    """Runs every point not yet finished in ``out_dir``; returns the whole table.
+
+    Args:
+        spec: a parsed spec (`load_sweep`, `with_quick`).
+        out_dir: the results folder (created; reused to resume).
+        engine: `LocalEngine` (default, one job per core) or `DaskEngine`.
+        keep_runs: also write each point's results folder under ``runs/<point>``.
+        retry_failed: run again the points recorded as failed or timed out.
+        progress: a tqdm bar over the points (stderr).
+        timeout_s: per-point timeout [s] (default: the spec's ``timeout_s``).
+    """
+    from tqdm import tqdm
+
+    points = expand(spec)
+    engine = engine or LocalEngine()
+    store = SweepStore(out_dir)
+    store.open(spec, points)
+    done = store.finished()
+    rows, todo = {}, []
+    for p in points:
+        row = done.get(p.id)
+        if row is not None and (row.get("status") == "ok" or not retry_failed):
+            rows[p.id] = row
+        else:
+            todo.append(p)
+    timeout = spec.timeout_s if timeout_s is None else timeout_s
+    runs = store.out / "runs"
+    tasks = [{"point": p.id, "index": p.index, "seed": p.seed, "axes": p.axes,
+              "scenario_yaml": p.scenario_yaml, "timeout_s": timeout,
+              "keep_dir": str((runs / f"{p.index:04d}-{p.id}").resolve()) if keep_runs else None}
+             for p in todo]
+    start = time.perf_counter()
+    bar = tqdm(total=len(points), initial=len(rows), desc=spec.name, unit="point", disable=not progress,
+               file=sys.stderr, dynamic_ncols=True)
+    try:
+        if rows:
+            store.write_table(list(rows.values()))
+        for row in engine.run(tasks):
+            store.append(row)
+            rows[row["point"]] = row
+            store.write_table(list(rows.values()))
+            bar.update(1)
+            bar.set_postfix_str(_status_counts(rows.values()))
+    finally:
+        bar.close()
+    wall = time.perf_counter() - start
+    table = store.write_table(list(rows.values())) if rows else None
+    outcome = SweepOutcome(table, len(tasks), len(points) - len(tasks), wall, engine.describe())
+    _atomic_text(store.out / "summary.md", summary_markdown(spec, outcome))
+    return outcome
+
+
+def _status_counts(rows) -> str:
+    counts = {s: 0 for s in STATUSES}
+    for r in rows:
+        counts[r["status"]] = counts.get(r["status"], 0) + 1
+    return ", ".join(f"{k} {v}" for k, v in counts.items() if v)
+
+
+def summary_markdown(spec: SweepSpec, outcome: SweepOutcome) -> str:
+    """Points by status and, per method, how many walked and fell; wall time and throughput."""
+    table = outcome.table
+    lines = [f"# Sweep {spec.name}", "", spec.description, "",
+             f"- engine: {outcome.engine}",
+             f"- points: {len(table)} ({outcome.ran} run now, {outcome.reused} read back from points.jsonl)",
+             f"- status: {_status_counts(table.to_dict('records'))}",
+             f"- wall time of this invocation: {outcome.wall_time_s:.1f} s"
+             + (f", {outcome.ran / outcome.wall_time_s * 60:.1f} points per minute" if outcome.ran else ""),
+             ""]
+    ok = table[table["status"] == "ok"]
+    if len(ok) and METHOD_AXIS in table:
+        lines += ["| method | points | walked | fell | failed |", "|---|---|---|---|---|"]
+        for method, group in table.groupby(METHOD_AXIS, sort=False):
+            good = group[group["status"] == "ok"]
+            fell = int(good["fell"].astype(bool).sum())
+            lines.append(f"| {method} | {len(group)} | {len(good) - fell} | {fell} | {len(group) - len(good)} |")
+    return "\n".join(lines) + "\n"

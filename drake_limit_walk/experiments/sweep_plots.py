@@ -1,0 +1,165 @@
+"""Success maps of a sweep table: one heatmap per metric, one panel per method, marks for the
+paper's operating points; and the largest value of the x axis each setting survives.
+
+`write_maps(table, spec, out_dir)` draws ``<metric>.png`` for each of ``spec.maps.metrics`` over
+(``maps.x``, ``maps.y``), one column of panels per value of ``maps.panels`` (the method), one row
+per combination of the remaining axes (e.g. the push's start time), and writes ``survival.md``.
+Cells: ``fell`` is categorical (walked / fell / failed or timed out); a tracking ratio is drawn
+on a diverging scale around 1; other metrics on a sequential scale shared by all panels. A
+random-sampling sweep is drawn as a scatter instead of a grid.
+"""
+
+from __future__ import annotations
+
+import itertools
+from pathlib import Path
+
+import numpy as np
+
+FELL_COLOURS = ("#2e7d32", "#c62828", "#9e9e9e")  # walked, fell, failed / timeout
+
+
+def _short(key: str) -> str:
+    return key.replace("walking.schedule[0].", "").replace("disturbances[0].", "push ")
+
+
+def _cell_value(group, metric: str) -> float:
+    if metric == "fell":
+        if (group["status"] != "ok").any():
+            return 2.0
+        return float(group["fell"].astype(bool).any())
+    ok = group[group["status"] == "ok"]
+    values = ok[metric].dropna().astype(float) if metric in ok else []
+    return float(np.mean(values)) if len(values) else np.nan
+
+
+def _panels(table, spec):
+    """(row key tuple, panel value, sub-table) for each panel, and the row axes' names."""
+    maps = spec.maps
+    others = [a for a in spec.axes if a not in (maps.x, maps.y, maps.panels)]
+    panel_values = list(dict.fromkeys(table[maps.panels])) if maps.panels in table else [None]
+    row_values = [list(dict.fromkeys(table[a])) for a in others]
+    rows = list(itertools.product(*row_values)) if others else [()]
+    out = []
+    for r in rows:
+        mask = np.ones(len(table), dtype=bool)
+        for a, v in zip(others, r):
+            mask &= (table[a] == v).to_numpy()
+        for p in panel_values:
+            m = mask & ((table[maps.panels] == p).to_numpy() if p is not None else True)
+            out.append((r, p, table[m]))
+    return out, others, rows, panel_values
+
+
+def write_maps(table, spec, out_dir: str | Path) -> list[Path]:
+    """Draws the maps of ``spec.maps`` from ``table`` into ``out_dir``; returns the files."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import ListedColormap
+
+    maps = spec.maps
+    if not maps.x or not maps.y:
+        return []
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    panels, others, rows, panel_values = _panels(table, spec)
+    xs = sorted(dict.fromkeys(table[maps.x]))
+    ys = sorted(dict.fromkeys(table[maps.y]))
+    grid = spec.sampling == "grid"
+    written = []
+    for metric in maps.metrics:
+        values = np.array([_cell_value(g, metric) for _, _, sub in panels
+                           for _, g in sub.groupby([maps.x, maps.y])]) if len(table) else np.array([])
+        finite = values[np.isfinite(values)]
+        if metric == "fell":
+            cmap, vmin, vmax = ListedColormap(FELL_COLOURS), -0.5, 2.5
+        elif metric.endswith("tracking_ratio"):
+            cmap, vmin, vmax = plt.get_cmap("RdBu"), 0.0, 2.0
+        else:
+            cmap = plt.get_cmap("viridis")
+            vmin, vmax = (float(finite.min()), float(finite.max())) if finite.size else (0.0, 1.0)
+            if vmin == vmax:
+                vmin, vmax = vmin - 0.5, vmax + 0.5
+        nrow, ncol = len(rows), len(panel_values)
+        fig, axes = plt.subplots(nrow, ncol, figsize=(4.2 * ncol + 1.2, 3.4 * nrow + 0.6), squeeze=False)
+        image = None
+        for (r, p, sub), ax in zip(panels, axes.flat):
+            if grid:
+                cells = np.full((len(ys), len(xs)), np.nan)
+                for (x, y), g in sub.groupby([maps.x, maps.y]):
+                    cells[ys.index(y), xs.index(x)] = _cell_value(g, metric)
+                image = ax.imshow(cells, origin="lower", aspect="auto", cmap=cmap, vmin=vmin, vmax=vmax,
+                                  interpolation="nearest")
+                ax.set_xticks(range(len(xs)), [f"{x:g}" for x in xs], rotation=45, fontsize=7)
+                ax.set_yticks(range(len(ys)), [f"{y:g}" for y in ys], fontsize=7)
+                to_x = lambda x: np.interp(x, xs, range(len(xs)))  # noqa: E731
+                to_y = lambda y: np.interp(y, ys, range(len(ys)))  # noqa: E731
+            else:
+                vals = [_cell_value(g, metric) for _, g in sub.groupby([maps.x, maps.y])]
+                keys = list(sub.groupby([maps.x, maps.y]).groups)
+                image = ax.scatter([k[0] for k in keys], [k[1] for k in keys], c=vals, cmap=cmap,
+                                   vmin=vmin, vmax=vmax, s=30, marker="s")
+                to_x = to_y = lambda v: v  # noqa: E731
+            for mark in maps.marks:
+                if not (min(xs) <= mark["x"] <= max(xs) and min(ys) <= mark["y"] <= max(ys)):
+                    continue  # outside this sweep's range
+                ax.plot(to_x(mark["x"]), to_y(mark["y"]), marker="*", color="white", markeredgecolor="black",
+                        markersize=12)
+                ax.annotate(mark.get("label", ""), (to_x(mark["x"]), to_y(mark["y"])), fontsize=6,
+                            xytext=(4, 4), textcoords="offset points")
+            title = ", ".join([str(p)] * (p is not None) + [f"{_short(a)} {v:g}" if isinstance(v, float)
+                                                             else f"{_short(a)} {v}" for a, v in zip(others, r)])
+            ax.set_title(title, fontsize=9)
+            ax.set_xlabel(_short(maps.x), fontsize=8)
+            ax.set_ylabel(_short(maps.y), fontsize=8)
+        if image is not None:
+            bar = fig.colorbar(image, ax=axes.ravel().tolist(), shrink=0.8)
+            if metric == "fell":
+                bar.set_ticks([0, 1, 2], labels=["walked", "fell", "failed"])
+            bar.set_label(metric, fontsize=8)
+        fig.suptitle(f"{spec.name}: {metric}", fontsize=10)
+        path = out / f"{metric}.png"
+        fig.savefig(path, dpi=100)
+        plt.close(fig)
+        written.append(path)
+    survival = out / "survival.md"
+    survival.write_text(survival_markdown(table, spec), encoding="utf-8")
+    written.append(survival)
+    return written
+
+
+def walking_range(sub, x: str) -> tuple[float, float] | None:
+    """The contiguous range of axis ``x`` that walked (no fall, no failure), grown both ways from
+    the value closest to 0 (e.g. a standing command, the smallest push); None if that one fell."""
+    values = sorted(dict.fromkeys(sub[x]))
+    walked = [not ((g["status"] != "ok").any() or g["fell"].astype(bool).any())
+              for g in (sub[sub[x] == v] for v in values)]
+    start = int(np.argmin(np.abs(np.asarray(values, dtype=float))))
+    if not walked[start]:
+        return None
+    lo = hi = start
+    while lo > 0 and walked[lo - 1]:
+        lo -= 1
+    while hi < len(values) - 1 and walked[hi + 1]:
+        hi += 1
+    return values[lo], values[hi]
+
+
+def survival_markdown(table, spec) -> str:
+    """Per panel and y value (and row axes): the largest x each survives, as a Markdown table."""
+    maps = spec.maps
+    panels, others, _, _ = _panels(table, spec)
+    head = [_short(a) for a in others] + [maps.panels, _short(maps.y), f"{_short(maps.x)} walked"]
+    lines = [f"# {spec.name}: the range of {_short(maps.x)} with no fall", "",
+             f"Grown both ways from the {_short(maps.x)} closest to 0 while every point walks "
+             "(no fall, no failed run); 'none': that point already fell.", "",
+             "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for r, p, sub in panels:
+        for y, group in sorted(sub.groupby(maps.y), key=lambda kv: kv[0]):
+            span = walking_range(group, maps.x)
+            cells = [f"{v:g}" if isinstance(v, float) else str(v) for v in r] + [
+                str(p), f"{y:g}", "none" if span is None else f"{span[0]:g} .. {span[1]:g}"]
+            lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,27 @@
+# Pushes on the torso while walking at refz 0.25 m (where both methods walk): magnitude x
+# direction (heading frame) x start time (gait phase), proposed vs conventional.
+name: pushes
+description: "0.1 s torso pushes 0..25 N x 4 directions x 3 start times at refz 0.25 m, vx 0.1 m/s"
+base: walk_forward
+set:
+- duration=7.0
+- stop_on_fall=true
+- walking.schedule[0].refz=0.25
+- "disturbances=[{start: 4.0, duration: 0.1, magnitude: 1.0, direction_deg: 0.0, frame: heading}]"
+axes:
+  method: [proposed, conventional]
+  disturbances[0].start: [4.0, 4.1, 4.2]
+  disturbances[0].direction_deg: [0.0, 90.0, 180.0, 270.0]
+  disturbances[0].magnitude: [5.0, 10.0, 15.0, 20.0, 25.0]
+timeout_s: 900
+quick:
+  set: [duration=4.5]
+  axes:
+    disturbances[0].start: [4.0]
+    disturbances[0].direction_deg: [90.0]
+    disturbances[0].magnitude: [5.0]
+maps:
+  x: disturbances[0].magnitude
+  y: disturbances[0].direction_deg
+  panels: method
+  metrics: [fell, push_max_tilt_deg, push_recovery_time_s, push_recovery_steps]

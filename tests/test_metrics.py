@@ -1,0 +1,42 @@
+"""Metrics in the robot's heading frame (issue: the envelope), on synthetic trajectories."""
+
+import numpy as np
+import pytest
+
+from drake_limit_walk.experiments.metrics import heading_frame_velocities, tracking_metrics
+
+
+def test_a_circle_walked_at_constant_speed_is_forward_in_the_heading_frame():
+    # 0.05 m/s around a circle at 0.2 rad/s (walk_turn's command), 10 s sampled at 5 ms: the
+    # world-frame mean velocity over the last 6 s is far from the speed; the heading frame's is it.
+    t = np.arange(0.0, 10.0 + 1e-9, 0.005)
+    speed, rate = 0.05, 0.2
+    yaw = rate * t
+    r = speed / rate
+    com = np.stack([r * np.sin(yaw), r * (1 - np.cos(yaw)), np.full_like(t, 0.29)], axis=1)
+    k0 = int(np.searchsorted(t, 4.0))
+    world = (com[-1, :2] - com[k0, :2]) / (t[-1] - t[k0])
+    forward, sideward = heading_frame_velocities(t, com, yaw, k0)
+    assert abs(world[0] - speed) > 0.02  # the world-frame mean misses the speed by > 40 %
+    # Midpoint rotation of 5 ms chords on a 0.25 m circle: error O((rate*dt)^2) ~ 1e-6 relative.
+    assert forward == pytest.approx(speed, rel=1e-5)
+    assert sideward == pytest.approx(0.0, abs=1e-7)
+
+
+def test_a_sideward_walk_while_facing_backward_is_sideward():
+    # Facing -x (yaw = pi), the robot's left is world -y: moving along -y is walking sideward left.
+    t = np.linspace(0.0, 2.0, 401)
+    yaw = np.full_like(t, np.pi)
+    com = np.stack([np.zeros_like(t), -0.03 * t, np.zeros_like(t)], axis=1)
+    forward, sideward = heading_frame_velocities(t, com, yaw, 0)
+    assert forward == pytest.approx(0.0, abs=1e-12)
+    assert sideward == pytest.approx(0.03, rel=1e-9)  # heading-frame left of a robot facing -x is -y
+
+
+def test_tracking_ratios_per_axis_and_none_without_a_command():
+    command = np.tile([0.1, 0.0, 0.2, 0.3], (100, 1))
+    m = tracking_metrics(command, (0.09, 0.004, 0.1))
+    assert m["forward_tracking_ratio"] == pytest.approx(0.9)
+    assert m["yaw_tracking_ratio"] == pytest.approx(0.5)
+    assert m["sideward_tracking_ratio"] is None  # no sideward command: no ratio, not inf
+    assert m["commanded_forward_velocity_mps"] == pytest.approx(0.1)
