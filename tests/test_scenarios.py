@@ -120,10 +120,16 @@ def test_walk_sideward_both_ways():
 
 
 def test_walk_turn():
-    """vx 0.05, yaw rate 0.2 rad/s: no fall; mean yaw rate within 30 %."""
+    """vx 0.05, yaw rate 0.2 rad/s: no fall; mean yaw rate within 30 %. In the heading frame the
+    circle is a forward walk: forward velocity within 30 % of 0.05 m/s and the sideward mean
+    below 0.015 m/s (the world-frame vy of this circle is ~0.04 m/s: the frame matters)."""
     m = run("walk_turn").metrics
     _no_fall(m)
     assert m["mean_yaw_rate_radps"] == pytest.approx(0.2, rel=0.3)
+    assert m["mean_forward_velocity_mps"] == pytest.approx(0.05, rel=0.3)
+    assert abs(m["mean_sideward_velocity_mps"]) < 0.015
+    assert m["forward_tracking_ratio"] == pytest.approx(m["mean_forward_velocity_mps"] / 0.05)
+    assert m["sideward_tracking_ratio"] is None  # no sideward command
 
 
 def test_walk_conventional_fails():

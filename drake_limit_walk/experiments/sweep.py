@@ -70,7 +70,8 @@ class MapsConfig:
 
     x: str = ""
     y: str = ""
-    panels: str = METHOD_AXIS
+    # One panel per value of this axis (default: the method axis, if the sweep has one).
+    panels: str = ""
     metrics: list[str] = dc.field(default_factory=lambda: ["fell", "forward_tracking_ratio", "max_com_gap_m",
                                                            "com_height_mean_m", "zmp_outside_support_fraction"])
     # Operating points to mark: {x, y, label}.
@@ -182,6 +183,8 @@ def parse_sweep(text: str, *, source: str = "<spec>", folder: Path | None = None
     if not isinstance(maps_raw, dict) or set(maps_raw) - set(MAP_KEYS):
         raise _type_error(f"{source}: maps", maps_raw, f"a mapping with keys {list(MAP_KEYS)}")
     maps = MapsConfig(**maps_raw)
+    if "panels" not in maps_raw and METHOD_AXIS in axes:
+        maps.panels = METHOD_AXIS
     for key in ("x", "y", "panels"):
         value = getattr(maps, key)
         if value and value not in axes:
@@ -555,7 +558,7 @@ def _status_counts(rows) -> str:
 def summary_markdown(spec: SweepSpec, outcome: SweepOutcome) -> str:
     """Points by status and, per method, how many walked and fell; wall time and throughput."""
     table = outcome.table
-    lines = [f"# Sweep {spec.name}", "", spec.description, "",
+    lines = [f"# Sweep {spec.name}", ""] + ([spec.description, ""] if spec.description else []) + [
              f"- engine: {outcome.engine}",
              f"- points: {len(table)} ({outcome.ran} run now, {outcome.reused} read back from points.jsonl)",
              f"- status: {_status_counts(table.to_dict('records'))}",

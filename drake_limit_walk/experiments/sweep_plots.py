@@ -37,7 +37,7 @@ def _panels(table, spec):
     """(row key tuple, panel value, sub-table) for each panel, and the row axes' names."""
     maps = spec.maps
     others = [a for a in spec.axes if a not in (maps.x, maps.y, maps.panels)]
-    panel_values = list(dict.fromkeys(table[maps.panels])) if maps.panels in table else [None]
+    panel_values = list(dict.fromkeys(table[maps.panels])) if maps.panels else [None]
     row_values = [list(dict.fromkeys(table[a])) for a in others]
     rows = list(itertools.product(*row_values)) if others else [()]
     out = []

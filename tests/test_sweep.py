@@ -1,0 +1,189 @@
+"""Sweeps: specs checked at the edge, points run through a real process pool and a real Dask
+LocalCluster, results that survive a failing, hanging or interrupted point."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from drake_limit_walk.experiments.cli import main
+from drake_limit_walk.experiments.sweep import (
+    TIMING_COLUMNS,
+    DaskEngine,
+    LocalEngine,
+    SweepError,
+    builtin_sweeps,
+    expand,
+    load_sweep,
+    parse_sweep,
+    read_table,
+    run_sweep,
+    with_quick,
+)
+
+SMALL = """
+name: small
+base: walk_forward
+set: [duration=0.3, record.replay=false]
+axes:
+  method: [proposed, conventional]
+  walking.schedule[0].vx: [0.0, 0.1]
+"""
+
+
+def _spec(tmp_path, text, name="spec.yaml"):
+    path = tmp_path / name
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+def _without_timing(table: pd.DataFrame) -> pd.DataFrame:
+    return table.drop(columns=[c for c in TIMING_COLUMNS if c in table]).reset_index(drop=True)
+
+
+def test_every_builtin_sweep_expands_and_has_a_quick_size():
+    sizes = {name: (len(expand(load_sweep(name))), len(expand(with_quick(load_sweep(name)))))
+             for name in builtin_sweeps()}
+    assert {"envelope", "directions", "directions_turn", "pushes"} <= set(sizes)
+    assert sizes["envelope"][0] == 2 * 8 * 9  # the issue's "at least 9 x 8 points per method"
+    assert all(quick <= 8 for _, quick in sizes.values()), sizes
+
+
+def test_points_carry_their_axis_values_into_the_scenario():
+    points = expand(parse_sweep(SMALL))
+    assert [p.axes for p in points] == [
+        {"method": m, "walking.schedule[0].vx": v} for m in ("proposed", "conventional") for v in (0.0, 0.1)]
+    assert len({p.id for p in points}) == 4
+    conventional = [p for p in points if p.axes["method"] == "conventional"][1]
+    assert "mode: naive" in conventional.scenario_yaml and "vx: 0.1" in conventional.scenario_yaml
+    assert "duration: 0.3" in conventional.scenario_yaml
+
+
+@pytest.mark.parametrize("text, words", [
+    (SMALL + "colour: red\n", "unknown key 'colour'"),
+    (SMALL.replace("[0.0, 0.1]", "[]"), "is empty"),
+    (SMALL.replace("[0.0, 0.1]", "0.1"), "must be a list of values"),
+    (SMALL.replace("walking.schedule[0].vx", "walking.schedule[0].speed"), "unknown key 'walking.schedule[0].speed'"),
+    (SMALL.replace("[0.0, 0.1]", "[0.0, fast]"), "point 1"),
+    (SMALL.replace("proposed,", "best,"), "'best' is not a method"),
+    (SMALL.replace("base: walk_forward", "base: walk_nowhere"), "unknown scenario 'walk_nowhere'"),
+    (SMALL + "sampling: random\n", "needs samples >= 1"),
+])
+def test_bad_specs_exit_2_with_one_line(tmp_path, capsys, text, words):
+    code = main(["sweep", str(_spec(tmp_path, text)), "--out", str(tmp_path / "out")])
+    err = capsys.readouterr().err
+    assert code == 2
+    assert err.count("\n") == 1 and err.startswith("drake-limit-walk: error:"), err
+    assert words in err
+    assert not (tmp_path / "out").exists()  # nothing started
+
+
+def test_a_bad_scheduler_address_exits_2(tmp_path, capsys):
+    spec = str(_spec(tmp_path, SMALL))
+    assert main(["sweep", spec, "--scheduler", "localhost"]) == 2
+    assert "not a scheduler address" in capsys.readouterr().err
+    start = time.perf_counter()
+    assert main(["sweep", spec, "--scheduler", "tcp://127.0.0.1:9", "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err
+    assert "cannot reach a Dask scheduler" in err and err.count("\n") == 1
+    assert time.perf_counter() - start < 60  # gave up at its connect timeout, did not hang
+
+
+@pytest.mark.physics
+def test_the_local_pool_and_a_dask_local_cluster_give_identical_tables(tmp_path):
+    from distributed import LocalCluster
+
+    spec = parse_sweep(SMALL)
+    local = run_sweep(spec, tmp_path / "local", engine=LocalEngine(2), progress=False)
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
+        engine = DaskEngine(cluster)
+        try:
+            assert "2 worker" in engine.describe()
+            dask = run_sweep(spec, tmp_path / "dask", engine=engine, progress=False)
+        finally:
+            engine.close()
+    assert (local.table["status"] == "ok").all() and len(local.table) == 4
+    pd.testing.assert_frame_equal(_without_timing(local.table), _without_timing(dask.table))
+    # And the table on disk is the one returned (Parquet and CSV).
+    pd.testing.assert_frame_equal(read_table(tmp_path / "dask"), dask.table)
+    assert len(pd.read_csv(tmp_path / "dask" / "sweep.csv")) == 4
+    # Each run got its point's command (the metric is the run's own mean of the logged command).
+    assert np.allclose(local.table["commanded_forward_velocity_mps"], local.table["walking.schedule[0].vx"])
+
+
+FAULTS = """
+name: faults
+base: walk_forward
+set: [record.replay=false, "disturbances=[{start: 0.1, duration: 0.05, magnitude: 1.0}]"]
+timeout_s: 12
+axes:
+  duration: [0.2, 0.25, 60.0]
+  disturbances[0].body: [body, nose]
+"""
+
+
+@pytest.mark.physics
+def test_a_raising_a_hanging_and_an_interrupted_point_lose_nothing(tmp_path):
+    """6 points: 'nose' is no body of the robot (the worker raises at build), 60 s of simulation
+    cannot finish in timeout_s = 12 s (killed), the rest are short. The first run is killed
+    (SIGKILL, no clean-up) once a point is recorded; the second finishes the rest; the third
+    runs nothing. Rows recorded before the kill are read back, not recomputed."""
+    spec_path = _spec(tmp_path, FAULTS)
+    out = tmp_path / "out"
+    proc = subprocess.Popen([sys.executable, "-m", "drake_limit_walk.experiments.cli", "sweep", str(spec_path),
+                             "--out", str(out), "--jobs", "2", "--no-progress"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    log = out / "points.jsonl"
+    deadline = time.time() + 120
+    while time.time() < deadline and not (log.is_file() and log.read_text().count("\n") >= 1):
+        time.sleep(0.2)
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    first = [json.loads(line) for line in log.read_text().splitlines()]
+    assert 1 <= len(first) < 6
+    spec = parse_sweep(FAULTS)
+    second = run_sweep(spec, out, engine=LocalEngine(2), progress=False)
+    assert second.reused == len(first) and second.ran == 6 - len(first)
+    table = second.table.set_index(["duration", "disturbances[0].body"])
+    for row in first:  # read back verbatim: same start time, same wall time
+        kept = second.table[second.table["point"] == row["point"]].iloc[0]
+        assert kept["started_at"] == row["started_at"]
+        assert kept["point_wall_time_s"] == row["point_wall_time_s"]
+    for duration in (0.2, 0.25, 60.0):
+        nose = table.loc[(duration, "nose")]
+        assert nose["status"] == "failed"
+        assert "'nose' is not a body of the robot" in nose["error"]
+    assert (table.loc[(0.2, "body"), "status"], table.loc[(0.25, "body"), "status"]) == ("ok", "ok")
+    assert table.loc[(0.2, "body"), "push_peak_force_n"] == pytest.approx(1.0)
+    slow = table.loc[(60.0, "body")]
+    assert slow["status"] == "timeout" and "timeout_s=12" in slow["error"]
+    third = run_sweep(spec, out, engine=LocalEngine(2), progress=False)
+    assert third.ran == 0 and third.reused == 6
+    pd.testing.assert_frame_equal(third.table, second.table)
+
+
+@pytest.mark.physics
+def test_the_quick_envelope_from_the_command_line_writes_table_maps_and_summary(tmp_path, capsys):
+    out = tmp_path / "envelope"
+    assert main(["sweep", "envelope", "--quick", "--out", str(out), "--jobs", "2", "--no-progress"]) == 0
+    printed = capsys.readouterr().out
+    assert "points: 8 (8 run now" in printed
+    table = read_table(out)
+    assert len(table) == 8 and (table["status"] == "ok").all()
+    maps = {p.name for p in (out / "maps").iterdir()}
+    assert {"fell.png", "forward_tracking_ratio.png", "survival.md"} <= maps
+    # The proposed method walks at every quick point (2 s); its forward speed follows 0.1 m/s.
+    proposed = table[(table["method"] == "proposed") & (table["walking.schedule[0].vx"] == 0.1)]
+    assert not proposed["fell"].astype(bool).any()
+    assert (proposed["forward_tracking_ratio"] > 0.6).all()
+    # --plot redraws from the table alone.
+    for path in (out / "maps").iterdir():
+        path.unlink()
+    assert main(["sweep", "envelope", "--quick", "--out", str(out), "--plot"]) == 0
+    assert (out / "maps" / "fell.png").is_file()
