@@ -17,7 +17,6 @@ from drake_limit_walk.experiments.sweep import (
     TIMING_COLUMNS,
     DaskEngine,
     LocalEngine,
-    SweepError,
     builtin_sweeps,
     expand,
     load_sweep,
