@@ -9,6 +9,7 @@ for a tour and docs/ for the decisions.
 from drake_limit_walk.built_diagram import BuiltDiagram
 from drake_limit_walk.experiments.runner import run_scenario
 from drake_limit_walk.experiments.scenario import Scenario, WalkingConfig, load_scenario
+from drake_limit_walk.experiments.sweep import DaskEngine, LocalEngine, load_sweep, run_sweep
 from drake_limit_walk.hold_diagram import MakeHoldDiagram
 from drake_limit_walk.ik.posture import FindComHeightLimits, SetStandingState, SolveStandingPosture
 from drake_limit_walk.ik.solver import IkConfig, IkTargets, PrioritizedIkSolver
@@ -17,6 +18,7 @@ from drake_limit_walk.robot_diagrams import MakeIdealRobot, MakePhysicsRobot
 from drake_limit_walk.systems.com_state_estimator import ComStateEstimator
 from drake_limit_walk.systems.command_schedule import CommandSchedule, CommandSegment
 from drake_limit_walk.systems.contact_monitor import ContactMonitor
+from drake_limit_walk.systems.disturbance_source import Disturbance, DisturbanceSource
 from drake_limit_walk.systems.ideal_robot import IdealRobot
 from drake_limit_walk.systems.joint_servo import JointServo, JointServoConfig
 from drake_limit_walk.systems.prioritized_ik import PrioritizedIK
@@ -44,12 +46,16 @@ __all__ = [
     "CommandSchedule",
     "CommandSegment",
     "ContactMonitor",
+    "DaskEngine",
+    "Disturbance",
+    "DisturbanceSource",
     "FindComHeightLimits",
     "IdealRobot",
     "IkConfig",
     "IkTargets",
     "JointServo",
     "JointServoConfig",
+    "LocalEngine",
     "MakeHoldDiagram",
     "MakeIdealRobot",
     "MakeMightyPlant",
@@ -74,5 +80,7 @@ __all__ = [
     "WalkingController",
     "WalkingControllerConfig",
     "load_scenario",
+    "load_sweep",
     "run_scenario",
+    "run_sweep",
 ]

@@ -49,8 +49,8 @@ def _without_timing(table: pd.DataFrame) -> pd.DataFrame:
 def test_every_builtin_sweep_expands_and_has_a_quick_size():
     sizes = {name: (len(expand(load_sweep(name))), len(expand(with_quick(load_sweep(name)))))
              for name in builtin_sweeps()}
-    assert {"envelope", "directions", "directions_turn", "pushes"} <= set(sizes)
-    assert sizes["envelope"][0] == 2 * 8 * 9  # the "at least 9 x 8 points per method"
+    assert {"envelope", "envelope_start", "directions", "directions_turn", "pushes"} <= set(sizes)
+    assert sizes["envelope"][0] == sizes["envelope_start"][0] == 2 * 8 * 9  # "at least 9 x 8 points per method"
     assert all(quick <= 8 for _, quick in sizes.values()), sizes
 
 
@@ -147,8 +147,15 @@ def test_a_raising_a_hanging_and_an_interrupted_point_lose_nothing(tmp_path):
     first = [json.loads(line) for line in log.read_text().splitlines()]
     assert 1 <= len(first) < 6
     spec = parse_sweep(FAULTS)
-    second = run_sweep(spec, out, engine=LocalEngine(2), progress=False)
+    second = run_sweep(spec, out, engine=LocalEngine(2), progress=False, keep_runs=True)
     assert second.reused == len(first) and second.ran == 6 - len(first)
+    # --keep-runs: a results folder per point run now and finished (the others have none).
+    kept = {p.name.split("-", 1)[1] for p in (out / "runs").iterdir()} if (out / "runs").exists() else set()
+    ran_ok = {r["point"] for r in second.table.to_dict("records")
+              if r["status"] == "ok" and r["point"] not in {f["point"] for f in first}}
+    assert kept == ran_ok
+    for name in ran_ok:
+        assert next((out / "runs").glob(f"*-{name}/metrics.json")).is_file()
     table = second.table.set_index(["duration", "disturbances[0].body"])
     for row in first:  # read back verbatim: same start time, same wall time
         kept = second.table[second.table["point"] == row["point"]].iloc[0]
@@ -178,7 +185,7 @@ def test_the_quick_envelope_from_the_command_line_writes_table_maps_and_summary(
     maps = {p.name for p in (out / "maps").iterdir()}
     assert {"fell.png", "forward_tracking_ratio.png", "survival.md"} <= maps
     # The proposed method walks at every quick point (2 s); its forward speed follows 0.1 m/s.
-    proposed = table[(table["method"] == "proposed") & (table["walking.schedule[0].vx"] == 0.1)]
+    proposed = table[(table["method"] == "proposed") & (table["vx"] == 0.1)]
     assert not proposed["fell"].astype(bool).any()
     assert (proposed["forward_tracking_ratio"] > 0.6).all()
     # --plot redraws from the table alone.

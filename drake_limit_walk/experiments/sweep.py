@@ -83,6 +83,8 @@ class SweepSpec:
     name: str
     base: str
     axes: dict[str, list]
+    # Axis name -> the scenario keys it sets (a plain axis: [its name]).
+    links: dict[str, list[str]] = dc.field(default_factory=dict)
     description: str = ""
     set: list[str] = dc.field(default_factory=list)
     sampling: str = "grid"
@@ -103,11 +105,12 @@ class Point:
     axes: dict
     seed: int
     scenario_yaml: str
+    # sha1 of the seed and the scenario (its name blanked), 16 hex digits: the key of a finished row.
+    id: str
 
-    @property
-    def id(self) -> str:
-        digest = hashlib.sha1(f"{self.seed}\n{self.scenario_yaml}".encode()).hexdigest()
-        return digest[:16]
+
+def _point_id(seed: int, scenario_yaml: str) -> str:
+    return hashlib.sha1(f"{seed}\n{scenario_yaml}".encode()).hexdigest()[:16]
 
 
 # ------------------------------------------------------------------------------------------
@@ -171,12 +174,12 @@ def parse_sweep(text: str, *, source: str = "<spec>", folder: Path | None = None
     timeout = raw.get("timeout_s", 900.0)
     if isinstance(timeout, bool) or not isinstance(timeout, (int, float)) or not 0 < timeout < float("inf"):
         raise _type_error(f"{source}: timeout_s", timeout, "a positive number of seconds")
-    axes = _check_axes(raw["axes"], f"{source}: axes", sampling)
+    axes, links = _check_axes(raw["axes"], f"{source}: axes", sampling)
     quick = raw.get("quick", {}) or {}
     if not isinstance(quick, dict) or set(quick) - {"set", "axes", "samples"}:
         raise _type_error(f"{source}: quick", quick, "a mapping with keys set, axes and/or samples")
     if "axes" in quick:
-        extra = sorted(set(_check_axes(quick["axes"], f"{source}: quick.axes", sampling)) - set(axes))
+        extra = sorted(set(_check_axes(quick["axes"], f"{source}: quick.axes", sampling)[0]) - set(axes))
         if extra:
             raise SweepError(f"{source}: quick.axes names {extra[0]!r}, which is not an axis of the sweep")
     maps_raw = raw.get("maps", {}) or {}
@@ -192,19 +195,29 @@ def parse_sweep(text: str, *, source: str = "<spec>", folder: Path | None = None
     bad = [m for m in maps.metrics if m not in METRIC_KEYS]
     if bad:
         raise SweepError(f"{source}: maps.metrics has {bad[0]!r}, not a metric; see metrics.METRIC_KEYS")
-    return SweepSpec(name=name, base=base, axes=axes, description=str(raw.get("description", "")),
+    return SweepSpec(name=name, base=base, axes=axes, links=links, description=str(raw.get("description", "")),
                      set=overrides, sampling=sampling, samples=samples, seed=seed,
                      timeout_s=float(timeout), quick=quick, maps=maps, source=source, text=text)
 
 
-def _check_axes(axes, where: str, sampling: str) -> dict[str, list]:
+def _check_axes(axes, where: str, sampling: str) -> tuple[dict[str, list], dict[str, list[str]]]:
+    """(axis name -> its values, axis name -> the scenario keys it sets). An axis is
+    ``KEY: VALUES`` or, to set several keys to the same value, ``NAME: {keys: [...], values: VALUES}``;
+    VALUES is a list or a range ``{low, high, num}``."""
     if not isinstance(axes, dict) or not axes:
         raise SweepError(f"{where} must be a non-empty mapping of KEY: [values] (e.g. "
                          "walking.schedule[0].vx: [0.0, 0.1])")
-    out = {}
+    out, links = {}, {}
     for key, values in axes.items():
         if not isinstance(key, str) or not key:
             raise SweepError(f"{where}: {key!r} is not a scenario key")
+        keys = [key]
+        if isinstance(values, dict) and "keys" in values:
+            if set(values) != {"keys", "values"} or not isinstance(values["keys"], list) or not values["keys"] \
+                    or not all(isinstance(k, str) and k for k in values["keys"]):
+                raise SweepError(f"{where}.{key}: a linked axis is {{keys: [KEY, ...], values: [...]}}, "
+                                 f"not {values!r}")
+            keys, values = list(values["keys"]), values["values"]
         if isinstance(values, dict):
             if set(values) - {"low", "high", "num"} or not {"low", "high"} <= set(values):
                 raise SweepError(f"{where}.{key}: a range is {{low: A, high: B, num: N}}, not {values!r}")
@@ -225,13 +238,14 @@ def _check_axes(axes, where: str, sampling: str) -> dict[str, list]:
         else:
             raise SweepError(f"{where}.{key}={values!r} must be a list of values or {{low, high, num}}")
         if key == METHOD_AXIS:
-            if not isinstance(values, list):
+            if not isinstance(values, list) or keys != [key]:
                 raise SweepError(f"{where}.{key} must be a list of presets {sorted(VARIANTS)}")
             for value in values:
                 if value not in VARIANTS:
                     raise SweepError(f"{where}.{key}: {value!r} is not a method; methods are {sorted(VARIANTS)}")
         out[key] = values
-    return out
+        links[key] = keys
+    return out, links
 
 
 def with_quick(spec: SweepSpec) -> SweepSpec:
@@ -240,16 +254,17 @@ def with_quick(spec: SweepSpec) -> SweepSpec:
         raise SweepError(f"{spec.source}: this sweep has no 'quick' size")
     axes = dict(spec.axes)
     if "axes" in spec.quick:
-        axes.update(_check_axes(spec.quick["axes"], f"{spec.source}: quick.axes", spec.sampling))
+        axes.update(_check_axes(spec.quick["axes"], f"{spec.source}: quick.axes", spec.sampling)[0])
     return dc.replace(spec, name=f"{spec.name}-quick", axes=axes,
                       set=list(spec.set) + list(spec.quick.get("set", [])),
                       samples=int(spec.quick.get("samples", spec.samples)))
 
 
-def _axis_overrides(key: str, value) -> list[str]:
-    if key == METHOD_AXIS:
+def _axis_overrides(keys: list[str], value) -> list[str]:
+    if keys == [METHOD_AXIS]:
         return list(VARIANTS[value])
-    return [f"{key}={yaml.safe_dump(value, default_flow_style=True).strip().removesuffix('...').strip()}"]
+    text = yaml.safe_dump(value, default_flow_style=True).strip().removesuffix("...").strip()
+    return [f"{key}={text}" for key in keys]
 
 
 def expand(spec: SweepSpec) -> list[Point]:
@@ -275,14 +290,18 @@ def expand(spec: SweepSpec) -> list[Point]:
     order = sorted(range(len(keys)), key=lambda i: keys[i] != METHOD_AXIS)
     points, seen = [], set()
     for index, combo in enumerate(combos):
-        overrides = [o for i in order for o in _axis_overrides(keys[i], combo[i])]
+        overrides = [o for i in order for o in _axis_overrides(spec.links.get(keys[i], [keys[i]]), combo[i])]
         try:
             scenario = apply_overrides(base, overrides, source=f"{spec.base} (point {index})")
         except ScenarioError as e:
             raise SweepError(f"{spec.source}: point {index} {dict(zip(keys, combo))}: {e}") from e
+        # The point's id hashes the scenario as run except its name (cosmetic), so a renamed
+        # spec with the same points reuses their rows.
+        scenario.name = ""
+        point_id = _point_id(spec.seed + index, yaml_dump_typed(scenario))
         scenario.name = f"{spec.name}-{index:04d}"
         point = Point(index=index, axes=dict(zip(keys, combo)), seed=spec.seed + index,
-                      scenario_yaml=yaml_dump_typed(scenario))
+                      scenario_yaml=yaml_dump_typed(scenario), id=point_id)
         if point.id not in seen:  # (a random draw can repeat a point)
             seen.add(point.id)
             points.append(point)

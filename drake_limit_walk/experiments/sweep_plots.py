@@ -4,7 +4,8 @@ paper's operating points; and the largest value of the x axis each setting survi
 `write_maps(table, spec, out_dir)` draws ``<metric>.png`` for each of ``spec.maps.metrics`` over
 (``maps.x``, ``maps.y``), one column of panels per value of ``maps.panels`` (the method), one row
 per combination of the remaining axes (e.g. the push's start time), and writes ``survival.md``.
-Cells: ``fell`` is categorical (walked / fell / failed or timed out); a tracking ratio is drawn
+Cells: ``fell`` is categorical (walked / fell / failed or timed out); other metrics are grey
+where the run fell (`FALL_METRICS` excepted); a tracking ratio is drawn
 on a diverging scale around 1; other metrics on a sequential scale shared by all panels. A
 random-sampling sweep is drawn as a scatter instead of a grid.
 """
@@ -12,15 +13,19 @@ random-sampling sweep is drawn as a scatter instead of a grid.
 from __future__ import annotations
 
 import itertools
+import re
 from pathlib import Path
 
 import numpy as np
 
 FELL_COLOURS = ("#2e7d32", "#c62828", "#9e9e9e")  # walked, fell, failed / timeout
+# Metrics drawn for fallen runs too (the others are grey where the run fell).
+FALL_METRICS = ("fell", "fall_time_s", "push_max_tilt_deg", "torso_tilt_max_deg")
 
 
 def _short(key: str) -> str:
-    return key.replace("walking.schedule[0].", "").replace("disturbances[0].", "push ")
+    """An axis key as a label: ``walking.schedule[1].vx`` -> ``vx``, ``disturbances[0].start`` -> ``push start``."""
+    return re.sub(r"disturbances\[\d+\]\.", "push ", re.sub(r"walking\.schedule\[\d+\]\.", "", key))
 
 
 def _cell_value(group, metric: str) -> float:
@@ -29,6 +34,8 @@ def _cell_value(group, metric: str) -> float:
             return 2.0
         return float(group["fell"].astype(bool).any())
     ok = group[group["status"] == "ok"]
+    if metric not in FALL_METRICS and ok["fell"].astype(bool).any():
+        return np.nan  # a fallen run's speed or gap says nothing about the method: grey cell
     values = ok[metric].dropna().astype(float) if metric in ok else []
     return float(np.mean(values)) if len(values) else np.nan
 
@@ -76,14 +83,17 @@ def write_maps(table, spec, out_dir: str | Path) -> list[Path]:
         if metric == "fell":
             cmap, vmin, vmax = ListedColormap(FELL_COLOURS), -0.5, 2.5
         elif metric.endswith("tracking_ratio"):
-            cmap, vmin, vmax = plt.get_cmap("RdBu"), 0.0, 2.0
+            cmap, vmin, vmax = plt.get_cmap("RdBu"), 0.5, 1.5
         else:
             cmap = plt.get_cmap("viridis")
             vmin, vmax = (float(finite.min()), float(finite.max())) if finite.size else (0.0, 1.0)
             if vmin == vmax:
                 vmin, vmax = vmin - 0.5, vmax + 0.5
         nrow, ncol = len(rows), len(panel_values)
-        fig, axes = plt.subplots(nrow, ncol, figsize=(4.2 * ncol + 1.2, 3.4 * nrow + 0.6), squeeze=False)
+        fig, axes = plt.subplots(nrow, ncol, figsize=(4.2 * ncol + 1.2, 3.4 * nrow + 0.8), squeeze=False,
+                                 layout="constrained")
+        for ax in axes.flat:
+            ax.set_facecolor("#d0d0d0")
         image = None
         for (r, p, sub), ax in zip(panels, axes.flat):
             if grid:
@@ -119,7 +129,8 @@ def write_maps(table, spec, out_dir: str | Path) -> list[Path]:
             if metric == "fell":
                 bar.set_ticks([0, 1, 2], labels=["walked", "fell", "failed"])
             bar.set_label(metric, fontsize=8)
-        fig.suptitle(f"{spec.name}: {metric}", fontsize=10)
+        note = "" if metric in FALL_METRICS else " (grey: fell or failed)"
+        fig.suptitle(f"{spec.name}: {metric}{note}", fontsize=10)
         path = out / f"{metric}.png"
         fig.savefig(path, dpi=100)
         plt.close(fig)

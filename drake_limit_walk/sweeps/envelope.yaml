@@ -1,23 +1,30 @@
 # The operating envelope: forward speed x referential height, proposed vs conventional, in physics.
+# Each run stands (stepping in place, vx 0) for 2 s at the point's refz, then walks at its vx; the
+# mean velocities are taken over the last 6 s. (`envelope_start` commands both at t = 0.)
 name: envelope
-description: "Forward speed -0.2..0.2 m/s x refz 0.18..0.32 m, proposed vs conventional (physics, 10 s)"
+description: "Settle 2 s at refz 0.18..0.32 m, then walk at vx -0.2..0.2 m/s; proposed vs conventional (physics, 10 s)"
 base: walk_forward
 set:
 - duration=10.0
 - stop_on_fall=true
+- "walking.schedule=[{start: 0.0, vx: 0.0, refz: 0.30}, {start: 2.0, vx: 0.1, refz: 0.30}]"
 axes:
   method: [proposed, conventional]
-  walking.schedule[0].refz: {low: 0.18, high: 0.32, num: 8}
-  walking.schedule[0].vx: {low: -0.2, high: 0.2, num: 9}
+  refz:
+    keys: [walking.schedule[0].refz, walking.schedule[1].refz]
+    values: {low: 0.18, high: 0.32, num: 8}
+  vx:
+    keys: [walking.schedule[1].vx]
+    values: {low: -0.2, high: 0.2, num: 9}
 timeout_s: 900
 quick:
-  set: [duration=2.0]
+  set: [duration=3.0, walking.schedule[1].start=0.5]
   axes:
-    walking.schedule[0].refz: [0.25, 0.30]
-    walking.schedule[0].vx: [0.0, 0.1]
+    refz: [0.25, 0.30]
+    vx: [0.0, 0.1]
 maps:
-  x: walking.schedule[0].vx
-  y: walking.schedule[0].refz
+  x: vx
+  y: refz
   panels: method
   metrics: [fell, forward_tracking_ratio, max_com_gap_m, com_height_mean_m, zmp_outside_support_fraction]
   marks:
