@@ -62,6 +62,7 @@ METRIC_KEYS = (
     "push_max_tilt_deg",
     "push_recovery_time_s",
     "push_recovery_steps",
+    "push_recovered",
     "wall_time_s",
     "real_time_factor",
 )
@@ -206,6 +207,8 @@ def push_metrics(logs: dict[str, np.ndarray], tilt: np.ndarray, fell: bool) -> d
         "push_recovery_time_s": float(t[k_rec] - t[k_start]) if recovered else None,
         "push_recovery_steps": (int(steps[k_rec, 3] - steps[k_start, 3])
                                 if recovered and steps is not None else None),
+        # Survived: no fall and settled (a run that ends while still tipping is not a success).
+        "push_recovered": bool(recovered),
     }
 
 

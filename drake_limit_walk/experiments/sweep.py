@@ -57,7 +57,9 @@ PINNED_THREADS = {name: "1" for name in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREAD
                                          "NUMEXPR_NUM_THREADS", "VECLIB_MAXIMUM_THREADS")}
 SPEC_KEYS = ("name", "description", "base", "set", "axes", "sampling", "samples", "seed",
              "timeout_s", "quick", "maps")
-MAP_KEYS = ("x", "y", "panels", "metrics", "marks")
+MAP_KEYS = ("x", "y", "panels", "metrics", "marks", "success")
+# What counts as a success in the survival table: walked (no fall), or recovered from the push.
+SUCCESS_KEYS = ("fell", "push_recovered")
 
 
 class SweepError(ValueError):
@@ -76,6 +78,8 @@ class MapsConfig:
                                                            "com_height_mean_m", "zmp_outside_support_fraction"])
     # Operating points to mark: {x, y, label}.
     marks: list[dict] = dc.field(default_factory=list)
+    # Success in survival.md: "fell" (no fall) | "push_recovered" (no fall and settled).
+    success: str = "fell"
 
 
 @dc.dataclass
@@ -192,6 +196,8 @@ def parse_sweep(text: str, *, source: str = "<spec>", folder: Path | None = None
         value = getattr(maps, key)
         if value and value not in axes:
             raise SweepError(f"{source}: maps.{key}={value!r} is not an axis; axes are {list(axes)}")
+    if maps.success not in SUCCESS_KEYS:
+        raise SweepError(f"{source}: maps.success={maps.success!r} is not one of {list(SUCCESS_KEYS)}")
     bad = [m for m in maps.metrics if m not in METRIC_KEYS]
     if bad:
         raise SweepError(f"{source}: maps.metrics has {bad[0]!r}, not a metric; see metrics.METRIC_KEYS")

@@ -20,7 +20,7 @@ import numpy as np
 
 FELL_COLOURS = ("#2e7d32", "#c62828", "#9e9e9e")  # walked, fell, failed / timeout
 # Metrics drawn for fallen runs too (the others are grey where the run fell).
-FALL_METRICS = ("fell", "fall_time_s", "push_max_tilt_deg", "torso_tilt_max_deg")
+FALL_METRICS = ("fell", "fall_time_s", "push_max_tilt_deg", "torso_tilt_max_deg", "push_recovered")
 
 
 def _short(key: str) -> str:
@@ -33,6 +33,8 @@ def _cell_value(group, metric: str) -> float:
         if (group["status"] != "ok").any():
             return 2.0
         return float(group["fell"].astype(bool).any())
+    if metric == "push_recovered":
+        return float(_succeeded(group, "push_recovered"))
     ok = group[group["status"] == "ok"]
     if metric not in FALL_METRICS and ok["fell"].astype(bool).any():
         return np.nan  # a fallen run's speed or gap says nothing about the method: grey cell
@@ -82,6 +84,8 @@ def write_maps(table, spec, out_dir: str | Path) -> list[Path]:
         finite = values[np.isfinite(values)]
         if metric == "fell":
             cmap, vmin, vmax = ListedColormap(FELL_COLOURS), -0.5, 2.5
+        elif metric == "push_recovered":
+            cmap, vmin, vmax = ListedColormap(FELL_COLOURS[1::-1]), -0.5, 1.5
         elif metric.endswith("tracking_ratio"):
             cmap, vmin, vmax = plt.get_cmap("RdBu"), 0.5, 1.5
         else:
@@ -128,6 +132,8 @@ def write_maps(table, spec, out_dir: str | Path) -> list[Path]:
             bar = fig.colorbar(image, ax=axes.ravel().tolist(), shrink=0.8)
             if metric == "fell":
                 bar.set_ticks([0, 1, 2], labels=["walked", "fell", "failed"])
+            elif metric == "push_recovered":
+                bar.set_ticks([0, 1], labels=["not recovered", "recovered"])
             bar.set_label(metric, fontsize=8)
         note = "" if metric in FALL_METRICS else " (grey: fell or failed)"
         fig.suptitle(f"{spec.name}: {metric}{note}", fontsize=10)
@@ -141,12 +147,18 @@ def write_maps(table, spec, out_dir: str | Path) -> list[Path]:
     return written
 
 
-def walking_range(sub, x: str) -> tuple[float, float] | None:
-    """The contiguous range of axis ``x`` that walked (no fall, no failure), grown both ways from
-    the value closest to 0 (e.g. a standing command, the smallest push); None if that one fell."""
+def _succeeded(group, success: str) -> bool:
+    if (group["status"] != "ok").any() or group["fell"].astype(bool).any():
+        return False
+    return success == "fell" or bool(group[success].astype(bool).all())
+
+
+def walking_range(sub, x: str, success: str = "fell") -> tuple[float, float] | None:
+    """The contiguous range of axis ``x`` that succeeded (no fall, no failure; with
+    ``success="push_recovered"`` also settled after the push), grown both ways from the value
+    closest to 0 (e.g. a standing command, the smallest push); None if that one did not."""
     values = sorted(dict.fromkeys(sub[x]))
-    walked = [not ((g["status"] != "ok").any() or g["fell"].astype(bool).any())
-              for g in (sub[sub[x] == v] for v in values)]
+    walked = [_succeeded(sub[sub[x] == v], success) for v in values]
     start = int(np.argmin(np.abs(np.asarray(values, dtype=float))))
     if not walked[start]:
         return None
@@ -162,14 +174,15 @@ def survival_markdown(table, spec) -> str:
     """Per panel and y value (and row axes): the largest x each survives, as a Markdown table."""
     maps = spec.maps
     panels, others, _, _ = _panels(table, spec)
-    head = [_short(a) for a in others] + [maps.panels, _short(maps.y), f"{_short(maps.x)} walked"]
-    lines = [f"# {spec.name}: the range of {_short(maps.x)} with no fall", "",
-             f"Grown both ways from the {_short(maps.x)} closest to 0 while every point walks "
-             "(no fall, no failed run); 'none': that point already fell.", "",
+    what = "no fall" if maps.success == "fell" else "no fall and recovered (push_recovered)"
+    head = [_short(a) for a in others] + [maps.panels, _short(maps.y), f"{_short(maps.x)} with {what}"]
+    lines = [f"# {spec.name}: the range of {_short(maps.x)} with {what}", "",
+             f"Grown both ways from the {_short(maps.x)} closest to 0 while every point succeeds "
+             f"({what}, no failed run); 'none': that point already did not.", "",
              "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for r, p, sub in panels:
         for y, group in sorted(sub.groupby(maps.y), key=lambda kv: kv[0]):
-            span = walking_range(group, maps.x)
+            span = walking_range(group, maps.x, maps.success)
             cells = [f"{v:g}" if isinstance(v, float) else str(v) for v in r] + [
                 str(p), f"{y:g}", "none" if span is None else f"{span[0]:g} .. {span[1]:g}"]
             lines.append("| " + " | ".join(cells) + " |")

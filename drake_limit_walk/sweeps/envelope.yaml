@@ -11,14 +11,14 @@ set:
 axes:
   method: [proposed, conventional]
   refz:
-    keys: [walking.schedule[0].refz, walking.schedule[1].refz]
+    keys: ["walking.schedule[0].refz", "walking.schedule[1].refz"]
     values: {low: 0.18, high: 0.32, num: 8}
   vx:
-    keys: [walking.schedule[1].vx]
+    keys: ["walking.schedule[1].vx"]
     values: {low: -0.2, high: 0.2, num: 9}
 timeout_s: 900
 quick:
-  set: [duration=3.0, walking.schedule[1].start=0.5]
+  set: [duration=3.0, "walking.schedule[1].start=0.5"]
   axes:
     refz: [0.25, 0.30]
     vx: [0.0, 0.1]

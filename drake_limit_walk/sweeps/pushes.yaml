@@ -1,7 +1,8 @@
 # Pushes on the torso while walking at refz 0.25 m (where both methods walk): magnitude x
-# direction (heading frame) x start time (gait phase), proposed vs conventional.
+# direction (heading frame) x start time (gait phase), proposed vs conventional. A push counts as
+# survived when the robot did not fall and its torso settled (push_recovered), 1 s before the end.
 name: pushes
-description: "0.1 s torso pushes 0..25 N x 4 directions x 3 start times at refz 0.25 m, vx 0.1 m/s"
+description: "0.1 s torso pushes 2..12 N x 4 directions (heading frame) x 3 start times, refz 0.25 m, vx 0.1 m/s"
 base: walk_forward
 set:
 - duration=7.0
@@ -12,16 +13,17 @@ axes:
   method: [proposed, conventional]
   disturbances[0].start: [4.0, 4.1, 4.2]
   disturbances[0].direction_deg: [0.0, 90.0, 180.0, 270.0]
-  disturbances[0].magnitude: [5.0, 10.0, 15.0, 20.0, 25.0]
+  disturbances[0].magnitude: [2.0, 4.0, 6.0, 8.0, 10.0, 12.0]
 timeout_s: 900
 quick:
-  set: [duration=4.5]
+  set: [duration=5.5]
   axes:
     disturbances[0].start: [4.0]
     disturbances[0].direction_deg: [90.0]
-    disturbances[0].magnitude: [5.0]
+    disturbances[0].magnitude: [4.0]
 maps:
   x: disturbances[0].magnitude
   y: disturbances[0].direction_deg
   panels: method
-  metrics: [fell, push_max_tilt_deg, push_recovery_time_s, push_recovery_steps]
+  metrics: [push_recovered, fell, push_max_tilt_deg, push_recovery_steps]
+  success: push_recovered
