@@ -64,6 +64,26 @@ def test_points_carry_their_axis_values_into_the_scenario():
     assert "duration: 0.3" in conventional.scenario_yaml
 
 
+def test_a_linked_axis_sets_every_key_it_names_and_random_sampling_is_seeded():
+    text = """
+name: linked
+base: walk_forward
+set: ["walking.schedule=[{start: 0.0, vx: 0.0}, {start: 2.0, vx: 0.1}]"]
+axes:
+  refz: {keys: ["walking.schedule[0].refz", "walking.schedule[1].refz"], values: [0.22, 0.26]}
+"""
+    points = expand(parse_sweep(text))
+    assert [p.axes for p in points] == [{"refz": 0.22}, {"refz": 0.26}]
+    assert points[1].scenario_yaml.count("refz: 0.26") == 2
+    random = text.replace("values: [0.22, 0.26]", "values: {low: 0.2, high: 0.3}") + "sampling: random\nsamples: 5\nseed: 7\n"
+    a, b = expand(parse_sweep(random)), expand(parse_sweep(random))
+    assert [p.axes for p in a] == [p.axes for p in b] and len(a) == 5
+    assert all(0.2 <= p.axes["refz"] <= 0.3 for p in a)
+    assert len({p.axes["refz"] for p in a}) == 5
+    other = expand(parse_sweep(random.replace("seed: 7", "seed: 8")))
+    assert [p.axes for p in other] != [p.axes for p in a]
+
+
 @pytest.mark.parametrize("text, words", [
     (SMALL + "colour: red\n", "unknown key 'colour'"),
     (SMALL.replace("[0.0, 0.1]", "[]"), "is empty"),
