@@ -75,7 +75,8 @@ axes:
     points = expand(parse_sweep(text))
     assert [p.axes for p in points] == [{"refz": 0.22}, {"refz": 0.26}]
     assert points[1].scenario_yaml.count("refz: 0.26") == 2
-    random = text.replace("values: [0.22, 0.26]", "values: {low: 0.2, high: 0.3}") + "sampling: random\nsamples: 5\nseed: 7\n"
+    random = (text.replace("values: [0.22, 0.26]", "values: {low: 0.2, high: 0.3}")
+              + "sampling: random\nsamples: 5\nseed: 7\n")
     a, b = expand(parse_sweep(random)), expand(parse_sweep(random))
     assert [p.axes for p in a] == [p.axes for p in b] and len(a) == 5
     assert all(0.2 <= p.axes["refz"] <= 0.3 for p in a)
