@@ -205,10 +205,16 @@ def test_the_quick_envelope_from_the_command_line_writes_table_maps_and_summary(
     assert len(table) == 8 and (table["status"] == "ok").all()
     maps = {p.name for p in (out / "maps").iterdir()}
     assert {"fell.png", "forward_tracking_ratio.png", "survival.md"} <= maps
-    # The proposed method walks at every quick point (2 s); its forward speed follows 0.1 m/s.
-    proposed = table[(table["method"] == "proposed") & (table["vx"] == 0.1)]
-    assert not proposed["fell"].astype(bool).any()
-    assert (proposed["forward_tracking_ratio"] > 0.6).all()
+    t = table.set_index(["method", "refz", "vx"])
+    # Walking at refz 0.25 (reachable) at 0.1 m/s from 0.5 s: no fall, and over the window
+    # (1.2..3 s) the forward speed is more than 60 % of the command (the first steps included).
+    walk = t.loc[("proposed", 0.25, 0.1)]
+    assert not walk["fell"] and walk["forward_tracking_ratio"] > 0.6
+    # Standing at refz 0.30 (above reach) for 3 s: the bounded integrator keeps the gap within
+    # 2 mm; the naive one winds up by more than 5 cm (the paper's Fig. 3; 2.5 m after 5 s).
+    assert not t.loc[("proposed", 0.30, 0.0), "fell"]
+    assert t.loc[("proposed", 0.30, 0.0), "max_com_gap_m"] < 2e-3
+    assert t.loc[("conventional", 0.30, 0.0), "max_com_gap_m"] > 0.05
     # --plot redraws from the table alone.
     for path in (out / "maps").iterdir():
         path.unlink()
