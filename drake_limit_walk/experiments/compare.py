@@ -13,16 +13,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from drake_limit_walk.experiments.presets import PRESETS
 from drake_limit_walk.experiments.results import json_text, write_folder
 from drake_limit_walk.experiments.runner import run_scenario
 from drake_limit_walk.experiments.scenario import load_scenario
 
-VARIANTS = {
-    "proposed": ["walking.integrator.mode=bounded", "walking.mitigation.mode=gap",
-                 "walking.task_weights.gap_scaling=true"],
-    "conventional": ["walking.integrator.mode=naive", "walking.mitigation.mode=none",
-                     "walking.task_weights.gap_scaling=false"],
-}
+# The two methods compared in physics (`presets.PRESETS`; the paper setting is a third preset).
+VARIANTS = {name: PRESETS[name] for name in ("proposed", "conventional")}
 DEFAULT_SCENARIOS = ["walk_forward", "walk_crouched", "walk_backward", "walk_sideward", "walk_turn"]
 # (metrics key, column title, format)
 COLUMNS = [

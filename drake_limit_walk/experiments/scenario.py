@@ -19,6 +19,7 @@ import yaml
 from pydrake.common.yaml import yaml_dump_typed, yaml_load_typed
 from pydrake.systems.analysis import SimulatorConfig
 
+from drake_limit_walk.experiments.presets import PRESETS
 from drake_limit_walk.ik.solver import IkConfig
 from drake_limit_walk.robot.plant import RobotConfig
 from drake_limit_walk.systems.command_schedule import CommandSegment, validate_schedule
@@ -107,6 +108,9 @@ class Scenario:
 
     # Name used in results and listings.
     name: str = "stand"
+    # A method preset applied before this scenario's own fields: "" (none) | "paper" |
+    # "proposed" | "conventional" (`presets.PRESETS`; docs/paper_setting.md).
+    preset: str = ""
     # One-line description.
     description: str = ""
     # Simulated time [s].
@@ -145,6 +149,8 @@ class Scenario:
             raise ScenarioError(
                 f"initial_com_height={self.initial_com_height!r} must be in (0.1, 0.4) m"
             )
+        if self.preset and self.preset not in PRESETS:
+            raise ScenarioError(f"preset={self.preset!r} is not one of {sorted(PRESETS)} (or '' for none)")
         if self.controller not in CONTROLLERS:
             raise ScenarioError(f"controller={self.controller!r} is not one of {CONTROLLERS}")
         # (A segment starting after the end is allowed: shortened runs never reach it.)
@@ -247,7 +253,14 @@ def load_scenario_text(text: str, *, source: str = "<string>") -> Scenario:
         _check_keys(raw or {}, Scenario)
     except ScenarioError as e:
         raise ScenarioError(f"{source}: {e}") from e
-    return _validated(_load_typed(text, source), source)
+    preset = (raw or {}).get("preset") or ""
+    if preset and preset not in PRESETS:
+        raise ScenarioError(f"{source}: preset={preset!r} is not one of {sorted(PRESETS)} (or '' for none)")
+    if not preset:
+        return _validated(_load_typed(text, source), source)
+    # The preset first (its overrides on the defaults), then the file's own fields on top.
+    defaults = _apply(Scenario(), [f"preset={preset}"], source)
+    return _validated(_load_typed(text, source, defaults=defaults), source)
 
 
 def _load_typed(text: str, where: str, defaults: Scenario | None = None) -> Scenario:
@@ -355,15 +368,27 @@ def apply_overrides(scenario: Scenario, overrides: list[str] | tuple[str, ...], 
     keep their values, a list (e.g. ``walking.schedule``) is replaced whole. The snippet's keys
     are checked first, so an unknown key is named with its full path and the allowed keys.
     """
+    return _validated(_apply(scenario, overrides, source), f"{source} with --set {' '.join(overrides)}")
+
+
+def _apply(scenario: Scenario, overrides, source: str) -> Scenario:
+    """`apply_overrides` without the final validation; ``preset=NAME`` expands in place."""
     result = scenario
     for override in overrides:
+        key, _, value = override.partition("=")
+        if key.strip() == "preset":
+            name = yaml.safe_load(value) if value.strip() else ""
+            if name and name not in PRESETS:
+                raise ScenarioError(f"--set {override!r}: preset {name!r} is not one of {sorted(PRESETS)}")
+            if name:
+                result = _apply(result, PRESETS[name], f"{source} preset {name}")
         snippet = _override_snippet(override, result)
         try:
             _check_keys(snippet, Scenario)
         except ScenarioError as e:
             raise ScenarioError(f"--set {override!r}: {e}") from e
         result = _load_typed(yaml.safe_dump(snippet), f"--set {override!r}", defaults=result)
-    return _validated(result, f"{source} with --set {' '.join(overrides)}")
+    return result
 
 
 def load_scenario(name_or_path: str, overrides: list[str] | tuple[str, ...] = ()) -> Scenario:

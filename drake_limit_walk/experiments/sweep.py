@@ -3,10 +3,11 @@
 A sweep spec (YAML; built-ins in ``drake_limit_walk/sweeps/``) names a base scenario, overrides
 for every point (``set``, the ``--set`` form), and ``axes``: dotted scenario keys (as ``--set``,
 list items by index, e.g. ``walking.schedule[0].vx``) or ``method`` (a preset of
-`compare.VARIANTS`), each with a list of values or a range ``{low, high, num}``. ``sampling:
-grid`` takes every combination; ``random`` draws ``samples`` points (a range uniformly, a list by
-choice) from ``seed``. Every point's scenario is built and validated here, before anything runs,
-so a bad key or value stops the sweep at once with one message.
+`presets.PRESETS`: paper, proposed, conventional), each with a list of values or a range
+``{low, high, num}``. ``sampling: grid`` takes every combination; ``random`` draws ``samples``
+points (a range uniformly, a list by choice) from ``seed``. Every point's scenario is built and
+validated here, before anything runs, so a bad key or value stops the sweep at once with one
+message.
 
 Each point goes to a worker as its scenario YAML text and seed, and runs in a fresh process
 (`sweep_point`: hard timeout, crash isolation). Engines: `LocalEngine` (``jobs`` points at a
@@ -39,8 +40,8 @@ import numpy as np
 import yaml
 from pydrake.common.yaml import yaml_dump_typed
 
-from drake_limit_walk.experiments.compare import VARIANTS
 from drake_limit_walk.experiments.metrics import METRIC_KEYS
+from drake_limit_walk.experiments.presets import PRESETS
 from drake_limit_walk.experiments.results import json_line
 from drake_limit_walk.experiments.scenario import ScenarioError, apply_overrides, load_scenario
 
@@ -245,10 +246,10 @@ def _check_axes(axes, where: str, sampling: str) -> tuple[dict[str, list], dict[
             raise SweepError(f"{where}.{key}={values!r} must be a list of values or {{low, high, num}}")
         if key == METHOD_AXIS:
             if not isinstance(values, list) or keys != [key]:
-                raise SweepError(f"{where}.{key} must be a list of presets {sorted(VARIANTS)}")
+                raise SweepError(f"{where}.{key} must be a list of presets {sorted(PRESETS)}")
             for value in values:
-                if value not in VARIANTS:
-                    raise SweepError(f"{where}.{key}: {value!r} is not a method; methods are {sorted(VARIANTS)}")
+                if value not in PRESETS:
+                    raise SweepError(f"{where}.{key}: {value!r} is not a method; methods are {sorted(PRESETS)}")
         out[key] = values
         links[key] = keys
     return out, links
@@ -268,7 +269,7 @@ def with_quick(spec: SweepSpec) -> SweepSpec:
 
 def _axis_overrides(keys: list[str], value) -> list[str]:
     if keys == [METHOD_AXIS]:
-        return list(VARIANTS[value])
+        return [f"preset={value}"]  # (recorded in the point's scenario as its preset)
     text = yaml.safe_dump(value, default_flow_style=True).strip().removesuffix("...").strip()
     return [f"{key}={text}" for key in keys]
 

@@ -1,0 +1,70 @@
+"""Method presets (paper, proposed, conventional): what each sets, how it combines with a
+scenario's own fields, and the paper setting's claims on the kinematic robot, with numbers."""
+
+import pytest
+
+from drake_limit_walk.experiments.presets import PRESETS
+from drake_limit_walk.experiments.runner import run_scenario
+from drake_limit_walk.experiments.scenario import ScenarioError, load_scenario, load_scenario_text
+
+
+def test_the_paper_preset_is_the_paper_method_alone():
+    s = load_scenario("walk_forward", ["preset=paper"])
+    w = s.walking
+    assert s.preset == "paper"
+    assert (w.robot, w.actual_com, w.integrator.mode, w.mitigation.mode) == ("ideal", "ik", "bounded", "gap")
+    assert w.task_weights.gap_scaling is False  # technique 3 was not used in the paper's walks
+    assert w.ik.com_horizontal_multiplier is False  # ours
+    assert (w.ik.priority, w.ik.foot_task) == ("multiplier", "corners")
+    assert w.controller.swing_foot_weight == 1.0 and w.controller.contact_ramp is False  # every corner high
+    assert w.stabilizer.enabled is False  # ours
+    # The package defaults carry the additions the paper setting removes.
+    d = load_scenario("walk_forward").walking
+    assert d.ik.com_horizontal_multiplier and d.controller.swing_foot_weight < 1 and d.stabilizer.enabled
+
+
+def test_a_preset_comes_first_in_a_file_and_in_place_on_the_command_line():
+    s = load_scenario_text("preset: paper\ncontroller: walking\nwalking: {controller: {swing_foot_weight: 0.5}}\n")
+    assert s.walking.robot == "ideal" and s.walking.controller.swing_foot_weight == 0.5  # the file wins
+    s = load_scenario("walk_forward", ["walking.robot=physics", "preset=paper"])
+    assert s.walking.robot == "ideal"  # applied where it appears: after, so it wins
+    s = load_scenario("walk_forward", ["preset=paper", "walking.robot=physics"])
+    assert s.walking.robot == "physics"
+    assert set(PRESETS) == {"paper", "proposed", "conventional"}
+
+
+@pytest.mark.parametrize("load", [lambda: load_scenario("walk_forward", ["preset=fast"]),
+                                  lambda: load_scenario_text("preset: fast\n")])
+def test_an_unknown_preset_names_the_allowed_ones(load):
+    with pytest.raises(ScenarioError, match=r"'fast' is not one of \['conventional', 'paper', 'proposed'\]"):
+        load()
+
+
+def _paper(name: str, *extra: str) -> dict:
+    return run_scenario(load_scenario(name, ["preset=paper", "record.replay=false", *extra]),
+                        progress=False).metrics
+
+
+def test_paper_setting_stand_at_the_limit_bounded_vs_naive():
+    """Fig. 3 in the paper's own setting (kinematic robot): refz 0.30 out of reach. Bounded: gap
+    <= 1 mm (measured 0.2 mm), the COM at the kinematic limit 0.292 m. Naive: winds up beyond
+    1 m in 5 s (measured 2.76 m)."""
+    bounded = _paper("stand_limit")
+    assert bounded["max_com_gap_m"] < 1e-3
+    assert bounded["com_height_max_m"] == pytest.approx(0.292, abs=2e-3)
+    naive = _paper("stand_limit", "walking.integrator.mode=naive", "walking.mitigation.mode=none")
+    assert naive["max_com_gap_m"] > 1.0
+
+
+def test_paper_setting_walks_forward_with_stretched_knees_and_the_conventional_method_falls():
+    """Figs. 5-8 at refz 0.30: the paper setting walks at the command within 20 % (measured
+    0.0885 m/s), ZMP outside S under 5 % of ticks (measured 0 %), the stance knee at <= 3 deg on
+    more than half of the stance ticks (measured 65 %). The same walk with the naive integrator
+    and no mitigation falls (measured at 6.0 s, gap 124 m)."""
+    m = _paper("walk_forward")
+    assert not m["fell"]
+    assert m["mean_forward_velocity_mps"] == pytest.approx(0.1, rel=0.2)
+    assert m["zmp_outside_support_fraction"] < 0.05
+    assert m["stretched_knee_fraction"] > 0.5
+    c = _paper("walk_forward", "walking.integrator.mode=naive", "walking.mitigation.mode=none")
+    assert c["fell"] and c["max_com_gap_m"] > 1.0
