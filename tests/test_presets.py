@@ -1,6 +1,7 @@
 """Method presets (paper, proposed, conventional): what each sets, how it combines with a
 scenario's own fields, and the paper setting's claims on the kinematic robot, with numbers."""
 
+import numpy as np
 import pytest
 
 from drake_limit_walk.experiments.presets import PRESETS
@@ -40,18 +41,30 @@ def test_an_unknown_preset_names_the_allowed_ones(load):
         load()
 
 
-def _paper(name: str, *extra: str) -> dict:
-    return run_scenario(load_scenario(name, ["preset=paper", "record.replay=false", *extra]),
-                        progress=False).metrics
+def _paper(name: str, *extra: str, logs: bool = False):
+    r = run_scenario(load_scenario(name, ["preset=paper", "record.replay=false", *extra]), progress=False)
+    return (r.metrics, r.logs) if logs else r.metrics
 
 
 def test_paper_setting_stand_at_the_limit_bounded_vs_naive():
-    """Fig. 3 in the paper's own setting (kinematic robot): refz 0.30 out of reach. Bounded: gap
-    <= 1 mm (measured 0.2 mm), the COM at the kinematic limit 0.292 m. Naive: winds up beyond
-    1 m in 5 s (measured 2.76 m)."""
-    bounded = _paper("stand_limit")
+    """Fig. 3 in the paper's own setting (kinematic robot): refz 0.30 out of reach. Bounded
+    (Fig. 3(b), no mitigation): gap <= 1 mm (measured 0.17 mm while reaching the limit), the COM
+    at the kinematic limit 0.292 m, and once there the lead of eq. 9, a_lim dt^2 with
+    a_lim = g / refz (refz - z_lim): 6.3 um (2 % tolerance: z_lim read from the run). The
+    horizontal COM stays within 0.1 mm after 1 s: this stand does stand still (Fig. 3(b)'s
+    "could not" does not reproduce; docs/paper_setting.md). Naive: winds up beyond 1 m in 5 s
+    (measured 2.76 m)."""
+    bounded, logs = _paper("stand_limit", "walking.mitigation.mode=none", logs=True)
     assert bounded["max_com_gap_m"] < 1e-3
     assert bounded["com_height_max_m"] == pytest.approx(0.292, abs=2e-3)
+    t = logs["t"]
+    late = t >= 1.0
+    z_lim = logs["actual_com"][late, 2].mean()
+    a_lim = 9.81 / 0.30 * (0.30 - z_lim)
+    lead = (logs["desired_com"] - logs["actual_com"])[late, 2]
+    assert lead.mean() == pytest.approx(a_lim * 0.005**2, rel=0.02)
+    xy = logs["com_position"][late, :2]
+    assert np.ptp(xy, axis=0).max() < 1e-4
     naive = _paper("stand_limit", "walking.integrator.mode=naive", "walking.mitigation.mode=none")
     assert naive["max_com_gap_m"] > 1.0
 
