@@ -81,3 +81,20 @@ def test_paper_setting_walks_forward_with_stretched_knees_and_the_conventional_m
     assert m["stretched_knee_fraction"] > 0.5
     c = _paper("walk_forward", "walking.integrator.mode=naive", "walking.mitigation.mode=none")
     assert c["fell"] and c["max_com_gap_m"] > 1.0
+
+
+def test_the_crouched_walks_com_height_oscillation_follows_the_swing_height():
+    """Fig. 9(c), kinematic robot, COM x-y multipliers on (without them the crouched walk runs
+    away, docs/paper_setting.md): swing corners at high priority, the COM height oscillates
+    with the gait by 10-25 mm peak to peak over the last 6 s (measured 16.1 mm at the 15 mm
+    swing height); a 5 mm swing height cuts it below 70 % of that (measured 8.8 mm): the swing
+    foot drives it."""
+    def peak_to_peak(*extra):
+        m, logs = _paper("walk_crouched", "walking.ik.com_horizontal_multiplier=true", *extra, logs=True)
+        assert not m["fell"] and m["mean_forward_velocity_mps"] == pytest.approx(0.1, rel=0.2)
+        z = logs["com_position"][logs["t"] >= 4.0, 2]
+        return float(np.ptp(z))
+
+    high = peak_to_peak()
+    assert 0.010 < high < 0.025
+    assert peak_to_peak("walking.controller.step_height=0.005") < 0.7 * high
