@@ -33,7 +33,9 @@ def main() -> None:
         out = Path("results/figures")
         cli(["figures", "--out", str(out)])
         for name in ("fig5ab_snapshots.png", "fig6_x.png", "fig3cd_height.png"):
-            shutil.copy(out / name, IMAGES / name)
+            shutil.copy(out / "physics" / name, IMAGES / name)
+            shutil.copy(out / "paper" / name, IMAGES / f"paper_{name}")
+        shutil.copy(out / "claims.md", IMAGES.parent / "claims.md")
 
 
 if __name__ == "__main__":

@@ -10,18 +10,47 @@ pytestmark = [pytest.mark.physics, pytest.mark.slow]
 
 
 @pytest.fixture(scope="module")
-def figures(tmp_path_factory):
+def both(tmp_path_factory):
     out = tmp_path_factory.mktemp("figs") / "figures"
     assert main(["figures", "--short", "--out", str(out)]) == 0
     return out, json.loads((out / "claims.json").read_text())
 
 
-def test_every_figure_file_is_produced(figures):
-    out, _ = figures
-    for name in ("fig3ab_snapshots.png", "fig3cd_height.png", "fig5ab_snapshots.png", "fig6_x.png",
-                 "fig7_y.png", "fig8_z.png", "fig9_crouched.png", "walk_backward.png",
-                 "walk_sideward.png", "walk_turn.png", "claims.json"):
-        assert (out / name).is_file() and (out / name).stat().st_size > 1000, name
+@pytest.fixture(scope="module")
+def figures(both):
+    """The physics setting's claims (the tests below predate the paper setting)."""
+    out, c = both
+    return out / "physics", c["settings"]["physics"]
+
+
+def test_every_figure_file_is_produced_in_both_settings(both):
+    out, c = both
+    for setting in ("physics", "paper"):
+        for name in ("fig3ab_snapshots.png", "fig3cd_height.png", "fig5ab_snapshots.png", "fig6_x.png",
+                     "fig7_y.png", "fig8_z.png", "fig9_crouched.png", "walk_backward.png",
+                     "walk_sideward.png", "walk_turn.png"):
+            path = out / setting / name
+            assert path.is_file() and path.stat().st_size > 1000, path
+    for name in ("claims.json", "claims.md"):
+        assert (out / name).is_file()
+    assert set(c["settings"]) == {"physics", "paper"}
+
+
+def test_the_claims_table_has_every_claim_in_every_setting(both):
+    """Each claim once per setting, with a measured number; in the paper setting (kinematic robot,
+    short runs) Fig. 3's two claims hold: the naive stand winds up, the bounded one stays within
+    2 mm (docs/paper_setting.md gives the full-length numbers)."""
+    out, c = both
+    rows = {(r["claim"], r["setting"]): r for r in c["claims"]}
+    claims = {r["claim"] for r in c["claims"]}
+    assert len(claims) >= 9 and len(rows) == 2 * len(claims)
+    assert all(r["measured"] for r in rows.values())
+    assert rows[("fig3_naive_winds_up", "paper")]["holds"]
+    assert rows[("fig3_bounded_stays", "paper")]["holds"]
+    paper = c["settings"]["paper"]
+    assert rows[("fig3_bounded_stays", "paper")]["holds"] == (paper["fig3_bounded_max_gap_m"] <= 0.002)
+    md = (out / "claims.md").read_text()
+    assert "paper setting, kinematic robot" in md and "physics, proposed" in md
 
 
 def test_fig3_naive_gap_grows_bounded_stays_within_2_mm(figures):

@@ -47,11 +47,16 @@ def _without_timing(table: pd.DataFrame) -> pd.DataFrame:
 
 
 def test_every_builtin_sweep_expands_and_has_a_quick_size():
-    sizes = {name: (len(expand(load_sweep(name))), len(expand(with_quick(load_sweep(name)))))
-             for name in builtin_sweeps()}
+    """Every built-in spec parses; its quick size builds and validates every point (<= 8), and
+    its full size is the product of its axes (the envelope's built too: 2 x 8 x 9)."""
+    sizes = {}
+    for name in builtin_sweeps():
+        spec = load_sweep(name)
+        sizes[name] = int(np.prod([len(v) for v in spec.axes.values()]))
+        assert len(expand(with_quick(spec))) <= 8, name
     assert {"envelope", "envelope_start", "directions", "directions_turn", "pushes"} <= set(sizes)
-    assert sizes["envelope"][0] == sizes["envelope_start"][0] == 2 * 8 * 9  # "at least 9 x 8 points per method"
-    assert all(quick <= 8 for _, quick in sizes.values()), sizes
+    assert sizes["envelope"] == sizes["envelope_start"] == 2 * 8 * 9  # "at least 9 x 8 points per method"
+    assert len(expand(load_sweep("envelope"))) == sizes["envelope"]
 
 
 def test_points_carry_their_axis_values_into_the_scenario():

@@ -4,7 +4,7 @@
     drake-limit-walk run NAME_OR_YAML [--out DIR] [--duration S] [--set KEY=VALUE ...]
                          [--no-replay] [--meshcat] [--meshcat-host HOST]
     drake-limit-walk compare [SCENARIO ...] [--out DIR] [--duration S]
-    drake-limit-walk figures [--out DIR] [--short]
+    drake-limit-walk figures [--out DIR] [--short] [--setting both|physics|paper]
     drake-limit-walk sweep SPEC [--out DIR] [--jobs N | --scheduler ADDRESS] [--quick]
                            [--timeout S] [--keep-runs] [--retry-failed] [--plot] [--no-progress]
 
@@ -72,6 +72,8 @@ def make_parser() -> argparse.ArgumentParser:
     fig = sub.add_parser("figures", help="reproduce the paper's figures from fresh runs")
     fig.add_argument("--out", default="results/figures", help="folder for the figures")
     fig.add_argument("--short", action="store_true", help="shorter runs (for tests)")
+    fig.add_argument("--setting", choices=("both", "physics", "paper"), default="both",
+                     help="physics (proposed), the paper setting (kinematic robot), or both (default)")
     sw = sub.add_parser("sweep", help="run a parameter sweep (built-in: envelope, directions, pushes, ...)")
     sw.add_argument("spec", help="a built-in sweep name or a sweep YAML file")
     sw.add_argument("--out", default=None, help="results folder (default: results/sweeps/NAME); reused to resume")
@@ -185,18 +187,19 @@ def _figures(args) -> int:
     out = Path(args.out)
     if (code := _check_out(out)) is not None:
         return code
-    from drake_limit_walk.experiments.figures import make_figures
+    from drake_limit_walk.experiments.figures import SETTINGS, claims_markdown, make_figures
     from drake_limit_walk.ik.posture import FindComHeightLimits
     from drake_limit_walk.robot.plant import MakeMightyPlant
 
+    settings = SETTINGS if args.setting == "both" else (args.setting,)
     try:
         (z_min, _), _ = FindComHeightLimits(MakeMightyPlant())
-        claims = make_figures(out, short=args.short, z_min_standing=z_min)
+        result = make_figures(out, short=args.short, z_min_standing=z_min, settings=settings)
     except Exception as e:
         sys.stderr.write(f"{PROG}: figures failed: {type(e).__name__}: {e}\n")
         return 1
-    print(f"figures in {out}; naive gap at the end {list(claims['fig3_naive_gap_m'].values())[-1]:.3f} m, "
-          f"bounded {claims['fig3_bounded_max_gap_m'] * 1000:.2f} mm")
+    print(claims_markdown(result["claims"], args.short))
+    print(f"figures in {out}/{{{','.join(settings)}}}")
     return 0
 
 

@@ -8,10 +8,13 @@
 | ``fig6_x.png``, ``fig7_y.png``, ``fig8_z.png`` | Figs. 6-8 | the same: S bounds, COM, ZMP, feet along x, y, z |
 | ``fig9_crouched.png`` | Fig. 9 | crouched walk (refz 0.20): z over time |
 | ``walk_backward.png``, ``walk_sideward.png``, ``walk_turn.png`` | "similar results" | S, COM, ZMP, feet |
-| ``claims.json`` | | the numbers behind each figure's claim |
+| ``claims.json``, ``claims.md`` | | each claim in each setting: holds or not, with its number |
 
-All runs are physics (the real robot). ``short=True`` shortens every run (for the test suite);
-the claims still show at those durations.
+Each figure is drawn once per **setting**, in its own folder: ``physics/`` (the real robot in
+MultibodyPlant, the scenario as built in: the proposed method with the package's additions) and
+``paper/`` (the `paper` preset: the kinematic robot and the paper's method alone, each
+scenario's own integrator, mitigation and feet task kept; docs/paper_setting.md).
+``short=True`` shortens every run (for the test suite); the claims are evaluated the same way.
 """
 
 from __future__ import annotations
@@ -44,10 +47,78 @@ RUNS = {
 }
 
 
-def _run(name: str, short: bool, progress: bool) -> RunResult:
+SETTINGS = ("physics", "paper")
+SETTING_TITLES = {"physics": "physics, proposed", "paper": "paper setting, kinematic robot"}
+
+
+def setting_overrides(name: str, setting: str) -> list[str]:
+    """The overrides that put scenario ``name`` in ``setting`` ("physics": none; "paper": the
+    preset, keeping the scenario's own integrator, mitigation and feet task)."""
+    if setting not in SETTINGS:
+        raise ValueError(f"setting={setting!r} is not one of {SETTINGS}")
+    if setting == "physics":
+        return []
+    w = load_scenario(name).walking
+    return ["preset=paper", f"walking.integrator.mode={w.integrator.mode}",
+            f"walking.mitigation.mode={w.mitigation.mode}", f"walking.ik.foot_task={w.ik.foot_task}"]
+
+
+def _run(name: str, short: bool, progress: bool, setting: str = "physics") -> RunResult:
     full, brief = RUNS[name]
-    scenario = load_scenario(name, [f"duration={brief if short else full}"])
+    scenario = load_scenario(name, setting_overrides(name, setting) + [f"duration={brief if short else full}"])
     return run_scenario(scenario, progress=progress)
+
+
+# (key, what the paper says, holds?(claims), the number shown)
+CLAIMS = [
+    ("fig3_naive_winds_up", "Fig. 3(a, c): without bounding, the desired COM diverges from the actual one",
+     lambda c: _last(c["fig3_naive_gap_m"]) > 0.02, lambda c: f"gap {_last(c['fig3_naive_gap_m']):.3f} m at the end"),
+    ("fig3_bounded_stays", "Fig. 3(b, d): with bounding, the desired COM stays at the actual one (gap <= 2 mm)",
+     lambda c: c["fig3_bounded_max_gap_m"] <= 0.002, lambda c: f"max gap {c['fig3_bounded_max_gap_m'] * 1e3:.2f} mm"),
+    ("fig5_attitude_fails", "Figs. 5(a)-8(a): with the feet attitude constrained, the walk fails",
+     lambda c: c["fig5_fell"]["attitude"] or c["fig6_8_zmp_outside_support_fraction"]["attitude"] > 0.05,
+     lambda c: f"fell {c['fig5_fell']['attitude']}, ZMP outside S "
+               f"{c['fig6_8_zmp_outside_support_fraction']['attitude']:.1%}"),
+    ("fig5_corners_walk", "Figs. 5(b)-8(b): with the corner points, it walks with the ZMP inside S",
+     lambda c: not c["fig5_fell"]["corners"] and c["fig6_8_zmp_outside_support_fraction"]["corners"] <= 0.05,
+     lambda c: f"fell {c['fig5_fell']['corners']}, ZMP outside S "
+               f"{c['fig6_8_zmp_outside_support_fraction']['corners']:.1%}"),
+    ("stretched_knees", "walk at refz 0.30 with stretched knees (stance knee <= 3 deg on >= half the stance ticks)",
+     lambda c: (c["stretched_knee_fraction"]["walk_forward"] or 0) >= 0.5,
+     lambda c: f"{(c['stretched_knee_fraction']['walk_forward'] or 0):.0%} of stance ticks"),
+    ("fig9_crouched_walks", "Fig. 9: the crouched walk (refz 0.20) walks (0.1 m/s +-20 %, ZMP in S >= 95 %)",
+     lambda c: not c["fell"]["walk_crouched"] and abs(c["mean_forward_velocity_mps"]["walk_crouched"] - 0.1) <= 0.02
+     and c["zmp_outside_support_fraction"]["walk_crouched"] <= 0.05,
+     lambda c: f"{c['mean_forward_velocity_mps']['walk_crouched']:.3f} m/s, ZMP outside S "
+               f"{c['zmp_outside_support_fraction']['walk_crouched']:.1%}"),
+    ("backward_walks", "backward walk, similar results (no fall, vx -0.1 +-30 %)",
+     lambda c: not c["fell"]["walk_backward"] and abs(c["mean_velocity_x_mps"]["walk_backward"] + 0.1) <= 0.03,
+     lambda c: f"vx {c['mean_velocity_x_mps']['walk_backward']:.3f} m/s"),
+    ("sideward_walks", "sideward walk, similar results (no fall)",
+     lambda c: not c["fell"]["walk_sideward"], lambda c: f"fell {c['fell']['walk_sideward']}"),
+    ("turn_walks", "turning walk, similar results (no fall, 0.2 rad/s +-30 %)",
+     lambda c: not c["fell"]["walk_turn"] and abs(c["mean_yaw_rate_radps"]["walk_turn"] - 0.2) <= 0.06,
+     lambda c: f"{c['mean_yaw_rate_radps']['walk_turn']:.3f} rad/s"),
+]
+
+
+def _last(d: dict) -> float:
+    return list(d.values())[-1]
+
+
+def claim_table(per_setting: dict[str, dict]) -> list[dict]:
+    """One row per claim and setting: holds (bool) and the measured number (text)."""
+    return [{"claim": key, "paper": text, "setting": setting, "holds": bool(holds(c)), "measured": number(c)}
+            for key, text, holds, number in CLAIMS for setting, c in per_setting.items()]
+
+
+def claims_markdown(table: list[dict], short: bool) -> str:
+    lines = ["# The paper's claims, measured in each setting" + (" (short runs)" if short else ""), "",
+             "| claim | setting | holds | measured |", "|---|---|---|---|"]
+    for row in table:
+        lines.append(f"| {row['paper']} | {SETTING_TITLES[row['setting']]} | "
+                     f"{'yes' if row['holds'] else '**no**'} | {row['measured']} |")
+    return "\n".join(lines) + "\n"
 
 
 def _gap(r: RunResult) -> np.ndarray:
@@ -137,18 +208,11 @@ def fig_crouched(r: RunResult, z_min_standing: float | None):
     return fig
 
 
-def make_figures(out_dir: str | Path, *, short: bool = False, progress: bool = False,
-                 z_min_standing: float | None = None) -> dict:
-    """Runs every scenario of `RUNS`, draws the figures, writes them with claims.json.
-
-    Returns:
-        The claims (also in claims.json): the numbers each figure shows.
-    """
-    runs = {name: _run(name, short, progress) for name in RUNS}
+def _claims(runs: dict[str, RunResult], short: bool) -> dict:
     naive, bounded = runs["stand_limit_naive"], runs["stand_limit"]
     att, cor = runs["walk_forward_attitude"], runs["walk_forward"]
     g_naive, t_naive = _gap(naive), naive.logs["t"]
-    claims = {
+    return {
         "fig3_naive_gap_m": {f"t={x:g}s": float(np.interp(x, t_naive, g_naive))
                              for x in (0.5, 1.0, float(t_naive[-1]))},
         "fig3_bounded_max_gap_m": float(_gap(bounded).max()),
@@ -161,12 +225,17 @@ def make_figures(out_dir: str | Path, *, short: bool = False, progress: bool = F
                                   "corners": cor.metrics["com_height_max_m"]},
         "fig9_com_height_min_m": runs["walk_crouched"].metrics["com_height_min_m"],
         "fig9_fell": runs["walk_crouched"].metrics["fell"],
-        "mean_velocity_x_mps": {n: runs[n].metrics["mean_velocity_x_mps"] for n in runs},
-        "mean_velocity_y_mps": {n: runs[n].metrics["mean_velocity_y_mps"] for n in runs},
-        "mean_yaw_rate_radps": {n: runs[n].metrics["mean_yaw_rate_radps"] for n in runs},
-        "fell": {n: runs[n].metrics["fell"] for n in runs},
+        **{key: {n: runs[n].metrics[key] for n in runs}
+           for key in ("mean_velocity_x_mps", "mean_velocity_y_mps", "mean_yaw_rate_radps",
+                       "mean_forward_velocity_mps", "stretched_knee_fraction",
+                       "zmp_outside_support_fraction", "fell")},
         "short": short,
     }
+
+
+def _figures(runs: dict[str, RunResult], z_min_standing: float | None, setting: str) -> dict:
+    naive, bounded = runs["stand_limit_naive"], runs["stand_limit"]
+    att, cor = runs["walk_forward_attitude"], runs["walk_forward"]
     figures = {
         "fig3cd_height.png": fig_height(naive, bounded),
         "fig3ab_snapshots.png": fig_snapshots(
@@ -181,18 +250,45 @@ def make_figures(out_dir: str | Path, *, short: bool = False, progress: bool = F
         "fig9_crouched.png": fig_crouched(runs["walk_crouched"], z_min_standing),
     }
     for name in ("walk_backward", "walk_sideward", "walk_turn"):
-        r = runs[name]
         figures[f"{name}.png"] = plot_support_com_zmp_feet(
-            r.logs, title=f"{name}: {load_scenario(name).description}")
+            runs[name].logs, title=f"{name}: {load_scenario(name).description}")
+    for fig in figures.values():  # say which setting, on every figure
+        if fig.get_suptitle():
+            fig.suptitle(f"{fig.get_suptitle()} [{SETTING_TITLES[setting]}]", fontsize=10)
+        else:
+            ax = fig.axes[0]
+            ax.set_title(f"{ax.get_title()} [{SETTING_TITLES[setting]}]")
+    return figures
 
-    def writer(tmp: Path) -> None:
-        for fname, fig in figures.items():
-            fig.savefig(tmp / fname, dpi=100)
-        (tmp / "claims.json").write_text(json_text(claims), encoding="utf-8")
 
+def make_figures(out_dir: str | Path, *, short: bool = False, progress: bool = False,
+                 z_min_standing: float | None = None, settings: tuple[str, ...] = SETTINGS) -> dict:
+    """Runs every scenario of `RUNS` in each setting, draws the figures into ``<setting>/``,
+    writes claims.json (``settings``: the numbers per setting; ``claims``: `claim_table`) and
+    claims.md.
+
+    Returns:
+        The contents of claims.json.
+    """
+    per_setting, figures = {}, {}
     try:
+        for setting in settings:
+            runs = {name: _run(name, short, progress, setting) for name in RUNS}
+            per_setting[setting] = _claims(runs, short)
+            figures.update({f"{setting}/{k}": v for k, v in _figures(runs, z_min_standing, setting).items()})
+        table = claim_table(per_setting)
+        result = {"settings": per_setting, "claims": table, "short": short}
+
+        def writer(tmp: Path) -> None:
+            for setting in settings:
+                (tmp / setting).mkdir()
+            for fname, fig in figures.items():
+                fig.savefig(tmp / fname, dpi=100)
+            (tmp / "claims.json").write_text(json_text(result), encoding="utf-8")
+            (tmp / "claims.md").write_text(claims_markdown(table, short), encoding="utf-8")
+
         write_folder(out_dir, writer)
     finally:
         for fig in figures.values():
             plt.close(fig)
-    return claims
+    return result
