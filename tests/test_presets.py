@@ -92,9 +92,23 @@ def test_the_crouched_walks_com_height_oscillation_follows_the_swing_height():
     def peak_to_peak(*extra):
         m, logs = _paper("walk_crouched", "walking.ik.com_horizontal_multiplier=true", *extra, logs=True)
         assert not m["fell"] and m["mean_forward_velocity_mps"] == pytest.approx(0.1, rel=0.2)
+        assert m["zmp_outside_support_fraction"] < 0.05
         z = logs["com_position"][logs["t"] >= 4.0, 2]
         return float(np.ptp(z))
 
     high = peak_to_peak()
     assert 0.010 < high < 0.025
     assert peak_to_peak("walking.controller.step_height=0.005") < 0.7 * high
+
+
+def test_the_crouched_walk_on_the_kinematic_robot_follows_the_command():
+    """The issue's report, `run walk_crouched --set walking.robot=ideal` (the package's defaults
+    on the kinematic robot): 0.1 m/s within 20 % (measured 0.0907; the first release gave 0.162)
+    and the ZMP outside S under 5 % of ticks (measured 0.8 %; first release 34 %). The paper
+    preset's two priority levels still run away (0.21 m/s, 70 %): docs/paper_setting.md."""
+    m = run_scenario(load_scenario("walk_crouched", ["walking.robot=ideal", "record.replay=false"]),
+                     progress=False).metrics
+    assert not m["fell"]
+    assert m["mean_forward_velocity_mps"] == pytest.approx(0.1, rel=0.2)
+    assert m["zmp_outside_support_fraction"] < 0.05
+    assert m["com_height_min_m"] > 0.204  # above the lowest standing COM: no runaway crouch
