@@ -60,29 +60,8 @@ def test_fig3_naive_gap_grows_bounded_stays_within_2_mm(figures):
     assert c["fig3_bounded_max_gap_m"] <= 0.002
 
 
-def test_fig6_8_corners_keep_the_zmp_in_s_and_the_com_below_refz(figures):
-    """Corner points keep the ZMP inside S in >= 95 % of ticks; the COM stays below refz 0.30
-    (the reference is out of reach). (The attitude variant does too here; the paper's fall
-    does not reproduce, see docs/walking.md.)"""
-    _, c = figures
-    assert c["fig6_8_zmp_outside_support_fraction"]["corners"] <= 0.05
-    assert c["fig8_com_height_max_m"]["corners"] < 0.30
-    assert c["fig5_fell"]["corners"] is False
-
-
-def test_fig9_crouched_walk_stays_above_the_limit(figures, com_height_limits):
-    _, c = figures
-    (z_min, _), _ = com_height_limits
-    assert c["fig9_fell"] is False
-    assert c["fig9_com_height_min_m"] >= z_min - 0.005
-
-
-def test_backward_sideward_turn_walk(figures):
-    _, c = figures
-    for name in ("walk_backward", "walk_sideward", "walk_turn"):
-        assert c["fell"][name] is False, name
-    assert c["mean_velocity_x_mps"]["walk_backward"] < -0.07
-    assert c["mean_yaw_rate_radps"]["walk_turn"] > 0.14
+# (The walks' claims at full length are tested in test_scenarios.py; here the figures' short
+# runs only have to produce every figure and a claims table, checked above.)
 
 
 def test_compare_writes_a_table(tmp_path, capsys):

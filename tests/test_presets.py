@@ -79,8 +79,10 @@ def test_paper_setting_walks_forward_with_stretched_knees_and_the_conventional_m
     assert m["mean_forward_velocity_mps"] == pytest.approx(0.1, rel=0.2)
     assert m["zmp_outside_support_fraction"] < 0.05
     assert m["stretched_knee_fraction"] > 0.5
-    c = _paper("walk_forward", "walking.integrator.mode=naive", "walking.mitigation.mode=none")
+    c = _paper("walk_forward", "walking.integrator.mode=naive", "walking.mitigation.mode=none",
+               "stop_on_fall=true")
     assert c["fell"] and c["max_com_gap_m"] > 1.0
+    assert c["duration_s"] < c["fall_time_s"] + 0.1 + 1e-6  # stop_on_fall ended it within 0.1 s
 
 
 def test_the_crouched_walks_com_height_oscillation_follows_the_swing_height():
@@ -112,3 +114,41 @@ def test_the_crouched_walk_on_the_kinematic_robot_follows_the_command():
     assert m["mean_forward_velocity_mps"] == pytest.approx(0.1, rel=0.2)
     assert m["zmp_outside_support_fraction"] < 0.05
     assert m["com_height_min_m"] > 0.204  # above the lowest standing COM: no runaway crouch
+
+
+# Every built-in walking scenario on the kinematic robot (package defaults), 4 s: the expected
+# outcome and, where the command is steady from the start, the mean forward velocity in the
+# heading frame (last 2.4 s) within 30 % of it. Measured at 10 s: walk_forward 0.094,
+# walk_forward_attitude 0.094, walk_crouched 0.091, walk_backward -0.094, walk_turn 0.048,
+# walk_bent_knees 0.100; walk_conventional falls (the paper's claim).
+KINEMATIC_TABLE = {
+    "stand_limit": (False, None),
+    "stand_limit_naive": (False, None),
+    "walk_forward": (False, 0.1),
+    "walk_forward_attitude": (False, 0.1),
+    "walk_crouched": (False, 0.1),
+    "walk_backward": (False, -0.1),
+    "walk_sideward": (False, None),
+    "walk_turn": (False, 0.05),
+    "walk_conventional": (True, None),  # (stop_on_fall: the run ends at the fall)
+    "walk_bent_knees": (False, 0.1),
+    "start_walk_stop": (False, None),
+}
+
+
+def test_the_kinematic_robot_table_covers_every_walking_builtin():
+    from drake_limit_walk.experiments.scenario import builtin_scenarios
+
+    walking = {n for n in builtin_scenarios() if load_scenario(n).controller == "walking"}
+    assert walking == set(KINEMATIC_TABLE)
+
+
+@pytest.mark.parametrize("name", sorted(KINEMATIC_TABLE))
+def test_every_walking_builtin_on_the_kinematic_robot(name):
+    fell, vx = KINEMATIC_TABLE[name]
+    duration = 10.0 if name == "walk_conventional" else 4.0  # it falls at ~6 s with the ideal robot
+    m = run_scenario(load_scenario(name, ["walking.robot=ideal", f"duration={duration}", "stop_on_fall=true",
+                                          "record.replay=false"]), progress=False).metrics
+    assert m["fell"] is fell, m["fall_time_s"]
+    if vx is not None:
+        assert m["mean_forward_velocity_mps"] == pytest.approx(vx, rel=0.3)

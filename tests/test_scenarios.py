@@ -17,9 +17,9 @@ pytestmark = [pytest.mark.physics, pytest.mark.slow]
 _RUNS: dict = {}
 
 
-def run(name: str):
+def run(name: str, *overrides: str):
     if name not in _RUNS:
-        _RUNS[name] = run_scenario(load_scenario(name), progress=False)
+        _RUNS[name] = run_scenario(load_scenario(name, list(overrides)), progress=False)
     return _RUNS[name]
 
 
@@ -136,9 +136,10 @@ def test_walk_conventional_fails():
     """Naive integrator, no mitigation, refz 0.30: the paper says the conventional method fails.
 
     Measured: the referential COM winds up (the gap grows to metres) and the robot falls within
-    2 s. Asserted: it falls, and the gap exceeds 10 cm before the fall.
+    2 s. Asserted: it falls, and the gap exceeds 10 cm before the fall (the run stops at the
+    fall: `stop_on_fall`, checked every 0.1 s, so the fall is within the log).
     """
-    r = run("walk_conventional")
+    r = run("walk_conventional", "stop_on_fall=true")
     m = r.metrics
     assert m["fell"] is True
     t = r.logs["t"]

@@ -56,7 +56,6 @@ def test_every_builtin_sweep_expands_and_has_a_quick_size():
         assert len(expand(with_quick(spec))) <= 8, name
     assert {"envelope", "envelope_start", "directions", "directions_turn", "pushes"} <= set(sizes)
     assert sizes["envelope"] == sizes["envelope_start"] == 2 * 8 * 9  # "at least 9 x 8 points per method"
-    assert len(expand(load_sweep("envelope"))) == sizes["envelope"]
 
 
 def test_points_carry_their_axis_values_into_the_scenario():
@@ -114,7 +113,8 @@ def test_a_bad_scheduler_address_exits_2(tmp_path, capsys):
     assert main(["sweep", spec, "--scheduler", "localhost"]) == 2
     assert "not a scheduler address" in capsys.readouterr().err
     start = time.perf_counter()
-    assert main(["sweep", spec, "--scheduler", "tcp://127.0.0.1:9", "--out", str(tmp_path / "o")]) == 2
+    assert main(["sweep", spec, "--scheduler", "tcp://127.0.0.1:9", "--connect-timeout", "2",
+                 "--out", str(tmp_path / "o")]) == 2
     err = capsys.readouterr().err
     assert "cannot reach a Dask scheduler" in err and err.count("\n") == 1
     assert time.perf_counter() - start < 60  # gave up at its connect timeout, did not hang

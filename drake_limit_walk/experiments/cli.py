@@ -5,7 +5,7 @@
                          [--no-replay] [--meshcat] [--meshcat-host HOST]
     drake-limit-walk compare [SCENARIO ...] [--out DIR] [--duration S]
     drake-limit-walk figures [--out DIR] [--short] [--setting both|physics|paper]
-    drake-limit-walk sweep SPEC [--out DIR] [--jobs N | --scheduler ADDRESS] [--quick]
+    drake-limit-walk sweep SPEC [--out DIR] [--jobs N | --scheduler ADDRESS [--connect-timeout S]] [--quick]
                            [--timeout S] [--keep-runs] [--retry-failed] [--plot] [--no-progress]
 
 Bad input (an unknown scenario, a bad ``--set`` key or value, an unwritable ``--out``) prints one
@@ -82,6 +82,8 @@ def make_parser() -> argparse.ArgumentParser:
                         help="local worker processes (default: the number of cores)")
     engine.add_argument("--scheduler", default=None, metavar="ADDRESS",
                         help="run on a Dask scheduler, e.g. tcp://host:8786")
+    sw.add_argument("--connect-timeout", type=_positive_float, default=10.0,
+                    help="seconds to wait for the Dask scheduler (default 10)")
     sw.add_argument("--quick", action="store_true", help="the sweep's small size (minutes)")
     sw.add_argument("--timeout", type=_positive_float, default=None, help="per-point timeout [s]")
     sw.add_argument("--keep-runs", action="store_true", help="also write each point's results folder")
@@ -228,7 +230,8 @@ def _sweep(args) -> int:
         if (code := _check_out(out)) is not None:
             return code
         expand(spec)  # every point's scenario checked before anything starts
-        engine = DaskEngine(args.scheduler) if args.scheduler else LocalEngine(args.jobs)
+        engine = (DaskEngine(args.scheduler, connect_timeout=args.connect_timeout) if args.scheduler
+                  else LocalEngine(args.jobs))
     except SweepError as e:
         return _error(str(e))
     try:

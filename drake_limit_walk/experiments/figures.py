@@ -38,12 +38,12 @@ from drake_limit_walk.experiments.snapshots import render_frames, snapshot_strip
 RUNS = {
     "stand_limit_naive": (5.0, 2.0),
     "stand_limit": (5.0, 2.0),
-    "walk_forward_attitude": (10.0, 4.0),
-    "walk_forward": (10.0, 4.0),
-    "walk_crouched": (10.0, 4.0),
-    "walk_backward": (10.0, 4.0),
-    "walk_sideward": (10.0, 4.0),
-    "walk_turn": (10.0, 4.0),
+    "walk_forward_attitude": (10.0, 2.5),
+    "walk_forward": (10.0, 2.5),
+    "walk_crouched": (10.0, 2.5),
+    "walk_backward": (10.0, 2.5),
+    "walk_sideward": (10.0, 2.5),
+    "walk_turn": (10.0, 2.5),
 }
 
 

@@ -29,7 +29,6 @@ from drake_limit_walk.experiments.replay import make_replay_html
 from drake_limit_walk.experiments.results import check_writable, write_results
 from drake_limit_walk.experiments.scenario import Scenario
 from drake_limit_walk.hold_diagram import MakeHoldDiagram
-from drake_limit_walk.robot.plant import ROOT_BODY
 
 # Runs longer than this (simulated seconds) show a progress bar.
 PROGRESS_MIN_DURATION = 2.0
@@ -99,11 +98,13 @@ def make_simulator(built, simulator_config: SimulatorConfig | None = None) -> Si
 
 
 def has_fallen(built, context) -> bool:
-    """The torso tilts beyond `FALL_TILT` (the fall test of the metrics, from the plant's state)."""
-    plant = built.plant
-    plant_context = plant.GetMyContextFromRoot(context)
-    R = plant.EvalBodyPoseInWorld(plant_context, plant.GetBodyByName(ROOT_BODY)).rotation().matrix()
-    return bool(np.arccos(np.clip(R[2, 2], -1.0, 1.0)) > FALL_TILT)
+    """The torso tilts beyond `FALL_TILT` (the fall test of the metrics), from the ``robot``
+    sub-diagram's ``state`` (physics or ideal): the floating base's quaternion (w, x, y, z)
+    leads q, and the tilt is the angle between its z axis and the world's, cos = 1 - 2(x² + y²)."""
+    robot = built.diagram.GetSubsystemByName("robot")
+    q = robot.GetOutputPort("state").Eval(robot.GetMyContextFromRoot(context))
+    w, x, y, z = q[:4] / np.linalg.norm(q[:4])
+    return bool(np.arccos(np.clip(1.0 - 2.0 * (x * x + y * y), -1.0, 1.0)) > FALL_TILT)
 
 
 def simulate(built, duration: float, *, progress: bool = False, chunk: float = 0.1,
