@@ -6,6 +6,7 @@ import pytest
 from drake_limit_walk.systems.velocity_mitigation import (
     VelocityMitigation,
     VelocityMitigationConfig,
+    limit_lead,
     mitigate,
 )
 
@@ -62,3 +63,35 @@ def test_none_passes_through_and_bad_modes():
         VelocityMitigation(VelocityMitigationConfig("fast", epsilon=EPS), period=0.005)
     with pytest.raises(ValueError, match="mitigation.epsilon=0 must be a positive number"):
         VelocityMitigation(VelocityMitigationConfig("gap", epsilon=0), period=0.005)
+
+
+def test_literal_eq_12_behind_a_bounded_integrator_counts_the_gap_twice():
+    """docs/mitigation.md's example, number by number: the COM at its limit p[k-1]; the previous
+    target 10 mm ahead (de[k-1] = +10 mm); the bounded integrator restarts from p[k-1] with
+    dv dt = +2.5 mm, so dp[k] = p[k-1] + 2.5 mm. Eq. 11: |de + dp[k] - dp[k-1]| = |dp[k] - p[k-1]|
+    = 2.5 mm > eps 2 mm, so it acts; eq. 12: p[k-1] + (-7.5 mm) + 2 mm = p[k-1] - 5.5 mm, behind
+    the actual COM. The lead form gives p[k-1] + 2 mm. (1e-12: float rounding only.)"""
+    p_prev = np.array([0.0, 0.0, 0.2923])
+    up = np.array([0.0, 0.0, 1.0])
+    dp_prev = p_prev + 0.010 * up
+    dp = p_prev + 0.0025 * up
+    out, active = mitigate(dp, dp_prev, p_prev, 0.002, 1e-9)
+    assert active
+    np.testing.assert_allclose(out - p_prev, -0.0055 * up, atol=1e-12)
+    lead, acted = limit_lead(dp, p_prev, 0.002)
+    assert acted
+    np.testing.assert_allclose(lead - p_prev, 0.002 * up, atol=1e-12)
+    # Below eps/dt (here 1.5 mm per tick) neither acts on a bounded integrator's target.
+    slow = p_prev + 0.0015 * up
+    assert not mitigate(slow, p_prev + 0.0015 * up, p_prev, 0.002, 1e-9)[1]
+    assert not limit_lead(slow, p_prev, 0.002)[1]
+
+
+def test_the_lead_mode_in_the_block_bounds_the_target_to_eps_of_the_actual_com():
+    dut = VelocityMitigation(VelocityMitigationConfig(mode="lead", epsilon=0.002), period=0.005)
+    context = dut.CreateDefaultContext()
+    dut.GetInputPort("desired_com_position").FixValue(context, [0.05, 0.0, 0.30])  # 5 cm ahead
+    dut.GetInputPort("actual_com_position").FixValue(context, [0.0, 0.0, 0.30])
+    out = dut.GetOutputPort("mitigated_com_position").Eval(context)
+    np.testing.assert_allclose(out, [0.002, 0.0, 0.30], atol=1e-12)
+    assert dut.GetOutputPort("mitigation_active").Eval(context)[0] == 1.0

@@ -18,9 +18,20 @@ undefined; the gap term is dropped (dp*[k] = p[k-1] + dp[k] - dp[k-1]).
 ``previous`` says what dp[k-1] is: ``mitigated`` (default: the target the IK was actually given
 at k-1, so de is the gap the robot really had) or ``raw`` (the integrator's output).
 
-Modes: ``gap`` (the above) and ``none`` (dp* = dp). The baseline that solves the IK again
+Modes: ``gap`` (the above, literal), ``lead`` and ``none`` (dp* = dp). The baseline that solves the IK again
 (``recompute``) lives in the IK block (`PrioritizedIK`), since it needs the IK; this block is
 then ``none``.
+
+**Behind a bounded integrator** (docs/mitigation.md, tested number by number): dp[k] = p[k-1] +
+dv[k] dt, so eq. 11's test is |dv[k]| dt > eps_e (it acts only above eps_e/dt, 0.4 m/s at 2 mm
+and 5 ms), and eq. 12 becomes dp*[k] = dp[k] - de[k-1] + eps_e u: the gap is subtracted a second
+time. Example: de[k-1] = +10 mm, dv dt = +2.5 mm -> dp*[k] = p[k-1] - 5.5 mm, behind the actual
+COM. ``lead`` (ours) keeps the paper's intent, a low-priority target that leads the actual COM
+by at most eps_e, on either integrator, measuring the lead from p[k-1]:
+
+    if |dp[k] - p[k-1]| > eps_e:  dp*[k] = p[k-1] + eps_e (dp[k] - p[k-1]) / |dp[k] - p[k-1]|
+
+(the same example gives p[k-1] + 2 mm). The default stays ``gap``, the paper's equations.
 
 The output is direct feedthrough of the current desired COM (from the integrator's state) and of
 this block's state; the state update stores dp[k-1] for the next tick.
@@ -32,7 +43,7 @@ import dataclasses as dc
 import numpy as np
 from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
 
-MITIGATION_MODES = ("none", "gap", "recompute")
+MITIGATION_MODES = ("none", "gap", "lead", "recompute")
 PREVIOUS_MODES = ("mitigated", "raw")
 
 
@@ -40,8 +51,10 @@ PREVIOUS_MODES = ("mitigated", "raw")
 class VelocityMitigationConfig:
     """Settings of the velocity mitigation (eqs. 10-12) and of its baseline."""
 
-    # "none" | "gap" (eqs. 10-12) | "recompute" (the IK solved again: the baseline of the
-    # paper's Tanaka et al. [6]; the `PrioritizedIK` block does it, this block passes dp through).
+    # "none" | "gap" (eqs. 10-12, literal) | "lead" (the target leads the actual COM by at most
+    # epsilon, measured from p[k-1]: ours, the paper's intent on a bounded integrator) |
+    # "recompute" (the IK solved again: the baseline of the paper's Tanaka et al. [6]; the
+    # `PrioritizedIK` block does it, this block passes dp through).
     mode: str = "gap"
     # Gap threshold eps_e of eqs. 11-12 [m] (ours: about 0.4 m/s times the 5 ms period).
     epsilon: float = 0.002
@@ -77,6 +90,15 @@ def mitigate(dp: np.ndarray, dp_prev: np.ndarray, p_prev: np.ndarray, eps: float
     if n < guard:
         return p_prev + increment, True
     return p_prev + increment + eps * gap / n, True
+
+
+def limit_lead(dp: np.ndarray, p_prev: np.ndarray, eps: float) -> tuple[np.ndarray, bool]:
+    """The ``lead`` mode: dp*[k] within eps of p[k-1]; returns (dp*, whether it acted)."""
+    lead = dp - p_prev
+    n = np.linalg.norm(lead)
+    if n <= eps:
+        return dp.copy(), False
+    return p_prev + eps * lead / n, True
 
 
 class VelocityMitigation(LeafSystem):
@@ -115,6 +137,8 @@ class VelocityMitigation(LeafSystem):
 
     def _compute(self, context: Context) -> tuple[np.ndarray, bool]:
         dp = np.array(self._dp.Eval(context))
+        if self.mode == "lead":
+            return limit_lead(dp, np.array(self._p.Eval(context)), self.epsilon)
         if self.mode != "gap":
             return dp, False
         dp_prev = context.get_discrete_state(self._state).value()
