@@ -49,7 +49,7 @@ def test_set_merges_into_the_loaded_scenario():
      r"not 'naive'"),
     ("walking.integrator.mod=naive",
      r"unknown key 'walking.integrator.mod'; allowed keys in 'walking.integrator' are \['mode'\]"),
-    ("walking.mitigation.mode=fast", r"walking.mitigation.mode='fast' is not one of \('none', 'gap', 'recompute'\)"),
+    ("walking.mitigation.mode=fast", r"walking.mitigation.mode='fast' is not one of \('none', 'gap', 'lead', 'recompute'\)"),
     ("simulator.target_realtime_rate=-1", r"simulator.target_realtime_rate=-1.0 must be a finite number >= 0"),
     ("walking.task_weights.gap_epsilon=0", r"walking.task_weights.gap_epsilon=0.0 must be a positive number"),
     ("walking..period=1", r"the key is empty or has an empty part"),
