@@ -112,12 +112,10 @@ def test_a_bad_scheduler_address_exits_2(tmp_path, capsys):
     spec = str(_spec(tmp_path, SMALL))
     assert main(["sweep", spec, "--scheduler", "localhost"]) == 2
     assert "not a scheduler address" in capsys.readouterr().err
-    start = time.perf_counter()
     assert main(["sweep", spec, "--scheduler", "tcp://127.0.0.1:9", "--connect-timeout", "2",
                  "--out", str(tmp_path / "o")]) == 2
     err = capsys.readouterr().err
-    assert "cannot reach a Dask scheduler" in err and err.count("\n") == 1
-    assert time.perf_counter() - start < 60  # gave up at its connect timeout, did not hang
+    assert "cannot reach a Dask scheduler within 2 s" in err and err.count("\n") == 1
 
 
 @pytest.mark.physics

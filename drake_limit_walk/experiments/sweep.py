@@ -44,6 +44,7 @@ from drake_limit_walk.experiments.metrics import METRIC_KEYS
 from drake_limit_walk.experiments.presets import PRESETS
 from drake_limit_walk.experiments.results import json_line
 from drake_limit_walk.experiments.scenario import ScenarioError, apply_overrides, load_scenario
+from drake_limit_walk.experiments.sweep_point import RESULT_PREFIX
 
 SWEEP_DIR = Path(__file__).resolve().parents[1] / "sweeps"
 METHOD_AXIS = "method"
@@ -339,8 +340,6 @@ def run_task(task: dict) -> dict:
     status, error, metrics = "ok", "", {}
     try:
         out, err = proc.communicate(payload, timeout=task["timeout_s"])
-        from drake_limit_walk.experiments.sweep_point import RESULT_PREFIX
-
         lines = [ln for ln in out.splitlines() if ln.startswith(RESULT_PREFIX)]
         result = json.loads(lines[-1][len(RESULT_PREFIX):]) if lines else None
         if result is None:

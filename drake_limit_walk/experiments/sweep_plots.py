@@ -79,8 +79,10 @@ def write_maps(table, spec, out_dir: str | Path) -> list[Path]:
     grid = spec.sampling == "grid"
     written = []
     for metric in maps.metrics:
-        values = np.array([_cell_value(g, metric) for _, _, sub in panels
-                           for _, g in sub.groupby([maps.x, maps.y])]) if len(table) else np.array([])
+        # Each panel's cells, computed once: {(x, y): value}.
+        cells_of = [{xy: _cell_value(g, metric) for xy, g in sub.groupby([maps.x, maps.y])}
+                    for _, _, sub in panels]
+        values = np.array([v for cells in cells_of for v in cells.values()])
         finite = values[np.isfinite(values)]
         if metric == "fell":
             cmap, vmin, vmax = ListedColormap(FELL_COLOURS), -0.5, 2.5
@@ -99,11 +101,11 @@ def write_maps(table, spec, out_dir: str | Path) -> list[Path]:
         for ax in axes.flat:
             ax.set_facecolor("#d0d0d0")
         image = None
-        for (r, p, sub), ax in zip(panels, axes.flat):
+        for (r, p, _), ax, panel_cells in zip(panels, axes.flat, cells_of):
             if grid:
                 cells = np.full((len(ys), len(xs)), np.nan)
-                for (x, y), g in sub.groupby([maps.x, maps.y]):
-                    cells[ys.index(y), xs.index(x)] = _cell_value(g, metric)
+                for (x, y), value in panel_cells.items():
+                    cells[ys.index(y), xs.index(x)] = value
                 image = ax.imshow(cells, origin="lower", aspect="auto", cmap=cmap, vmin=vmin, vmax=vmax,
                                   interpolation="nearest")
                 ax.set_xticks(range(len(xs)), [f"{x:g}" for x in xs], rotation=45, fontsize=7)
@@ -111,10 +113,9 @@ def write_maps(table, spec, out_dir: str | Path) -> list[Path]:
                 to_x = lambda x: np.interp(x, xs, range(len(xs)))  # noqa: E731
                 to_y = lambda y: np.interp(y, ys, range(len(ys)))  # noqa: E731
             else:
-                vals = [_cell_value(g, metric) for _, g in sub.groupby([maps.x, maps.y])]
-                keys = list(sub.groupby([maps.x, maps.y]).groups)
-                image = ax.scatter([k[0] for k in keys], [k[1] for k in keys], c=vals, cmap=cmap,
-                                   vmin=vmin, vmax=vmax, s=30, marker="s")
+                keys = list(panel_cells)
+                image = ax.scatter([k[0] for k in keys], [k[1] for k in keys], c=list(panel_cells.values()),
+                                   cmap=cmap, vmin=vmin, vmax=vmax, s=30, marker="s")
                 to_x = to_y = lambda v: v  # noqa: E731
             for mark in maps.marks:
                 if not (min(xs) <= mark["x"] <= max(xs) and min(ys) <= mark["y"] <= max(ys)):
