@@ -20,7 +20,7 @@ from drake_limit_walk.robot_diagrams import AddDisturbances, MakePhysicsRobot
 # The ports every robot run logs (the robot's measured outputs and its contact forces).
 ROBOT_LOGS = {"state": "state", "com_position": "measured_com_position",
               "com_velocity": "measured_com_velocity", "corner_forces": "sole_corner_normal_forces",
-              "non_sole_force": "non_sole_normal_force"}
+              "non_sole_force": "non_sole_normal_force", "servo_saturation": "servo_saturation"}
 
 
 def MakeHoldDiagram(scenario: Scenario, meshcat: Meshcat | None = None) -> BuiltDiagram:
@@ -39,7 +39,7 @@ def MakeHoldDiagram(scenario: Scenario, meshcat: Meshcat | None = None) -> Built
     target = builder.AddNamedSystem(
         "posture_command", ConstantVectorSource(joint_positions_from_q(plant, q0)))
     builder.Connect(target.get_output_port(), robot.GetInputPort("desired_joint_positions"))
-    logged = {k: robot.GetOutputPort(v) for k, v in ROBOT_LOGS.items()}
+    logged = {k: robot.GetOutputPort(v) for k, v in ROBOT_LOGS.items() if robot.HasOutputPort(v)}
     push_force = AddDisturbances(builder, robot, scenario.disturbances)
     if push_force is not None:
         logged["push_force"] = push_force

@@ -8,7 +8,8 @@ As manipulation's ``MakeHardwareStation(hardware=...)``, both builders return a 
     ik_positions ─────────────►│ (physics: servo + plant; │──► sole_corner_positions, _contact
     applied_spatial_forces ───►│                          │
                                │  ideal: state = IK)      │──► (physics) sole_corner_normal_forces,
-                               └──────────────────────────┘      non_sole_normal_force
+                               └──────────────────────────┘      non_sole_normal_force,
+                                                                 servo_saturation (python servo)
 
 Inputs: the physics robot has a servo, so it takes the joint targets (``desired_joint_positions``
 and the optional feed-forward ``desired_joint_velocities``, and the pushes of `AddDisturbances`
@@ -88,6 +89,7 @@ def MakePhysicsRobot(robot: RobotConfig, servo: JointServoConfig, q0: np.ndarray
     else:
         builder.Connect(plant.get_state_output_port(), joint_servo.GetInputPort("measured_state"))
         builder.Connect(joint_servo.GetOutputPort("actuation"), plant.get_actuation_input_port())
+        builder.ExportOutput(joint_servo.GetOutputPort("torque_saturated"), "servo_saturation")
     for name in ("desired_joint_positions", "desired_joint_velocities"):
         builder.ExportInput(joint_servo.GetInputPort(name), name)
     builder.ExportInput(plant.get_applied_spatial_force_input_port(), "applied_spatial_forces")

@@ -55,6 +55,9 @@ METRIC_KEYS = (
     "steps_taken",
     "ik_solves_per_tick_mean",
     "ik_time_per_tick_median_ms",
+    "mitigation_active_fraction",
+    "peak_joint_speed_radps",
+    "servo_saturation_fraction",
     "push_start_s",
     "push_peak_force_n",
     "push_impulse_ns",
@@ -69,12 +72,15 @@ METRIC_KEYS = (
 
 
 def derived_series(plant: MultibodyPlant, logs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-    """Kinematic series from the logged state: corner heights [m], torso tilt/yaw [rad], knees [rad]."""
+    """Kinematic series from the logged state: corner heights [m], torso tilt/yaw [rad], knees
+    [rad], and the largest actuated-joint speed at each sample [rad/s] (the ideal robot's state
+    velocity is its finite difference of IK solutions)."""
     context = plant.CreateDefaultContext()
     nq = plant.num_positions()
     corners = [plant.GetFrameByName(n) for n in corner_order()]
     body = plant.GetBodyByName(ROOT_BODY)
     knees = [plant.GetJointByName(f"{s}_knee_flexion_joint") for s in SIDES]
+    actuated = [plant.get_joint_actuator(a).joint().velocity_start() for a in plant.GetJointActuatorIndices()]
     n = len(logs["t"])
     corner_z = np.zeros((n, 8))
     tilt = np.zeros(n)
@@ -88,7 +94,9 @@ def derived_series(plant: MultibodyPlant, logs: dict[str, np.ndarray]) -> dict[s
         tilt[k] = np.arccos(np.clip(R[2, 2], -1.0, 1.0))
         yaw[k] = np.arctan2(R[1, 0], R[0, 0])
         knee[k] = [j.get_angle(context) for j in knees]
-    return {"corner_heights": corner_z, "torso_tilt": tilt, "torso_yaw": yaw, "knee_angles": knee}
+    joint_speed = np.abs(logs["state"][:, nq + np.array(actuated, dtype=int)]).max(axis=1)
+    return {"corner_heights": corner_z, "torso_tilt": tilt, "torso_yaw": yaw, "knee_angles": knee,
+            "joint_speed_max": joint_speed}
 
 
 def _window_start(t: np.ndarray, fraction: float) -> int:
@@ -223,6 +231,8 @@ def controller_metrics(logs: dict[str, np.ndarray]) -> dict[str, object]:
         "steps_taken": int(logs["stepping_state"][-1, 3]),
         "ik_solves_per_tick_mean": float(logs["ik_solves"][1:, 0].mean()),
         "ik_time_per_tick_median_ms": float(np.median(logs["ik_wall_time"][1:, 0]) * 1e3),
+        # Eq. 11 triggered (modes gap and lead; 0 for none and recompute).
+        "mitigation_active_fraction": float(logs["mitigation_active"][1:, 0].mean()),
     }
 
 
@@ -283,6 +293,11 @@ def compute_metrics(
         ),
         stretched_knee_min_stance_fraction=stretched_knee_min_stance_fraction(t, stance, knees),
         torso_tilt_max_deg=float(np.rad2deg(tilt.max())),
+        peak_joint_speed_radps=float(series["joint_speed_max"][1:].max()) if len(t) > 1 else None,
+        # Any motor at its torque limit (stall or back-EMF line) at a logged sample (physics,
+        # python servo).
+        servo_saturation_fraction=(float(logs["servo_saturation"][1:].any(axis=1).mean())
+                                   if "servo_saturation" in logs and len(t) > 1 else None),
         corners_in_contact_min=int(in_contact[1:].sum(axis=1).min()) if len(t) > 1 else None,
         wall_time_s=float(wall_time_s),
         real_time_factor=(

@@ -23,6 +23,7 @@ finished points (failed ones included, unless ``retry_failed``) are read back, n
 
 from __future__ import annotations
 
+import copy
 import dataclasses as dc
 import hashlib
 import itertools
@@ -48,6 +49,8 @@ from drake_limit_walk.experiments.sweep_point import RESULT_PREFIX
 
 SWEEP_DIR = Path(__file__).resolve().parents[1] / "sweeps"
 METHOD_AXIS = "method"
+# An axis over base scenarios (built-in names or YAML paths): each point starts from its own.
+SCENARIO_AXIS = "scenario"
 STATUSES = ("ok", "failed", "timeout")
 # Columns that depend on the machine and its load, not on the point: left out when tables from
 # two engines are compared (everything else must be identical, the runs being deterministic).
@@ -91,6 +94,8 @@ class SweepSpec:
     axes: dict[str, list]
     # Axis name -> the scenario keys it sets (a plain axis: [its name]).
     links: dict[str, list[str]] = dc.field(default_factory=dict)
+    # Option axes: axis name -> {value label -> the overrides it applies}.
+    options: dict[str, dict[str, list[str]]] = dc.field(default_factory=dict)
     description: str = ""
     set: list[str] = dc.field(default_factory=list)
     sampling: str = "grid"
@@ -155,15 +160,21 @@ def parse_sweep(text: str, *, source: str = "<spec>", folder: Path | None = None
     unknown = sorted(set(raw) - set(SPEC_KEYS))
     if unknown:
         raise SweepError(f"{source}: unknown key {unknown[0]!r}; allowed keys are {sorted(SPEC_KEYS)}")
-    for key in ("name", "base", "axes"):
+    for key in ("name", "axes"):
         if key not in raw:
             raise SweepError(f"{source}: {key!r} is missing (a sweep needs name, base and axes)")
-    name, base = raw["name"], raw["base"]
+    has_scenario_axis = isinstance(raw["axes"], dict) and SCENARIO_AXIS in raw["axes"]
+    if "base" in raw and has_scenario_axis:
+        raise SweepError(f"{source}: give either 'base' or a {SCENARIO_AXIS!r} axis, not both")
+    if "base" not in raw and not has_scenario_axis:
+        raise SweepError(f"{source}: 'base' is missing (a sweep needs name, base and axes; or a "
+                         f"{SCENARIO_AXIS!r} axis of base scenarios instead of base)")
+    name, base = raw["name"], raw.get("base", "")
     if not isinstance(name, str) or not re.fullmatch(r"[A-Za-z0-9_.-]+", name):
         raise _type_error(f"{source}: name", name, "letters, digits, '_', '-' or '.'")
     if not isinstance(base, str):
         raise _type_error(f"{source}: base", base, "a built-in scenario name or a YAML path")
-    if folder is not None and (folder / base).is_file():
+    if folder is not None and base and (folder / base).is_file():
         base = str(folder / base)
     overrides = raw.get("set", []) or []
     if not isinstance(overrides, list) or not all(isinstance(o, str) for o in overrides):
@@ -180,7 +191,9 @@ def parse_sweep(text: str, *, source: str = "<spec>", folder: Path | None = None
     timeout = raw.get("timeout_s", 900.0)
     if isinstance(timeout, bool) or not isinstance(timeout, (int, float)) or not 0 < timeout < float("inf"):
         raise _type_error(f"{source}: timeout_s", timeout, "a positive number of seconds")
-    axes, links = _check_axes(raw["axes"], f"{source}: axes", sampling)
+    axes, links, options = _check_axes(raw["axes"], f"{source}: axes", sampling)
+    if has_scenario_axis and folder is not None:
+        axes[SCENARIO_AXIS] = [str(folder / v) if (folder / v).is_file() else v for v in axes[SCENARIO_AXIS]]
     quick = raw.get("quick", {}) or {}
     if not isinstance(quick, dict) or set(quick) - {"set", "axes", "samples"}:
         raise _type_error(f"{source}: quick", quick, "a mapping with keys set, axes and/or samples")
@@ -203,23 +216,35 @@ def parse_sweep(text: str, *, source: str = "<spec>", folder: Path | None = None
     bad = [m for m in maps.metrics if m not in METRIC_KEYS]
     if bad:
         raise SweepError(f"{source}: maps.metrics has {bad[0]!r}, not a metric; see metrics.METRIC_KEYS")
-    return SweepSpec(name=name, base=base, axes=axes, links=links, description=str(raw.get("description", "")),
+    return SweepSpec(name=name, base=base, axes=axes, links=links, options=options,
+                     description=str(raw.get("description", "")),
                      set=overrides, sampling=sampling, samples=samples, seed=seed,
                      timeout_s=float(timeout), quick=quick, maps=maps, source=source, text=text)
 
 
-def _check_axes(axes, where: str, sampling: str) -> tuple[dict[str, list], dict[str, list[str]]]:
-    """(axis name -> its values, axis name -> the scenario keys it sets). An axis is
-    ``KEY: VALUES`` or, to set several keys to the same value, ``NAME: {keys: [...], values: VALUES}``;
-    VALUES is a list or a range ``{low, high, num}``."""
+def _check_axes(axes, where: str, sampling: str):
+    """(axis name -> its values, axis name -> the scenario keys it sets, option axis name ->
+    {label -> overrides}). An axis is ``KEY: VALUES``; to set several keys to the same value,
+    ``NAME: {keys: [...], values: VALUES}``; to apply a named list of overrides per value,
+    ``NAME: {options: {LABEL: [KEY=VALUE, ...], ...}}``; VALUES is a list or a range
+    ``{low, high, num}``. ``method`` takes presets and ``scenario`` base scenarios."""
     if not isinstance(axes, dict) or not axes:
         raise SweepError(f"{where} must be a non-empty mapping of KEY: [values] (e.g. "
                          "walking.schedule[0].vx: [0.0, 0.1])")
-    out, links = {}, {}
+    out, links, options = {}, {}, {}
     for key, values in axes.items():
         if not isinstance(key, str) or not key:
             raise SweepError(f"{where}: {key!r} is not a scenario key")
         keys = [key]
+        if isinstance(values, dict) and "options" in values:
+            bundles = values["options"]
+            if set(values) != {"options"} or not isinstance(bundles, dict) or not bundles or not all(
+                    isinstance(label, str) and isinstance(o, list) and all(isinstance(x, str) for x in o)
+                    for label, o in bundles.items()):
+                raise SweepError(f"{where}.{key}: an option axis is {{options: {{LABEL: [KEY=VALUE, ...], "
+                                 f"...}}}}, not {values!r}")
+            out[key], links[key], options[key] = list(bundles), [], {k: list(v) for k, v in bundles.items()}
+            continue
         if isinstance(values, dict) and "keys" in values:
             if set(values) != {"keys", "values"} or not isinstance(values["keys"], list) or not values["keys"] \
                     or not all(isinstance(k, str) and k for k in values["keys"]):
@@ -251,9 +276,12 @@ def _check_axes(axes, where: str, sampling: str) -> tuple[dict[str, list], dict[
             for value in values:
                 if value not in PRESETS:
                     raise SweepError(f"{where}.{key}: {value!r} is not a method; methods are {sorted(PRESETS)}")
+        if key == SCENARIO_AXIS and (not isinstance(values, list) or keys != [key]
+                                     or not all(isinstance(v, str) and v for v in values)):
+            raise SweepError(f"{where}.{key} must be a list of scenario names or YAML paths")
         out[key] = values
         links[key] = keys
-    return out, links
+    return out, links, options
 
 
 def with_quick(spec: SweepSpec) -> SweepSpec:
@@ -262,13 +290,22 @@ def with_quick(spec: SweepSpec) -> SweepSpec:
         raise SweepError(f"{spec.source}: this sweep has no 'quick' size")
     axes = dict(spec.axes)
     if "axes" in spec.quick:
-        axes.update(_check_axes(spec.quick["axes"], f"{spec.source}: quick.axes", spec.sampling)[0])
+        quick_axes, _, quick_options = _check_axes(spec.quick["axes"], f"{spec.source}: quick.axes",
+                                                   spec.sampling)
+        for key, values in quick_axes.items():
+            if key in spec.options and (key in quick_options or set(values) - set(spec.options[key])):
+                raise SweepError(f"{spec.source}: quick.axes.{key} must list options of the sweep's "
+                                 f"{key!r} axis {list(spec.options[key])}")
+        axes.update(quick_axes)
     return dc.replace(spec, name=f"{spec.name}-quick", axes=axes,
                       set=list(spec.set) + list(spec.quick.get("set", [])),
                       samples=int(spec.quick.get("samples", spec.samples)))
 
 
-def _axis_overrides(keys: list[str], value) -> list[str]:
+def _axis_overrides(spec: SweepSpec, axis: str, value) -> list[str]:
+    if axis in spec.options:
+        return list(spec.options[axis][value])
+    keys = spec.links.get(axis, [axis])
     if keys == [METHOD_AXIS]:
         return [f"preset={value}"]  # (recorded in the point's scenario as its preset)
     text = yaml.safe_dump(value, default_flow_style=True).strip().removesuffix("...").strip()
@@ -277,10 +314,12 @@ def _axis_overrides(keys: list[str], value) -> list[str]:
 
 def expand(spec: SweepSpec) -> list[Point]:
     """Every point of the spec, each scenario built and validated (SweepError on the first bad one)."""
-    try:
-        base = load_scenario(spec.base, spec.set)
-    except ScenarioError as e:
-        raise SweepError(f"{spec.source}: base {spec.base!r} with set {spec.set}: {e}") from e
+    bases = {}
+    for name in spec.axes.get(SCENARIO_AXIS, [spec.base]):
+        try:
+            bases[name] = load_scenario(name, spec.set)
+        except ScenarioError as e:
+            raise SweepError(f"{spec.source}: base {name!r} with set {spec.set}: {e}") from e
     keys = list(spec.axes)
     if spec.sampling == "grid":
         combos = list(itertools.product(*(spec.axes[k] for k in keys)))
@@ -294,13 +333,19 @@ def expand(spec: SweepSpec) -> list[Point]:
                 combo.append(float(rng.uniform(v["low"], v["high"])) if isinstance(v, dict)
                              else v[int(rng.integers(len(v)))])
             combos.append(tuple(combo))
-    # The method preset first: an axis may then change a field the preset also sets.
-    order = sorted(range(len(keys)), key=lambda i: keys[i] != METHOD_AXIS)
+    # The method preset and the option axes first (in axis order): a plain axis may then change
+    # a field they also set. The scenario axis picks the base.
+    order = sorted((i for i in range(len(keys)) if keys[i] != SCENARIO_AXIS),
+                   key=lambda i: not (keys[i] == METHOD_AXIS or keys[i] in spec.options))
     points, seen = [], set()
     for index, combo in enumerate(combos):
-        overrides = [o for i in order for o in _axis_overrides(spec.links.get(keys[i], [keys[i]]), combo[i])]
+        values = dict(zip(keys, combo))
+        base_name = values.get(SCENARIO_AXIS, spec.base)
+        overrides = [o for i in order for o in _axis_overrides(spec, keys[i], combo[i])]
         try:
-            scenario = apply_overrides(base, overrides, source=f"{spec.base} (point {index})")
+            scenario = apply_overrides(bases[base_name], overrides, source=f"{base_name} (point {index})")
+            if scenario is bases[base_name]:  # (no override: the point must not rename its base)
+                scenario = copy.deepcopy(scenario)
         except ScenarioError as e:
             raise SweepError(f"{spec.source}: point {index} {dict(zip(keys, combo))}: {e}") from e
         # The point's id hashes the scenario as run except its name (cosmetic), so a renamed

@@ -104,6 +104,8 @@ class JointServo(LeafSystem):
         measured_state: the plant state [q; v].
     Output ports:
         actuation: joint torques, actuator order [N m].
+        torque_saturated: 1 where the PD torque was clipped by the motor's limits this step, else 0
+            (actuator order; ``implementation == "python"`` only).
     """
 
     def __init__(self, plant: MultibodyPlant, config: JointServoConfig | None = None):
@@ -132,6 +134,7 @@ class JointServo(LeafSystem):
                 "measured_state", plant.num_positions() + plant.num_velocities()
             )
             self.DeclareVectorOutputPort("actuation", n, self._calc_actuation)
+            self.DeclareVectorOutputPort("torque_saturated", n, self._calc_saturated)
         else:
             self.DeclareVectorOutputPort(
                 "desired_state", 2 * n, self._calc_desired_state,
@@ -154,7 +157,8 @@ class JointServo(LeafSystem):
         lo = np.where(np.isfinite(ts), lo, -np.inf)
         return lo, hi
 
-    def _calc_actuation(self, context: Context, output: BasicVector) -> None:
+    def _unclipped_and_limits(self, context: Context):
+        """(the PD torque before the motor's clip, its lower and upper limits) [N m]."""
         x = self._state.Eval(context)
         q = x[self._q_index]
         v = x[self._nq + self._v_index]
@@ -166,7 +170,15 @@ class JointServo(LeafSystem):
         back_emf = self.back_emf_damping * v
         hi = np.minimum(ts, ts - back_emf)
         lo = np.maximum(-ts, -ts - back_emf)
+        return tau, lo, hi
+
+    def _calc_actuation(self, context: Context, output: BasicVector) -> None:
+        tau, lo, hi = self._unclipped_and_limits(context)
         output.SetFromVector(np.minimum(np.maximum(tau, lo), hi))
+
+    def _calc_saturated(self, context: Context, output: BasicVector) -> None:
+        tau, lo, hi = self._unclipped_and_limits(context)
+        output.SetFromVector(((tau > hi) | (tau < lo)).astype(float))
 
 
 def _motor_constants(actuators, config: JointServoConfig):

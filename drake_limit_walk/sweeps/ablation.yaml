@@ -1,0 +1,36 @@
+# What each technique buys (docs/ablation.md): every combination of the four techniques on six
+# scenarios, in the paper's kinematic setting and in physics. `drake-limit-walk ablate` runs it and
+# writes the ablation table and picture; `drake-limit-walk sweep ablation` runs the bare sweep.
+# The setting is applied first, then the four technique axes on top of it:
+# - paper: the `paper` preset (kinematic robot, two-level IK, all corners high, no stabilizer).
+# - physics: the physics robot with the package's defaults (ours: COM x-y multipliers, swing
+#   foot weight 0.3 with ramps, torso stabilizer), i.e. the `proposed` preset before the axes.
+name: ablation
+description: "integrator x mitigation x feet x weight manipulation, on 6 scenarios, paper setting and physics"
+set:
+- stop_on_fall=true
+axes:
+  scenario: [stand_limit, walk_forward, walk_crouched, walk_backward, walk_sideward, walk_turn]
+  setting:
+    options:
+      paper: [preset=paper]
+      physics: [preset=proposed]
+  integrator:
+    keys: [walking.integrator.mode]
+    values: [naive, bounded]
+  mitigation:
+    keys: [walking.mitigation.mode]
+    values: [none, gap, lead, recompute]
+  feet:
+    keys: [walking.ik.foot_task]
+    values: [attitude, corners]
+  weights:
+    keys: [walking.task_weights.gap_scaling]
+    values: [false, true]
+timeout_s: 900
+quick:
+  set: [duration=1.5]
+  axes:
+    scenario: [stand_limit, walk_forward]
+    mitigation: [none, gap]
+    feet: [corners]
