@@ -7,6 +7,7 @@
     drake-limit-walk figures [--out DIR] [--short] [--setting both|physics|paper]
     drake-limit-walk sweep SPEC [--out DIR] [--jobs N | --scheduler ADDRESS [--connect-timeout S]] [--quick]
                            [--timeout S] [--keep-runs] [--retry-failed] [--plot] [--no-progress]
+    drake-limit-walk ablate [--out DIR] [the sweep's engine and run options]
 
 Bad input (an unknown scenario, a bad ``--set`` key or value, an unwritable ``--out``) prints one
 line starting with ``drake-limit-walk: error:`` and exits with status 2; a failed run exits with
@@ -77,20 +78,29 @@ def make_parser() -> argparse.ArgumentParser:
     sw = sub.add_parser("sweep", help="run a parameter sweep (built-in: envelope, directions, pushes, ...)")
     sw.add_argument("spec", help="a built-in sweep name or a sweep YAML file")
     sw.add_argument("--out", default=None, help="results folder (default: results/sweeps/NAME); reused to resume")
-    engine = sw.add_mutually_exclusive_group()
+    _sweep_options(sw, "only redraw the maps of a finished table")
+    ab = sub.add_parser("ablate", help="what each technique buys: the ablation sweep, its table and picture")
+    ab.add_argument("--out", default=None, help="results folder (default: results/ablation, "
+                    "results/ablation-quick with --quick); reused to resume")
+    _sweep_options(ab, "only rewrite the table and picture of a finished sweep")
+    return parser
+
+
+def _sweep_options(parser: argparse.ArgumentParser, plot_help: str) -> None:
+    """The engine and run options of ``sweep`` and ``ablate``."""
+    engine = parser.add_mutually_exclusive_group()
     engine.add_argument("--jobs", type=_positive_int, default=None,
                         help="local worker processes (default: the number of cores)")
     engine.add_argument("--scheduler", default=None, metavar="ADDRESS",
                         help="run on a Dask scheduler, e.g. tcp://host:8786")
-    sw.add_argument("--connect-timeout", type=_positive_float, default=10.0,
-                    help="seconds to wait for the Dask scheduler (default 10)")
-    sw.add_argument("--quick", action="store_true", help="the sweep's small size (minutes)")
-    sw.add_argument("--timeout", type=_positive_float, default=None, help="per-point timeout [s]")
-    sw.add_argument("--keep-runs", action="store_true", help="also write each point's results folder")
-    sw.add_argument("--retry-failed", action="store_true", help="run failed and timed-out points again")
-    sw.add_argument("--plot", action="store_true", help="only redraw the maps of a finished table")
-    sw.add_argument("--no-progress", action="store_true", help="no progress bar")
-    return parser
+    parser.add_argument("--connect-timeout", type=_positive_float, default=10.0,
+                        help="seconds to wait for the Dask scheduler (default 10)")
+    parser.add_argument("--quick", action="store_true", help="the sweep's small size (minutes)")
+    parser.add_argument("--timeout", type=_positive_float, default=None, help="per-point timeout [s]")
+    parser.add_argument("--keep-runs", action="store_true", help="also write each point's results folder")
+    parser.add_argument("--retry-failed", action="store_true", help="run failed and timed-out points again")
+    parser.add_argument("--plot", action="store_true", help=plot_help)
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 
 def _error(message: str) -> int:
@@ -205,7 +215,20 @@ def _figures(args) -> int:
     return 0
 
 
-def _sweep(args) -> int:
+def _write_products(spec, table, out: Path, ablate: bool) -> str:
+    """The sweep's maps, or (``ablate``) the ablation table and picture; a line saying where."""
+    if ablate:
+        from drake_limit_walk.experiments.ablation import write_ablation
+
+        written = write_ablation(table, out)
+        return f"{', '.join(p.name for p in written)} in {out}"
+    from drake_limit_walk.experiments.sweep_plots import write_maps
+
+    written = write_maps(table, spec, out / "maps")
+    return f"{len(written)} map(s) in {out / 'maps'}"
+
+
+def _sweep(args, ablate: bool = False) -> int:
     from drake_limit_walk.experiments.sweep import (
         DaskEngine,
         LocalEngine,
@@ -216,16 +239,14 @@ def _sweep(args) -> int:
         run_sweep,
         with_quick,
     )
-    from drake_limit_walk.experiments.sweep_plots import write_maps
 
     try:
-        spec = load_sweep(args.spec)
+        spec = load_sweep("ablation" if ablate else args.spec)
         if args.quick:
             spec = with_quick(spec)
-        out = Path(args.out) if args.out else Path("results") / "sweeps" / spec.name
+        out = Path(args.out) if args.out else Path("results") / ("" if ablate else "sweeps") / spec.name
         if args.plot:
-            written = write_maps(read_table(out), spec, out / "maps")
-            print(f"{len(written)} map(s) in {out / 'maps'}")
+            print(_write_products(spec, read_table(out), out, ablate))
             return 0
         if (code := _check_out(out)) is not None:
             return code
@@ -238,7 +259,7 @@ def _sweep(args) -> int:
         outcome = run_sweep(spec, out, engine=engine, keep_runs=args.keep_runs,
                             retry_failed=args.retry_failed, progress=not args.no_progress,
                             timeout_s=args.timeout)
-        write_maps(outcome.table, spec, out / "maps")
+        products = _write_products(spec, outcome.table, out, ablate)
     except KeyboardInterrupt:
         sys.stderr.write(f"{PROG}: sweep interrupted; finished points are in {out / 'points.jsonl'}, "
                          "rerun the same command to go on\n")
@@ -247,6 +268,7 @@ def _sweep(args) -> int:
         if hasattr(engine, "close"):
             engine.close()
     print((out / "summary.md").read_text(encoding="utf-8"))
+    print(products)
     print(f"sweep in {out}")
     return 0
 
@@ -264,6 +286,8 @@ def main(argv: list[str] | None = None) -> int:
         return _compare(args)
     if args.command == "sweep":
         return _sweep(args)
+    if args.command == "ablate":
+        return _sweep(args, ablate=True)
     return _figures(args)
 
 

@@ -118,6 +118,12 @@ class WalkingControllerConfig:
     # Fastest change of the landing target during a swing [m/s] (the capture point moves with
     # the COM state; this keeps the swing foot's path smooth).
     max_target_speed: float = 0.5
+    # A foot target that jumps (ours, for the abrupt-change scenarios): swings that lift off at
+    # or after landing_height_time [s] land at z = landing_height [m] instead of 0. On the flat
+    # floor of the physics robot, -h is a floor h higher than planned (the foot meets it early
+    # and the target stays h below it), +h a floor h lower (the foot stops h above it).
+    landing_height: float = 0.0
+    landing_height_time: float = 0.0
 
     def validate(self) -> None:
         for f in dc.fields(self):
@@ -378,7 +384,9 @@ class WalkingController(LeafSystem):
             fh, fz_frac = swing_profile(phase)
             xy = x0[:2] + (target[:2] - x0[:2]) * fh
             yaw = x0[2] + (target[2] - x0[2]) * fh
-            poses[j] = [xy[0], xy[1], cfg.step_height * fz_frac, 0.0, 0.0, yaw]
+            z0 = feet[j, 2]  # (the swing foot's stored pose is its lift-off pose)
+            z = z0 + (self._landing_z(x.t_switch) - z0) * fh + cfg.step_height * fz_frac
+            poses[j] = [xy[0], xy[1], z, 0.0, 0.0, yaw]
         plan.feet = poses.reshape(-1)
         plan.torso = np.array([0.0, 0.0, psi])
         weights = np.zeros(2)
@@ -392,6 +400,11 @@ class WalkingController(LeafSystem):
         plan.stepping = np.array([support, float(swinging), phase, x.steps, psi,
                                      x.c_x, x.c_y, float(walking)])
         return plan
+
+    def _landing_z(self, lift_off_time: float) -> float:
+        """The planned landing height of a swing that lifted off at ``lift_off_time`` [m]."""
+        cfg = self.config
+        return cfg.landing_height if lift_off_time >= cfg.landing_height_time - 1e-9 else 0.0
 
     def _landing_target(self, x, support, p_H, v_H, c_H, zeta, t_rem, vy, yaw_rate, R) -> np.ndarray:
         """Where the swing foot's sole frame lands: (x, y, yaw), world (design note §1.4)."""
@@ -454,7 +467,7 @@ class WalkingController(LeafSystem):
             x[_TARGET] = target
             if x.phase >= 1.0 - 1e-9:
                 j = 0 if support == -1 else 1
-                x[_FOOT[j]] = [target[0], target[1], 0.0, target[2]]
+                x[_FOOT[j]] = [target[0], target[1], self._landing_z(x.t_switch), target[2]]
                 x.swing, x.support, x.steps = 0.0, 0.0, x.steps + 1
                 x.phase = 1.0
                 self._switch_ramp(x, j, plan.weights[j], t)
