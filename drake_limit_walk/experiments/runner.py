@@ -28,6 +28,7 @@ from drake_limit_walk.experiments.plots import plot_com_and_corners, plot_height
 from drake_limit_walk.experiments.replay import make_replay_html
 from drake_limit_walk.experiments.results import check_writable, write_results
 from drake_limit_walk.experiments.scenario import Scenario
+from drake_limit_walk.experiments.touchdowns import touchdown_log, touchdown_metrics, touchdowns_csv
 from drake_limit_walk.hold_diagram import MakeHoldDiagram
 
 # Runs longer than this (simulated seconds) show a progress bar.
@@ -168,10 +169,12 @@ def run_scenario(
                              simulator_config=scenario.simulator, stop_on_fall=scenario.stop_on_fall)
     logs = read_logs(built, context)
     series = derived_series(built.plant, logs)
+    walking = scenario.controller == "walking"
+    touchdowns = touchdown_log(built.plant, logs) if walking else []
     metrics = compute_metrics(
         logs, series, evaluation_fraction=scenario.evaluation_fraction, wall_time_s=wall,
         duration_s=context.get_time(),
-        controller=controller_metrics(logs) if scenario.controller == "walking" else None,
+        controller={**controller_metrics(logs), **touchdown_metrics(touchdowns)} if walking else None,
     )
     metrics = {"scenario": scenario.name, **metrics}
     written = None
@@ -195,7 +198,8 @@ def run_scenario(
                 logs={**logs, **series},
                 figures=figures,
                 replay_html=replay_html,
-                extra_files={"scenario.yaml": yaml_dump_typed(scenario)},
+                extra_files={"scenario.yaml": yaml_dump_typed(scenario),
+                             **({"touchdowns.csv": touchdowns_csv(touchdowns)} if walking else {})},
             )
         finally:
             for fig in figures.values():
