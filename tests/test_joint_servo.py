@@ -20,7 +20,7 @@ def dut(plant):
     return JointServo(plant, JointServoConfig(kp=100.0, kd=2.0))
 
 
-def _eval(dut, plant, q_err, v, v_d=None):
+def _eval(dut, plant, q_err, v, v_d=None, port="actuation"):
     context = dut.CreateDefaultContext()
     n = plant.num_actuators()
     q_d = nominal_joint_positions(plant)
@@ -35,7 +35,7 @@ def _eval(dut, plant, q_err, v, v_d=None):
         dut.GetInputPort("desired_joint_velocities").FixValue(context, v_d)
     dut.GetInputPort("measured_state").FixValue(context, x)
     assert n == len(dut.joint_names)
-    return dut.GetOutputPort("actuation").Eval(context)
+    return dut.GetOutputPort(port).Eval(context)
 
 
 def test_pd_law_inside_limits(dut, plant):
@@ -56,6 +56,21 @@ def test_saturates_at_stall_torque_with_sign(dut, plant):
     assert np.allclose(tau, stall)
     tau = _eval(dut, plant, np.full(n, -1.0), np.zeros(n))
     assert np.allclose(tau, -stall)
+
+
+def test_saturation_output_flags_exactly_the_clipped_joints(dut, plant):
+    """torque_saturated is 1 where the PD torque was clipped (stall or back-EMF line), else 0:
+    small errors clip nothing; a 1 rad error at rest clips every joint; driving at 0.5 w0 a
+    torque above the halved limit is clipped, one just below it is not."""
+    n = plant.num_actuators()
+    assert not _eval(dut, plant, np.full(n, 1e-4), np.zeros(n), port="torque_saturated").any()
+    assert _eval(dut, plant, np.full(n, 1.0), np.zeros(n), port="torque_saturated").all()
+    w = 0.5 * dut.no_load_speed
+    limit = 0.5 * dut.stall_torque  # (kd w adds -2 w; the error supplies the rest)
+    over = (limit * 1.01 + 2.0 * w) / 100.0
+    under = (limit * 0.99 + 2.0 * w) / 100.0
+    assert _eval(dut, plant, over, w, port="torque_saturated").all()
+    assert not _eval(dut, plant, under, w, port="torque_saturated").any()
 
 
 def test_back_emf_limits_driving_torque(dut, plant):

@@ -133,6 +133,10 @@ KINEMATIC_TABLE = {
     "walk_conventional": (True, None),  # (stop_on_fall: the run ends at the fall)
     "walk_bent_knees": (False, 0.1),
     "start_walk_stop": (False, None),
+    "stand_height_jumps": (False, None),
+    "walk_height_jumps": (False, 0.1),
+    "walk_floor_higher": (False, 0.1),
+    "walk_floor_lower": (False, 0.1),
 }
 
 

@@ -223,3 +223,40 @@ def test_the_quick_envelope_from_the_command_line_writes_table_maps_and_summary(
         path.unlink()
     assert main(["sweep", "envelope", "--quick", "--out", str(out), "--plot"]) == 0
     assert (out / "maps" / "fell.png").is_file()
+
+
+def test_a_scenario_axis_and_an_option_axis_build_each_point_from_its_own_base():
+    """``scenario`` picks each point's base; an option axis applies its named overrides before
+    the plain axes (so a plain axis overrides what the option's preset set)."""
+    text = """
+name: options
+set: [duration=0.5]
+axes:
+  scenario: [stand_limit, walk_backward]
+  setting: {options: {paper: [preset=paper], physics: [preset=proposed]}}
+  integrator: {keys: [walking.integrator.mode], values: [naive]}
+"""
+    points = expand(parse_sweep(text))
+    assert [(p.axes["scenario"], p.axes["setting"]) for p in points] == [
+        ("stand_limit", "paper"), ("stand_limit", "physics"), ("walk_backward", "paper"), ("walk_backward", "physics")]
+    import yaml
+
+    scenarios = [yaml.safe_load(p.scenario_yaml) for p in points]
+    assert [s["walking"]["robot"] for s in scenarios] == ["ideal", "physics", "ideal", "physics"]
+    # The preset says bounded; the plain axis, applied after it, says naive.
+    assert {s["walking"]["integrator"]["mode"] for s in scenarios} == {"naive"}
+    assert [s["walking"]["schedule"][0]["vx"] for s in scenarios] == [0.0, 0.0, -0.1, -0.1]
+    assert all(s["duration"] == 0.5 for s in scenarios)
+
+
+@pytest.mark.parametrize("text, words", [
+    ("name: x\nbase: stand\naxes: {scenario: [stand, walk_forward]}", "either 'base' or a 'scenario' axis"),
+    ("name: x\naxes: {duration: [1.0]}", "'base' is missing"),
+    ("name: x\naxes: {scenario: [nonexistent_scenario]}", "nonexistent_scenario"),
+    ("name: x\nbase: stand\naxes: {s: {options: [a, b]}}", "an option axis is"),
+    ("name: x\nbase: stand\naxes: {s: {options: {a: [walking.nonsense=1]}}}", "nonsense"),
+])
+def test_bad_scenario_and_option_axes_exit_2_with_one_line(tmp_path, capsys, text, words):
+    assert main(["sweep", str(_spec(tmp_path, text)), "--out", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and words in err, err

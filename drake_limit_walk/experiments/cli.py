@@ -246,7 +246,10 @@ def _sweep(args, ablate: bool = False) -> int:
             spec = with_quick(spec)
         out = Path(args.out) if args.out else Path("results") / ("" if ablate else "sweeps") / spec.name
         if args.plot:
-            print(_write_products(spec, read_table(out), out, ablate))
+            try:
+                print(_write_products(spec, read_table(out), out, ablate))
+            except ValueError as e:  # (a table that is not an ablation's)
+                return _error(f"{out}: {e}")
             return 0
         if (code := _check_out(out)) is not None:
             return code

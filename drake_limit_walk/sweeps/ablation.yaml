@@ -31,6 +31,7 @@ timeout_s: 900
 quick:
   set: [duration=1.5]
   axes:
-    scenario: [stand_limit, walk_forward]
+    scenario: [stand_limit]
     mitigation: [none, gap]
     feet: [corners]
+    weights: [true]

@@ -384,8 +384,11 @@ class WalkingController(LeafSystem):
             fh, fz_frac = swing_profile(phase)
             xy = x0[:2] + (target[:2] - x0[:2]) * fh
             yaw = x0[2] + (target[2] - x0[2]) * fh
-            z0 = feet[j, 2]  # (the swing foot's stored pose is its lift-off pose)
-            z = z0 + (self._landing_z(x.t_switch) - z0) * fh + cfg.step_height * fz_frac
+            z = cfg.step_height * fz_frac  # over the floor at z = 0
+            if cfg.landing_height != 0.0:
+                # From the lift-off height (the stored pose) to the planned landing height.
+                z0 = feet[j, 2]
+                z += z0 + (self._landing_z(x.t_switch) - z0) * fh
             poses[j] = [xy[0], xy[1], z, 0.0, 0.0, yaw]
         plan.feet = poses.reshape(-1)
         plan.torso = np.array([0.0, 0.0, psi])

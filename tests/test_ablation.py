@@ -1,0 +1,54 @@
+"""The ablation command: a real sweep (worker processes) of technique combinations, its table,
+picture and per-technique effects; the outcome classes on the measured numbers."""
+
+import pandas as pd
+
+from drake_limit_walk.experiments.ablation import OUTCOMES, WIND_UP_GAP, outcome
+from drake_limit_walk.experiments.cli import main
+
+
+def test_the_quick_ablation_measures_what_the_bounded_integrator_and_the_mitigation_buy(tmp_path, capsys):
+    """stand_limit (refz 0.30, out of reach) for 1.5 s, naive vs bounded x none vs gap, in the
+    paper setting and in physics (8 cells). Measured: the naive reference winds up to 0.167 m in
+    both settings, the bounded one stays within 0.2 mm; behind the naive integrator eq. 11 acts
+    on 66 % of the ticks, behind the bounded one never (|dp[k] - p[k-1]| = |dv| dt < eps_e:
+    docs/mitigation.md). Bounds: gap > 0.1 m vs < 1 mm (three orders apart), acted > 0.5 vs 0."""
+    out = tmp_path / "ablation"
+    assert main(["ablate", "--quick", "--out", str(out), "--jobs", "2", "--no-progress"]) == 0
+    cells = pd.read_csv(out / "ablation.csv")
+    assert len(cells) == 8 and set(cells["setting"]) == {"paper", "physics"}
+    naive, bounded = cells[cells["integrator"] == "naive"], cells[cells["integrator"] == "bounded"]
+    assert (naive["max_com_gap_m"] > 0.1).all() and (naive["outcome"] == "wound up").all()
+    assert (bounded["max_com_gap_m"] < 1e-3).all() and (bounded["outcome"] == "ok").all()
+    acted = cells.set_index(["setting", "integrator", "mitigation"])["mitigation_active_fraction"]
+    for setting in ("paper", "physics"):
+        assert acted[setting, "naive", "gap"] > 0.5
+        assert acted[setting, "bounded", "gap"] == 0.0 and acted[setting, "naive", "none"] == 0.0
+    # Physics has motors (a saturation fraction); the kinematic robot has none.
+    assert cells[cells["setting"] == "physics"]["servo_saturation_fraction"].notna().all()
+    assert cells[cells["setting"] == "paper"]["servo_saturation_fraction"].isna().all()
+    effects = (out / "effects.md").read_text(encoding="utf-8")
+    assert "| integrator | paper | naive vs bounded | 2 | 0 | 0 | 0 | 2 / 0 |" in effects
+    assert "| mitigation | physics | none vs gap | 2 |" in effects
+    assert (out / "ablation.png").stat().st_size > 10_000
+    assert "wound up" in (out / "ablation.md").read_text(encoding="utf-8")
+    # --plot rewrites the products from the table alone.
+    (out / "ablation.png").unlink()
+    assert main(["ablate", "--quick", "--out", str(out), "--plot"]) == 0
+    assert (out / "ablation.png").is_file()
+
+
+def test_outcome_classes_follow_the_stated_thresholds():
+    """fell > wound up (gap > WIND_UP_GAP) > off command (main-axis ratio outside 0.7..1.3) > ok;
+    a run that did not finish is failed."""
+    base = {"status": "ok", "fell": False, "max_com_gap_m": 1e-4, "commanded_forward_velocity_mps": 0.1,
+            "commanded_sideward_velocity_mps": 0.0, "commanded_yaw_rate_radps": 0.0, "forward_tracking_ratio": 0.95}
+    assert outcome(base) == "ok"
+    assert outcome({**base, "forward_tracking_ratio": 0.5}) == "off command"
+    assert outcome({**base, "max_com_gap_m": 2 * WIND_UP_GAP}) == "wound up"
+    assert outcome({**base, "fell": True, "max_com_gap_m": 2 * WIND_UP_GAP}) == "fell"
+    assert outcome({**base, "status": "timeout"}) == "failed"
+    # Turning: the yaw axis is the main one, whatever the forward ratio.
+    turn = {**base, "commanded_yaw_rate_radps": 0.2, "yaw_tracking_ratio": 1.0, "forward_tracking_ratio": 0.2}
+    assert outcome(turn) == "ok"
+    assert set(OUTCOMES) == {"ok", "off command", "wound up", "fell", "failed"}
