@@ -83,6 +83,10 @@ def test_run_with_set_and_summary(tmp_path, capsys):
                  "--set", "walking.robot=ideal", "--set", "walking.ik.priority=weighted"]) == 0
     text = capsys.readouterr().out
     assert "walk_forward: no fall" in text and "ZMP outside S" in text
+    # Per-axis tracking in the heading frame; the kinematic robot has no motors to saturate.
+    heading = next(line for line in text.splitlines() if "heading frame" in line)
+    assert "forward" in heading and "of 0.1000 (ratio" in heading and "sideward" in heading
+    assert "a motor at its limit on - of ticks" in text
     scenario = (out / "scenario.yaml").read_text()
     assert "priority: weighted" in scenario and "robot: ideal" in scenario
 

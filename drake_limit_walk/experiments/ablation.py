@@ -77,11 +77,13 @@ def outcome(row) -> str:
     return "ok"
 
 
-def ablation_cells(table):
-    """One row per cell: the axes, ``outcome`` and `CELL_METRICS` (pandas DataFrame)."""
+def ablation_cells(table, axes: list[str] | None = None):
+    """One row per cell: the axes (default: the ablation's, those the table has), ``outcome``
+    and `CELL_METRICS` (pandas DataFrame)."""
     import pandas as pd
 
-    axes = [a for a in (SCENARIO_AXIS, SETTING_AXIS, *TECHNIQUES) if a in table]
+    if axes is None:
+        axes = [a for a in (SCENARIO_AXIS, SETTING_AXIS, *TECHNIQUES) if a in table]
     rows = []
     for row in table.to_dict("records"):
         row = {k: _nan_to_none(v) for k, v in row.items()}
@@ -104,18 +106,22 @@ def _fmt(value, spec: str) -> str:
 
 
 def cells_markdown(cells) -> str:
-    head = ["scenario", "setting", "integrator", "mitigation", "feet", "weights", "outcome", "fell at [s]",
-            "tracking", "max gap [mm]", "feet err [mm]", "ZMP out", "IK/tick", "mitig. on", "peak q̇ [rad/s]",
-            "sat."]
+    """The cells as a Markdown table: the axis columns (those before ``outcome``), the outcome
+    and the numbers."""
+    axes = list(cells.columns[:list(cells.columns).index("outcome")])
+    head = [*axes, "outcome", "fell at [s]", "tracking", "max gap [mm]", "feet err [mm]", "ZMP out", "IK/tick",
+            "mitig. on", "peak q̇ [rad/s]", "sat."]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+
+    def mm(value):
+        return None if value is None else 1e3 * value
+
     for r in cells.to_dict("records"):
         r = {k: _nan_to_none(v) for k, v in r.items()}
         tracking = "–" if r["tracking_axis"] is None else f"{r['tracking_axis']} {_fmt(r['tracking_ratio'], '.2f')}"
         lines.append("| " + " | ".join([
-            str(r["scenario"]), str(r["setting"]), str(r["integrator"]), str(r["mitigation"]), str(r["feet"]),
-            str(r["weights"]), r["outcome"], _fmt(r["fall_time_s"], ".2f"), tracking,
-            _fmt(None if r["max_com_gap_m"] is None else 1e3 * r["max_com_gap_m"], ".1f"),
-            _fmt(None if r["max_foot_task_error_m"] is None else 1e3 * r["max_foot_task_error_m"], ".3f"),
+            *(str(r[a]) for a in axes), r["outcome"], _fmt(r["fall_time_s"], ".2f"), tracking,
+            _fmt(mm(r["max_com_gap_m"]), ".1f"), _fmt(mm(r["max_foot_task_error_m"]), ".3f"),
             _fmt(r["zmp_outside_support_fraction"], ".3f"), _fmt(r["ik_solves_per_tick_mean"], ".2f"),
             _fmt(r["mitigation_active_fraction"], ".2f"), _fmt(r["peak_joint_speed_radps"], ".1f"),
             _fmt(r["servo_saturation_fraction"], ".2f")]) + " |")

@@ -131,6 +131,10 @@ def summary(metrics: dict) -> str:
         f"  distance x, y     {f('distance_x_m')} m, {f('distance_y_m')} m; yaw {f('yaw_change_rad')} rad",
         f"  mean vx, vy, yaw  {f('mean_velocity_x_mps')} m/s, {f('mean_velocity_y_mps')} m/s, "
         f"{f('mean_yaw_rate_radps')} rad/s",
+        "  heading frame     [m/s, rad/s] " + ", ".join(
+            f"{axis} {f(f'mean_{axis}_velocity_mps' if axis != 'yaw' else 'mean_yaw_rate_radps')} of "
+            f"{f(f'commanded_{axis}_velocity_mps' if axis != 'yaw' else 'commanded_yaw_rate_radps')} "
+            f"(ratio {f(f'{axis}_tracking_ratio', '{:.2f}')})" for axis in ("forward", "sideward", "yaw")),
         f"  COM height        {f('com_height_min_m')} .. {f('com_height_max_m')} m",
         f"  stretched knees   {f('stretched_knee_fraction', '{:.2f}')} of stance ticks "
         f"(min per stance {f('stretched_knee_min_stance_fraction', '{:.2f}')})",
@@ -138,7 +142,10 @@ def summary(metrics: dict) -> str:
         f"  ZMP outside S     {f('zmp_outside_support_fraction', '{:.3f}')} of ticks; "
         f"steps {f('steps_taken')}",
         f"  IK                {f('ik_solves_per_tick_mean', '{:.2f}')} solves/tick, "
-        f"{f('ik_time_per_tick_median_ms', '{:.2f}')} ms median",
+        f"{f('ik_time_per_tick_median_ms', '{:.2f}')} ms median; mitigation acted on "
+        f"{f('mitigation_active_fraction', '{:.3f}')} of ticks",
+        f"  joints            peak speed {f('peak_joint_speed_radps', '{:.1f}')} rad/s; a motor at its "
+        f"limit on {f('servo_saturation_fraction', '{:.3f}')} of ticks",
     ]
     return "\n".join(lines)
 
