@@ -103,6 +103,20 @@ def test_the_crouched_walks_com_height_oscillation_follows_the_swing_height():
     assert peak_to_peak("walking.controller.step_height=0.005") < 0.7 * high
 
 
+def test_the_paper_presets_crouched_walk_runs_away_and_no_two_level_change_stops_it():
+    """A claim that does not hold in the paper setting (docs/paper_setting.md), measured, not tuned
+    away: with the paper's two priority levels the crouched walk runs away (0.2096 m/s for a
+    0.1 m/s command, ZMP outside S on 70 % of ticks, COM down to 0.195 m, below the lowest
+    standing 0.204 m). Changes inside the two-level scheme measured in the doc (weighted IK 0.219,
+    lead mitigation 0.200, swing weight 0.3 0.226 m/s) do not stop it; the COM's horizontal rows
+    at their own level (ours) do: Fig. 9(c)'s test walks it at 0.1 +- 20 %. Bounds: > 1.5x the
+    command and > 30 % saturated (measured 2.1x and 70 %) separate a runaway from a walk."""
+    m = _paper("walk_crouched")
+    assert not m["fell"]
+    assert m["mean_forward_velocity_mps"] > 0.15 and m["zmp_outside_support_fraction"] > 0.3
+    assert m["com_height_min_m"] < 0.204
+
+
 def test_the_crouched_walk_on_the_kinematic_robot_follows_the_command():
     """The issue's report, `run walk_crouched --set walking.robot=ideal` (the package's defaults
     on the kinematic robot): 0.1 m/s within 20 % (measured 0.0907; the first release gave 0.162)
