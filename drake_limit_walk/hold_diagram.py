@@ -20,7 +20,8 @@ from drake_limit_walk.robot_diagrams import AddDisturbances, MakePhysicsRobot
 # The ports every robot run logs (the robot's measured outputs and its contact forces).
 ROBOT_LOGS = {"state": "state", "com_position": "measured_com_position",
               "com_velocity": "measured_com_velocity", "corner_forces": "sole_corner_normal_forces",
-              "non_sole_force": "non_sole_normal_force", "servo_saturation": "servo_saturation"}
+              "non_sole_force": "non_sole_normal_force", "self_contact_force": "self_contact_normal_force",
+              "servo_saturation": "servo_saturation"}
 
 
 def MakeHoldDiagram(scenario: Scenario, meshcat: Meshcat | None = None) -> BuiltDiagram:

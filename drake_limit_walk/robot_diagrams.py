@@ -9,6 +9,7 @@ As manipulation's ``MakeHardwareStation(hardware=...)``, both builders return a 
     applied_spatial_forces ───►│                          │
                                │  ideal: state = IK)      │──► (physics) sole_corner_normal_forces,
                                └──────────────────────────┘      non_sole_normal_force,
+                                                                 self_contact_normal_force,
                                                                  servo_saturation (python servo)
 
 Inputs: the physics robot has a servo, so it takes the joint targets (``desired_joint_positions``
@@ -97,7 +98,7 @@ def MakePhysicsRobot(robot: RobotConfig, servo: JointServoConfig, q0: np.ndarray
     monitor = builder.AddNamedSystem("contact_monitor", ContactMonitor(
         plant, handles.scene_graph, handles.model_instance))
     builder.Connect(plant.get_contact_results_output_port(), monitor.GetInputPort("contact_results"))
-    for name in ("sole_corner_normal_forces", "non_sole_normal_force"):
+    for name in ("sole_corner_normal_forces", "non_sole_normal_force", "self_contact_normal_force"):
         builder.ExportOutput(monitor.GetOutputPort(name), name)
     diagram = builder.Build()
     diagram.set_name("robot")

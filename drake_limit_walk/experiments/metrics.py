@@ -47,6 +47,8 @@ METRIC_KEYS = (
     "stretched_knee_fraction",
     "stretched_knee_min_stance_fraction",
     "torso_tilt_max_deg",
+    "min_leg_distance_m",
+    "self_contact_time_s",
     "corners_in_contact_min",
     "max_com_gap_m",
     "max_com_gap_z_m",
@@ -300,6 +302,12 @@ def compute_metrics(
         stretched_knee_min_stance_fraction=stretched_knee_min_stance_fraction(t, stance, knees),
         torso_tilt_max_deg=float(np.rad2deg(tilt.max())),
         peak_joint_speed_radps=float(series["joint_speed_max"][1:].max()) if len(t) > 1 else None,
+        # The legs' closest approach (negative: interpenetration, possible with self-collision
+        # off) and, with it on, how long they touched [s].
+        min_leg_distance_m=float(series["leg_distance"].min()) if "leg_distance" in series else None,
+        self_contact_time_s=(float(np.sum((logs["self_contact_force"][:, 0] > CONTACT_FORCE_THRESHOLD)
+                                          * np.diff(t, prepend=t[0])))
+                             if "self_contact_force" in logs else None),
         # Any motor at its torque limit (stall or back-EMF line) at a logged sample (physics,
         # python servo).
         servo_saturation_fraction=(float(logs["servo_saturation"][1:].any(axis=1).mean())

@@ -18,6 +18,7 @@ from pydrake.geometry import Meshcat, MeshcatParams
 from pydrake.systems.analysis import ApplySimulatorConfig, Simulator, SimulatorConfig
 
 from drake_limit_walk.built_diagram import BuiltDiagram, read_logs
+from drake_limit_walk.experiments.leg_clearance import leg_distance_series
 from drake_limit_walk.experiments.metrics import (
     FALL_TILT,
     compute_metrics,
@@ -169,6 +170,7 @@ def run_scenario(
                              simulator_config=scenario.simulator, stop_on_fall=scenario.stop_on_fall)
     logs = read_logs(built, context)
     series = derived_series(built.plant, logs)
+    series["leg_distance"] = leg_distance_series(scenario.robot, logs["state"])
     walking = scenario.controller == "walking"
     touchdowns = touchdown_log(built.plant, logs) if walking else []
     metrics = compute_metrics(

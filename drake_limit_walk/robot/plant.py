@@ -132,6 +132,10 @@ class RobotConfig:
     # Drake's plant settings: time step [s], contact approximation ("sap" | "similar" | "lagged").
     plant: MultibodyPlantConfig = dc.field(default_factory=_default_plant_config)
     contact: ContactConfig = dc.field(default_factory=ContactConfig)
+    # Collision inside the robot: "none" (every pair filtered, as the paper) | "legs" (ours:
+    # the two legs' shanks, foot boxes and sole spheres collide with each other; adjacent links
+    # and everything else stay filtered).
+    self_collision: str = "none"
     # Height [m] at which to weld the torso to the world (a robot hanging in a test rig, for
     # servo bench tests); None (default) leaves the floating base free.
     welded_base_height: typing.Optional[float] = None  # (typing.Optional: Drake's YAML needs it)
@@ -140,6 +144,8 @@ class RobotConfig:
         """Raises ValueError naming the field and what is allowed."""
         if self.arms not in ("servoed", "fixed"):
             raise ValueError(f"robot.arms={self.arms!r} is not one of 'servoed', 'fixed'")
+        if self.self_collision not in SELF_COLLISION_MODES:
+            raise ValueError(f"robot.self_collision={self.self_collision!r} is not one of {SELF_COLLISION_MODES}")
         ts = self.plant.time_step
         if not np.isfinite(ts) or ts <= 0:
             raise ValueError(
@@ -177,6 +183,25 @@ class RobotConfig:
             return Path(self.model_file)
         name = "mighty.sdf" if self.arms == "servoed" else "mighty_fixed_arms.sdf"
         return models_dir() / "mighty" / name
+
+
+SELF_COLLISION_MODES = ("none", "legs")
+# The collision geometries of a leg that `RobotConfig.self_collision` "legs" lets collide with
+# the other leg's (name suffixes after "<side>_"): the shank, the foot box and the sole spheres.
+LEG_GEOMETRY_NAMES = ("shin_box", "foot_box", "sole_corner_fl_sphere", "sole_corner_fr_sphere",
+                      "sole_corner_bl_sphere", "sole_corner_br_sphere")
+
+
+def leg_geometries(plant: MultibodyPlant, scene_graph: SceneGraph, instance: ModelInstanceIndex,
+                   side: str) -> list:
+    """The collision geometry ids of one leg (`LEG_GEOMETRY_NAMES`)."""
+    inspector = scene_graph.model_inspector()
+    wanted = {f"{side}_{name}" for name in LEG_GEOMETRY_NAMES}
+    ids = [gid for b in plant.GetBodyIndices(instance) for gid in plant.GetCollisionGeometriesForBody(plant.get_body(b))
+           if inspector.GetName(gid).split("::")[-1] in wanted]
+    if len(ids) != len(wanted):
+        raise ValueError(f"the robot model must have the {side} leg's collision geometries {sorted(wanted)}")
+    return ids
 
 
 @dc.dataclass
@@ -272,7 +297,8 @@ def AddMightyPlant(
         world, X_ground, ground_box, "ground_visual", np.array([0.85, 0.85, 0.8, 1.0])
     )
 
-    # The paper does not model self-collision: filter all contact inside the robot.
+    # The paper does not model self-collision: filter all contact inside the robot; "legs"
+    # allows the two legs' geometries (`leg_geometries`) against each other again.
     robot_geometries = GeometrySet(
         [
             gid
@@ -280,9 +306,11 @@ def AddMightyPlant(
             for gid in plant.GetCollisionGeometriesForBody(plant.get_body(b))
         ]
     )
-    scene_graph.collision_filter_manager().Apply(
-        CollisionFilterDeclaration().ExcludeWithin(robot_geometries)
-    )
+    declaration = CollisionFilterDeclaration().ExcludeWithin(robot_geometries)
+    if config.self_collision == "legs":
+        left, right = (GeometrySet(leg_geometries(plant, scene_graph, instance, side)) for side in SIDES)
+        declaration.AllowBetween(left, right)
+    scene_graph.collision_filter_manager().Apply(declaration)
 
     if config.welded_base_height is not None:
         plant.WeldFrames(

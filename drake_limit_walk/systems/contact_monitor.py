@@ -31,7 +31,10 @@ class ContactMonitor(LeafSystem):
     Output ports:
         sole_corner_normal_forces: normal force on each of the 8 corner spheres [N], in
             `corner_order()`.
-        non_sole_normal_force: total normal force on all other robot geometries [N] (> 0: fall).
+        non_sole_normal_force: total normal force between the ground and all other robot
+            geometries [N] (> 0: fall).
+        self_contact_normal_force: total normal force between robot geometries [N] (the legs
+            touching each other, with ``robot.self_collision: legs``; 0 otherwise).
     """
 
     def __init__(self, plant: MultibodyPlant, scene_graph: SceneGraph, instance: ModelInstanceIndex):
@@ -55,22 +58,28 @@ class ContactMonitor(LeafSystem):
         )
         # Both outputs come from one pass over the contact results (a cache entry).
         self._cache = self.DeclareCacheEntry(
-            "forces", ValueProducer(allocate=lambda: AbstractValue.Make((np.zeros(8), 0.0)),
+            "forces", ValueProducer(allocate=lambda: AbstractValue.Make((np.zeros(8), 0.0, 0.0)),
                                     calc=lambda c, v: v.set_value(self._forces(c))),
             {self._contact.ticket()})
         self.DeclareVectorOutputPort("sole_corner_normal_forces", 8, self._calc_corners,
                                      {self._cache.ticket()})
         self.DeclareVectorOutputPort("non_sole_normal_force", 1, self._calc_other,
                                      {self._cache.ticket()})
+        self.DeclareVectorOutputPort("self_contact_normal_force", 1,
+                                     lambda c, o: o.SetFromVector([self._cache.Eval(c)[2]]),
+                                     {self._cache.ticket()})
 
-    def _forces(self, context: Context) -> tuple[np.ndarray, float]:
+    def _forces(self, context: Context) -> tuple[np.ndarray, float, float]:
         results: ContactResults = self._contact.Eval(context)
         corners = np.zeros(8)
-        other = 0.0
+        other = inside = 0.0
         for i in range(results.num_point_pair_contacts()):
             info = results.point_pair_contact_info(i)
             pair = info.point_pair()
             fn = abs(float(np.dot(info.contact_force(), pair.nhat_BA_W)))
+            if pair.id_A in self._slot and pair.id_B in self._slot:
+                inside += fn  # the robot touching itself, not the ground
+                continue
             for gid in (pair.id_A, pair.id_B):
                 slot = self._slot.get(gid)
                 if slot is None:
@@ -79,7 +88,7 @@ class ContactMonitor(LeafSystem):
                     corners[slot] += fn
                 else:
                     other += fn
-        return corners, other
+        return corners, other, inside
 
     def _calc_corners(self, context: Context, output: BasicVector) -> None:
         output.SetFromVector(self._cache.Eval(context)[0])
