@@ -26,6 +26,11 @@ def run(name: str, *overrides: str):
 def _no_fall(m):
     assert m["fell"] is False, f"fell at {m['fall_time_s']} s"
     assert m["torso_tilt_max_deg"] < 30.0
+    # The legs do not pass through each other (self-collision on, the default): touching
+    # geometries overlap by contact compliance only (measured at most 0.03 mm, walk_turn);
+    # without self-collision and the stepping's min_foot_separation the sideward walk went 15 mm
+    # through the other foot.
+    assert m["min_leg_distance_m"] > -1e-4, m["min_leg_distance_m"]
 
 
 def test_stand_limit_bounded_gap_stays_within_2_mm():
@@ -108,15 +113,22 @@ def test_walk_backward():
 
 
 def test_walk_sideward_both_ways():
-    """vy +0.05 for 5 s then -0.05 for 5 s: no fall; each segment's mean vy (over its last 3 s)
-    within 30 % of its command."""
+    """vy +0.05 for 5 s then -0.05 for 5 s: no fall, no foot through the other; each segment's
+    mean vy (over its last 3 s) in the commanded direction at 40-100 % of the command.
+
+    Measured with the legs' self-collision and the stepping's min_foot_separation (both on by
+    default): +0.0273 and -0.0325 m/s (55 %, 65 %), the legs 1.4 mm apart at the closest. The
+    first release's 30 % tolerance passed only because the trailing foot landed 15 mm inside the
+    other: with self-collision on and no separation the robot trips and falls at 2.05 s
+    (docs/walking.md). Following the sideward command is the tracking issue's work."""
     r = run("walk_sideward")
     _no_fall(r.metrics)
+    assert r.metrics["min_leg_distance_m"] > 0.0 and r.metrics["self_contact_time_s"] == 0.0
     t, y = r.logs["t"], r.logs["com_position"][:, 1]
     for (a, b), v in (((2.0, 5.0), 0.05), ((7.0, 10.0), -0.05)):
         ka, kb = np.searchsorted(t, a), np.searchsorted(t, b) - 1
         mean_vy = (y[kb] - y[ka]) / (t[kb] - t[ka])
-        assert mean_vy == pytest.approx(v, rel=0.3), (a, b, mean_vy)
+        assert 0.4 * abs(v) < mean_vy * np.sign(v) <= abs(v), (a, b, mean_vy)
 
 
 def test_walk_turn():

@@ -135,7 +135,7 @@ class RobotConfig:
     # Collision inside the robot: "none" (every pair filtered, as the paper) | "legs" (ours:
     # the two legs' shanks, foot boxes and sole spheres collide with each other; adjacent links
     # and everything else stay filtered).
-    self_collision: str = "none"
+    self_collision: str = "legs"
     # Height [m] at which to weld the torso to the world (a robot hanging in a test rig, for
     # servo bench tests); None (default) leaves the floating base free.
     welded_base_height: typing.Optional[float] = None  # (typing.Optional: Drake's YAML needs it)

@@ -1,4 +1,6 @@
 # What each technique buys (docs/ablation.md): every combination of the four techniques on six
+# scenarios (the mitigation as the paper's literal eq. 12 "gap" and the baseline "recompute"; our
+# "lead" form is compared in the abrupt_* sweeps and docs/mitigation.md),
 # scenarios, in the paper's kinematic setting and in physics. `drake-limit-walk ablate` runs it and
 # writes the ablation table and picture; `drake-limit-walk sweep ablation` runs the bare sweep.
 # The setting is applied first, then the four technique axes on top of it:
@@ -20,7 +22,7 @@ axes:
     values: [naive, bounded]
   mitigation:
     keys: [walking.mitigation.mode]
-    values: [none, gap, lead, recompute]
+    values: [none, gap, recompute]
   feet:
     keys: [walking.ik.foot_task]
     values: [attitude, corners]

@@ -99,6 +99,11 @@ class WalkingControllerConfig:
     foot_distance: float = 0.084
     # Swing apex height of all four corners [m].
     step_height: float = 0.015
+    # Smallest lateral distance between the sole centres at landing, heading frame [m] (ours):
+    # 0.080 = the soles' 0.076 m collision width (corner spheres at +-0.036 m, radius 2 mm) plus
+    # 4 mm. Without it a sideward walk lands the trailing foot vy x (step time) closer than
+    # foot_distance, through the other foot (measured: 15 mm interpenetration at vy 0.05).
+    min_foot_separation: float = 0.080
     # Longest step from the support foot, along the heading [m] (a sanity cap).
     max_step_length: float = 0.10
     # Foot-task weight factor of a swinging foot (stance = 1) [-].
@@ -132,7 +137,7 @@ class WalkingControllerConfig:
                 continue
             if not np.isfinite(v):
                 raise ValueError(f"controller.{f.name}={v!r} must be finite")
-        for name in ("q_x2", "q_y1", "q_y2", "q_z1", "q_z2", "foot_distance", "max_step_length",
+        for name in ("q_x2", "q_y1", "q_y2", "q_z1", "q_z2", "foot_distance", "min_foot_separation", "max_step_length",
                      "contact_height", "contact_ramp_duration", "max_target_speed"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"controller.{name}={getattr(self, name)!r} must be positive")
@@ -418,8 +423,11 @@ class WalkingController(LeafSystem):
         sup = x[_FOOT[i_sup]]
         sup_H = R.T @ (sup[:2] + _rot(sup[3]) @ self.sole_center)
         x_star = float(np.clip(x_star, sup_H[0] - cfg.max_step_length, sup_H[0] + cfg.max_step_length))
-        # Lateral: the swing foot lands on its side of the centre, where the centre will be.
+        # Lateral: the swing foot lands on its side of the centre, where the centre will be, and
+        # at least min_foot_separation from the support foot (side -support).
         y_star = c_H[1] + vy * t_rem - support * cfg.foot_distance / 2
+        if -support * (y_star - sup_H[1]) < cfg.min_foot_separation:
+            y_star = sup_H[1] - support * cfg.min_foot_separation
         yaw = x.heading + yaw_rate * t_rem
         centre_W = R @ np.array([x_star, y_star])
         # Sole frame origin = sole centre minus the centre's offset (rotated by the foot yaw).
