@@ -1,7 +1,7 @@
 # What each technique buys (docs/ablation.md): every combination of the four techniques on six
 # scenarios (the mitigation as the paper's literal eq. 12 "gap" and the baseline "recompute"; our
-# "lead" form is compared in the abrupt_* sweeps and docs/mitigation.md),
-# scenarios, in the paper's kinematic setting and in physics. `drake-limit-walk ablate` runs it and
+# "lead" form is compared in the abrupt_* sweeps and docs/mitigation.md), in the paper's
+# kinematic setting and in physics. `drake-limit-walk ablate` runs it and
 # writes the ablation table and picture; `drake-limit-walk sweep ablation` runs the bare sweep.
 # The setting is applied first, then the four technique axes on top of it:
 # - paper: the `paper` preset (kinematic robot, two-level IK, all corners high, no stabilizer).
