@@ -168,5 +168,7 @@ def test_every_walking_builtin_on_the_kinematic_robot(name):
     m = run_scenario(load_scenario(name, ["walking.robot=ideal", f"duration={duration}", "stop_on_fall=true",
                                           "record.replay=false"]), progress=False).metrics
     assert m["fell"] is fell, m["fall_time_s"]
+    if not fell:  # the legs never pass through each other (measured >= 3.1 mm, walk_turn)
+        assert m["min_leg_distance_m"] > 0.0, m["min_leg_distance_m"]
     if vx is not None:
         assert m["mean_forward_velocity_mps"] == pytest.approx(vx, rel=0.3)
