@@ -61,3 +61,45 @@ def test_a_floor_lower_than_planned_stalls_the_kinematic_walk_a_higher_one_does_
 
     assert ratio("walk_floor_higher") > 0.7
     assert ratio("walk_floor_lower") < 0.3
+
+
+def _feet_run(feet: list[str], *extra: str):
+    return run_scenario(load_scenario("walk_floor_higher", [
+        "walking.controller.landing_height=-0.005", "stop_on_fall=true", "record.replay=false", *extra, *feet]),
+        progress=False)
+
+
+ATTITUDE_UNIT_ROWS = ["walking.ik.foot_task=attitude", "walking.ik.attitude_weight_scale=4.0"]
+CORNERS = ["walking.ik.foot_task=corners"]
+
+
+def test_corners_and_attitude_meet_a_5mm_target_jump_alike_on_the_kinematic_robot():
+    """docs/feet_stress.md, paper setting: every step from 3 s planned 5 mm below the floor. With
+    corners and with the attitude task at every row weight equal (scale 4), each landing after
+    the change puts the landed sole flat (tilt < 0.01 deg; measured < 1e-4) at -5 mm (highest
+    corner within 0.1 mm, ten times the IK's foot tolerance) with all 4 corners in contact, and
+    the two walks' speeds agree within 1 % (measured 0.8595 both): the multiplier IK meets both
+    forms of the high-priority task exactly, so the paper's corners-vs-attitude difference has
+    nothing to act on."""
+    ratios = []
+    for feet in (CORNERS, ATTITUDE_UNIT_ROWS):
+        r = _feet_run(feet, "preset=paper")
+        assert not r.metrics["fell"]
+        late = [row for row in touchdown_log(r.built.plant, r.logs) if row["t"] > 3.6]
+        assert len(late) >= 5
+        for row in late:
+            assert row["foot_tilt_deg"] < 0.01 and row["corners_in_contact"] == 4
+            assert row["highest_corner_m"] == pytest.approx(-0.005, abs=1e-4)
+        ratios.append(r.metrics["forward_tracking_ratio"])
+    assert ratios[0] == pytest.approx(ratios[1], rel=0.01)
+
+
+def test_a_5mm_floor_error_topples_the_physics_robot_with_either_foot_task():
+    """Physics, proposed defaults: a floor 5 mm higher than planned from 3 s. Both foot tasks fall
+    after the first wrong landings (measured 4.51 s corners, 3.98 s attitude at unit row weights;
+    the sweep's other weights 3.96-4.54 s) and the worst touchdown tilts the landing sole by more
+    than 3 deg (measured 6.2 and 6.1 deg): neither task absorbs the floor error."""
+    for feet in (CORNERS, ATTITUDE_UNIT_ROWS):
+        m = _feet_run(feet).metrics
+        assert m["fell"] and 3.5 < m["fall_time_s"] < 5.5, (feet, m["fall_time_s"])
+        assert m["touchdown_foot_tilt_max_deg"] > 3.0
