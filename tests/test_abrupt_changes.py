@@ -39,24 +39,29 @@ def test_a_deep_height_jump_topples_the_physics_robot_a_shallow_one_does_not():
     standing robot fall within 1.5 s of the jump (measured 2.83-2.86 s with every mitigation form)
     although the reference never leaves it (gap < 1 cm: measured 5.6 mm): the fall is the ZMP
     saturating during the crouch, not a wind-up. 0.30 -> 0.25 m stands the full 8 s with the gap
-    under 1 mm (measured 0.1 mm)."""
+    under 1 mm (measured 0.1 mm; here the first 4.5 s: down at 2 s, up at 4 s)."""
     deep = run_scenario(load_scenario("stand_height_jumps", ["stop_on_fall=true", "record.replay=false"]),
                         progress=False).metrics
     assert deep["fell"] and 2.0 < deep["fall_time_s"] < 3.5, deep["fall_time_s"]
     assert deep["max_com_gap_m"] < 0.01
     shallow = run_scenario(load_scenario("stand_height_jumps", [
-        "walking.schedule[1].refz=0.25", "walking.schedule[3].refz=0.25", "record.replay=false"]),
-        progress=False).metrics
+        "walking.schedule[1].refz=0.25", "walking.schedule[3].refz=0.25", "duration=4.5",
+        "record.replay=false"]), progress=False).metrics
     assert not shallow["fell"] and shallow["max_com_gap_m"] < 1e-3
 
 
+# The floor tests change the plan from 1 s and run 5 s (the built-ins: from 3 s, 8 s; the
+# sweeps' numbers in docs/abrupt_changes.md are those), to keep the suite short.
+SHORT = ["walking.controller.landing_height_time=1.0", "duration=5.0"]
+
+
 def test_a_floor_lower_than_planned_stalls_the_kinematic_walk_a_higher_one_does_not():
-    """Paper setting (kinematic robot, 8 s): feet planned 1 cm below the floor keep walking
-    (measured 0.84 of the command), 1 cm above it leave the raised foot out of the 1 mm contact
-    band, S shrinks to one foot and the gait stalls (measured 0.15). Bounds 0.7 and 0.3: the two
-    regimes, each 0.14 or more from its measured value."""
+    """Paper setting (kinematic robot): feet planned 1 cm below the floor keep walking (measured
+    0.83 of the command; 0.84 in the 8 s built-in), 1 cm above it leave the raised foot out of the
+    1 mm contact band, S shrinks to one foot and the gait stalls (measured 0.03; 0.15 in the
+    built-in). Bounds 0.7 and 0.3: the two regimes, each 0.13 or more from its measured value."""
     def ratio(name):
-        return run_scenario(load_scenario(name, ["preset=paper", "record.replay=false"]),
+        return run_scenario(load_scenario(name, ["preset=paper", "record.replay=false", *SHORT]),
                             progress=False).metrics["forward_tracking_ratio"]
 
     assert ratio("walk_floor_higher") > 0.7
@@ -65,8 +70,8 @@ def test_a_floor_lower_than_planned_stalls_the_kinematic_walk_a_higher_one_does_
 
 def _feet_run(feet: list[str], *extra: str):
     return run_scenario(load_scenario("walk_floor_higher", [
-        "walking.controller.landing_height=-0.005", "stop_on_fall=true", "record.replay=false", *extra, *feet]),
-        progress=False)
+        "walking.controller.landing_height=-0.005", "stop_on_fall=true", "record.replay=false", *SHORT, *extra,
+        *feet]), progress=False)
 
 
 ATTITUDE_UNIT_ROWS = ["walking.ik.foot_task=attitude", "walking.ik.attitude_weight_scale=4.0"]
@@ -74,18 +79,18 @@ CORNERS = ["walking.ik.foot_task=corners"]
 
 
 def test_corners_and_attitude_meet_a_5mm_target_jump_alike_on_the_kinematic_robot():
-    """docs/feet_stress.md, paper setting: every step from 3 s planned 5 mm below the floor. With
-    corners and with the attitude task at every row weight equal (scale 4), each landing after
-    the change puts the landed sole flat (tilt < 0.01 deg; measured < 1e-4) at -5 mm (highest
-    corner within 0.1 mm, ten times the IK's foot tolerance) with all 4 corners in contact, and
-    the two walks' speeds agree within 1 % (measured 0.8595 both): the multiplier IK meets both
-    forms of the high-priority task exactly, so the paper's corners-vs-attitude difference has
-    nothing to act on."""
+    """docs/feet_stress.md, paper setting: every step from 1 s planned 5 mm below the floor. With
+    corners and with the attitude task at every row weight equal (scale 4), each of the 7
+    landings after the change puts the landed sole flat (tilt < 0.01 deg; measured < 3e-5) at
+    -5 mm (highest corner within 0.1 mm, ten times the IK's foot tolerance; measured -5.001)
+    with all 4 corners in contact, and the two walks' speeds agree within 1 % (measured 0.8562,
+    0.8565): the multiplier IK meets both forms of the high-priority task exactly, so the
+    paper's corners-vs-attitude difference has nothing to act on."""
     ratios = []
     for feet in (CORNERS, ATTITUDE_UNIT_ROWS):
         r = _feet_run(feet, "preset=paper")
         assert not r.metrics["fell"]
-        late = [row for row in touchdown_log(r.built.plant, r.logs) if row["t"] > 3.6]
+        late = [row for row in touchdown_log(r.built.plant, r.logs) if row["t"] > 1.6]
         assert len(late) >= 5
         for row in late:
             assert row["foot_tilt_deg"] < 0.01 and row["corners_in_contact"] == 4
@@ -95,11 +100,12 @@ def test_corners_and_attitude_meet_a_5mm_target_jump_alike_on_the_kinematic_robo
 
 
 def test_a_5mm_floor_error_topples_the_physics_robot_with_either_foot_task():
-    """Physics, proposed defaults: a floor 5 mm higher than planned from 3 s. Both foot tasks fall
-    after the first wrong landings (measured 4.51 s corners, 3.98 s attitude at unit row weights;
-    the sweep's other weights 3.96-4.54 s) and the worst touchdown tilts the landing sole by more
-    than 3 deg (measured 6.2 and 6.1 deg): neither task absorbs the floor error."""
+    """Physics, proposed defaults: a floor 5 mm higher than planned from 1 s. Both foot tasks fall
+    after the first wrong landings (measured 2.87 s corners, 2.96 s attitude at unit row
+    weights; with the change at 3 s the sweep gives 3.96-4.54 s for every weight) and the worst
+    touchdown tilts the landing sole by more than 3 deg (measured 5.9 and 6.0 deg): neither
+    task absorbs the floor error. Bounds: 1.5-3.5 s, after the change and before 2.5 s of it."""
     for feet in (CORNERS, ATTITUDE_UNIT_ROWS):
         m = _feet_run(feet).metrics
-        assert m["fell"] and 3.5 < m["fall_time_s"] < 5.5, (feet, m["fall_time_s"])
+        assert m["fell"] and 1.5 < m["fall_time_s"] < 3.5, (feet, m["fall_time_s"])
         assert m["touchdown_foot_tilt_max_deg"] > 3.0

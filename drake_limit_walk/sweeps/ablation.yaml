@@ -34,6 +34,6 @@ quick:
   set: [duration=1.5]
   axes:
     scenario: [stand_limit]
-    mitigation: [none, gap]
+    mitigation: [gap]
     feet: [corners]
     weights: [true]
