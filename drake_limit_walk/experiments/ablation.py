@@ -29,9 +29,10 @@ from pathlib import Path
 
 import numpy as np
 
+from drake_limit_walk.experiments.sweep import SCENARIO_AXIS
+
 TECHNIQUES = ("integrator", "mitigation", "feet", "weights")
-SETTING_AXIS = "setting"
-SCENARIO_AXIS = "scenario"
+SETTING_AXIS = "setting"  # (the ablation spec's option axis of settings)
 # A COM gap beyond this means the reference has wound up [m] (ours; stands at the limit show
 # 0.17 m naive and 0.2 mm bounded, so any value in between separates them).
 WIND_UP_GAP = 0.05

@@ -107,6 +107,14 @@ def derived_series(plant: MultibodyPlant, logs: dict[str, np.ndarray]) -> dict[s
             "joint_speed_max": joint_speed}
 
 
+def corner_contact_flags(logs: dict[str, np.ndarray]) -> np.ndarray:
+    """Which of the 8 sole corners touch the ground at each sample: normal force above
+    CONTACT_FORCE_THRESHOLD (physics), else the kinematic flags the controller sees (ideal robot)."""
+    if "corner_forces" in logs:
+        return logs["corner_forces"] > CONTACT_FORCE_THRESHOLD
+    return logs["corner_contact"] > 0.5
+
+
 def _window_start(t: np.ndarray, fraction: float) -> int:
     t0 = t[-1] - fraction * (t[-1] - t[0])
     return int(np.searchsorted(t, t0))
@@ -262,12 +270,8 @@ def compute_metrics(
     t = logs["t"]
     com = logs["com_position"]
     tilt = series["torso_tilt"]
-    if "corner_forces" in logs:
-        in_contact = logs["corner_forces"] > CONTACT_FORCE_THRESHOLD
-        other = logs["non_sole_force"][:, 0]
-    else:
-        in_contact = logs["corner_contact"] > 0.5
-        other = np.zeros(len(t))
+    in_contact = corner_contact_flags(logs)
+    other = logs["non_sole_force"][:, 0] if "corner_forces" in logs else np.zeros(len(t))
     fallen = (other > CONTACT_FORCE_THRESHOLD) | (tilt > FALL_TILT)
     fall_index = int(np.argmax(fallen)) if fallen.any() else None
     yaw = np.unwrap(series["torso_yaw"])

@@ -20,6 +20,7 @@ from __future__ import annotations
 import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
 
+from drake_limit_walk.experiments.metrics import corner_contact_flags
 from drake_limit_walk.math.com_zmp import convex_hull, polygon_area
 from drake_limit_walk.robot.plant import SIDES, sole_frame_name
 from drake_limit_walk.systems.contact_monitor import corner_order
@@ -27,7 +28,6 @@ from drake_limit_walk.systems.contact_monitor import corner_order
 # After touchdown: the window of the foot's landing [s] and of the stance that follows [s].
 SETTLE_WINDOW = 0.1
 STANCE_WINDOW = 0.5
-CONTACT_FORCE_THRESHOLD = 1e-3  # [N] (as metrics.CONTACT_FORCE_THRESHOLD)
 TOUCHDOWN_COLUMNS = ("t", "foot", "foot_tilt_deg", "highest_corner_m", "corners_in_contact",
                      "support_area_m2", "zmp_clamped_fraction", "forward_speed_mps")
 
@@ -43,10 +43,7 @@ def touchdown_log(plant: MultibodyPlant, logs: dict[str, np.ndarray]) -> list[di
     nq = plant.num_positions()
     corners = [plant.GetFrameByName(n) for n in corner_order()]
     soles = [plant.GetFrameByName(sole_frame_name(side)) for side in SIDES]
-    if "corner_forces" in logs:
-        contact = logs["corner_forces"] > CONTACT_FORCE_THRESHOLD
-    else:
-        contact = logs["corner_contact"] > 0.5
+    contact = corner_contact_flags(logs)
     com, yaw = logs["com_position"], logs["stepping_state"][:, 4]
     rows = []
     for k in k_td:
