@@ -1,19 +1,19 @@
 """`MakeWalkingDiagram(scenario, meshcat=None)`: the paper's Fig. 2 as one Drake diagram.
 
-    command_schedule ─► walking_controller ──zmp, f_z──► reference_com_integrator
-                          ▲   │ foot poses, torso,        │ dp (state)
-                          │   │ contact weights           ▼
-       actual COM state ──┘   │                      velocity_mitigation ─ dp* ─┐
-                              ▼                                                 ▼
-                        task_weights ─────────────────────────────────► prioritized_ik
-                                                                           │ q_d (state)
-          achieved COM (the saturated p, v) ◄──────────────────────────────┤
-          ─► controller, integrator, mitigation, weights (actual_com: "ik") ▼
-                                         (physics) torso_stabilizer ─► robot
-                                                  robot: MakePhysicsRobot (servo + plant)
-                                                      or MakeIdealRobot (state = IK)
-          measured COM ◄─ robot (its com_state_estimator)   (actual_com: "measured")
-          sole corners ◄─ robot (its sole_corner_estimator) ─► walking_controller
+    command_schedule ─► command_limiter ─► walking_controller ──zmp, f_z──► reference_com_integrator
+                                             ▲   │ foot poses, torso,        │ dp (state)
+                                             │   │ contact weights           ▼
+                          actual COM state ──┘   │                      velocity_mitigation ─ dp* ─┐
+                                                 ▼                                                 ▼
+                                           task_weights ─────────────────────────────────► prioritized_ik
+                                                                                              │ q_d (state)
+                             achieved COM (the saturated p, v) ◄──────────────────────────────┤
+                             ─► controller, integrator, mitigation, weights (actual_com: "ik") ▼
+                                                            (physics) torso_stabilizer ─► robot
+                                                                     robot: MakePhysicsRobot (servo + plant)
+                                                                         or MakeIdealRobot (state = IK)
+                             measured COM ◄─ robot (its com_state_estimator)   (actual_com: "measured")
+                             sole corners ◄─ robot (its sole_corner_estimator) ─► walking_controller
 
 Sequencing within one control tick k (period dt): the controller's stepping state and the
 integrator update at t_k (offset 0), reading the previous tick's actual COM p[k-1], v[k-1]; the
@@ -24,10 +24,14 @@ no extra delay. The ideal robot copies the IK at t_k + 2 STAGE_OFFSET.
 Every block is connected by port name; the diagram's Graphviz reads like Fig. 2. The robot is
 a sub-diagram (`robot_diagrams`): the physics and the ideal robot export the same measured
 ports, so the loop is wired once (`_ConnectControlLoop`); only the torso stabilizer, which
-acts on the real robot's joint targets, is physics-only (`_AddTorsoStabilizer`).
+acts on the real robot's joint targets, is physics-only (`_AddTorsoStabilizer`). The command
+limiter (ours: reach and rate limits, `walking.command_limits`) is left out when disabled (the
+paper preset), so the schedule then feeds the controller directly.
 """
 
 from __future__ import annotations
+
+import logging
 
 import numpy as np
 from pydrake.geometry import Meshcat
@@ -42,6 +46,7 @@ from drake_limit_walk.ik.posture import SolveStandingPosture
 from drake_limit_walk.ik.solver import PrioritizedIkSolver
 from drake_limit_walk.robot.plant import MakeMightyPlant, actuated_joint_names
 from drake_limit_walk.robot_diagrams import AddDisturbances, ConnectRobotInputs, MakeIdealRobot, MakePhysicsRobot
+from drake_limit_walk.systems.command_limiter import CommandLimiter, reach_messages
 from drake_limit_walk.systems.command_schedule import CommandSchedule
 from drake_limit_walk.systems.prioritized_ik import PrioritizedIK
 from drake_limit_walk.systems.reference_com_integrator import ReferenceComIntegrator
@@ -49,6 +54,8 @@ from drake_limit_walk.systems.task_weight_scheduler import TaskWeightScheduler
 from drake_limit_walk.systems.torso_stabilizer import TorsoStabilizer
 from drake_limit_walk.systems.velocity_mitigation import VelocityMitigation
 from drake_limit_walk.systems.walking_controller import WalkingController
+
+_LOG = logging.getLogger("drake_limit_walk")
 
 # Offset of the mitigation + IK stage after the controller + integrator stage [s].
 STAGE_OFFSET = 1e-4
@@ -96,6 +103,10 @@ def _AddControlBlocks(builder: DiagramBuilder, scenario: Scenario, kin_plant: Mu
     dt = w.period
     add = builder.AddNamedSystem
     add("command_schedule", CommandSchedule(w.schedule))
+    if w.command_limits.enabled:
+        add("command_limiter", CommandLimiter(w.command_limits, period=dt, offset=0.0))
+        for message in reach_messages(w.schedule, w.command_limits):
+            _LOG.warning(message)
     add("walking_controller", WalkingController(
         kin_plant, w.controller, mass=mass, period=dt, initial_foot_poses=feet0, offset=0.0))
     add("reference_com_integrator", ReferenceComIntegrator(
@@ -130,7 +141,11 @@ def _ConnectControlLoop(builder: DiagramBuilder, scenario: Scenario, robot: Diag
                                        s("task_weights"))
     actual_p, actual_v = _ActualCom(builder, scenario, robot)
     c = builder.Connect
-    c(s("command_schedule").GetOutputPort("walking_command"), controller.GetInputPort("walking_command"))
+    command = s("command_schedule").GetOutputPort("walking_command")
+    if builder.HasSubsystemNamed("command_limiter"):
+        c(command, s("command_limiter").GetInputPort("walking_command"))
+        command = s("command_limiter").GetOutputPort("limited_command")
+    c(command, controller.GetInputPort("walking_command"))
     for block in (controller, integrator):
         c(actual_p, block.GetInputPort("actual_com_position"))
         c(actual_v, block.GetInputPort("actual_com_velocity"))
@@ -176,6 +191,10 @@ def _LoggedPorts(builder: DiagramBuilder, scenario: Scenario, robot: Diagram) ->
     for key, (system, port) in CONTROL_LOGS.items():
         ports[key] = builder.GetSubsystemByName(system).GetOutputPort(port)
     ports["actual_com"] = _ActualCom(builder, scenario, robot)[0]
+    if builder.HasSubsystemNamed("command_limiter"):
+        limiter = builder.GetSubsystemByName("command_limiter")
+        ports["applied_command"] = limiter.GetOutputPort("limited_command")
+        ports["command_limit_reason"] = limiter.GetOutputPort("limit_reason")
     return ports
 
 

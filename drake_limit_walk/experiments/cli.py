@@ -132,7 +132,7 @@ def summary(metrics: dict) -> str:
         f"  mean vx, vy, yaw  {f('mean_velocity_x_mps')} m/s, {f('mean_velocity_y_mps')} m/s, "
         f"{f('mean_yaw_rate_radps')} rad/s",
         "  heading frame     [m/s, rad/s] " + ", ".join(
-            f"{axis} {f(f'mean_{axis}_velocity_mps' if axis != 'yaw' else 'mean_yaw_rate_radps')} of "
+            f"{axis} {f(f'mean_{axis}_velocity_mps' if axis != 'yaw' else 'tracked_yaw_rate_radps')} of "
             f"{f(f'commanded_{axis}_velocity_mps' if axis != 'yaw' else 'commanded_yaw_rate_radps')} "
             f"(ratio {f(f'{axis}_tracking_ratio', '{:.2f}')})" for axis in ("forward", "sideward", "yaw")),
         f"  COM height        {f('com_height_min_m')} .. {f('com_height_max_m')} m",
@@ -144,6 +144,8 @@ def summary(metrics: dict) -> str:
         f"  IK                {f('ik_solves_per_tick_mean', '{:.2f}')} solves/tick, "
         f"{f('ik_time_per_tick_median_ms', '{:.2f}')} ms median; mitigation acted on "
         f"{f('mitigation_active_fraction', '{:.3f}')} of ticks",
+        f"  command           clipped at the robot's reach on {f('command_clipped_fraction', '{:.3f}')} "
+        f"of ticks (axes: {f('command_clipped_axes')}), ramping on {f('command_ramping_fraction', '{:.3f}')}",
         f"  joints            peak speed {f('peak_joint_speed_radps', '{:.1f}')} rad/s; a motor at its "
         f"limit on {f('servo_saturation_fraction', '{:.3f}')} of ticks",
     ]

@@ -12,6 +12,8 @@ import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
 
 from drake_limit_walk.robot.plant import ROOT_BODY, SIDES
+from drake_limit_walk.systems.command_limiter import AXES as LIMITED_AXES
+from drake_limit_walk.systems.command_limiter import CLIPPED, RAMPING
 from drake_limit_walk.systems.contact_monitor import corner_order
 
 # Torso tilt beyond which a run counts as fallen [rad].
@@ -39,6 +41,9 @@ METRIC_KEYS = (
     "forward_tracking_ratio",
     "sideward_tracking_ratio",
     "yaw_tracking_ratio",
+    "tracked_yaw_rate_radps",
+    "tracking_window_start_s",
+    "tracking_window_end_s",
     "com_height_mean_m",
     "com_height_min_m",
     "com_height_max_m",
@@ -58,6 +63,9 @@ METRIC_KEYS = (
     "ik_solves_per_tick_mean",
     "ik_time_per_tick_median_ms",
     "mitigation_active_fraction",
+    "command_clipped_fraction",
+    "command_clipped_axes",
+    "command_ramping_fraction",
     "touchdown_foot_tilt_max_deg",
     "touchdown_highest_corner_max_m",
     "touchdown_corners_in_contact_min",
@@ -158,18 +166,41 @@ def stretched_knee_min_stance_fraction(t: np.ndarray, stance: np.ndarray,
 MIN_COMMAND_FOR_RATIO = 1e-3
 
 
-def heading_frame_velocities(t: np.ndarray, com: np.ndarray, yaw: np.ndarray, k0: int) -> np.ndarray:
-    """Mean [forward, sideward] COM velocity over samples k0.. in the robot's heading frame [m/s].
+def stride_window(stepping: np.ndarray | None, k0: int, n: int) -> tuple[int, int]:
+    """Samples [ka, kb] spanning whole strides inside the evaluation window k0..n-1.
+
+    From the first touchdown at or after k0 to the last touchdown of the same foot (an even
+    number of steps later), so the COM's sway is at the same phase at both ends: a mean velocity
+    from the endpoints then has no sway in it. Measured why: over a 6 s window, the lateral sway
+    (+-2 cm at vy 0.025) moved the endpoint mean of a sideward walk by up to 25 % of the command
+    while the lateral centre and the feet advanced at 99 % of it. Without a full stride in the
+    window (standing, a fall, too few steps) it is the whole window (k0, n-1).
+    """
+    if stepping is None or n - k0 < 2:
+        return k0, n - 1
+    steps = stepping[:, 3]
+    touchdowns = k0 + np.nonzero(np.diff(steps[k0:]) > 0)[0] + 1
+    if len(touchdowns) < 3:
+        return k0, n - 1
+    first = touchdowns[0]
+    same_foot = touchdowns[(steps[touchdowns] - steps[first]) % 2 == 0]
+    return (int(first), int(same_foot[-1])) if same_foot[-1] > first else (k0, n - 1)
+
+
+def heading_frame_velocities(t: np.ndarray, com: np.ndarray, yaw: np.ndarray, k0: int,
+                             k1: int | None = None) -> np.ndarray:
+    """Mean [forward, sideward] COM velocity over samples k0..k1 in the heading frame [m/s].
 
     Each COM increment is rotated by minus the torso yaw (unwrapped) at its midpoint and the
     increments are summed, so a walk around a circle at a steady speed gives that speed forward
     and ~0 sideward, where the world-frame mean of a circle is ~0 in both.
     """
-    dp = np.diff(com[k0:, :2], axis=0)
-    psi = 0.5 * (yaw[k0:-1] + yaw[k0 + 1:])
+    k1 = len(t) - 1 if k1 is None else k1
+    dp = np.diff(com[k0 : k1 + 1, :2], axis=0)
+    psi = 0.5 * (yaw[k0:k1] + yaw[k0 + 1 : k1 + 1])
     c, s = np.cos(psi), np.sin(psi)
     local = np.stack([c * dp[:, 0] + s * dp[:, 1], -s * dp[:, 0] + c * dp[:, 1]], axis=1)
-    return local.sum(axis=0) / max(t[-1] - t[k0], 1e-9)
+    return local.sum(axis=0) / max(t[k1] - t[k0], 1e-9)
 
 
 def tracking_metrics(command: np.ndarray, achieved: tuple[float, float, float]) -> dict[str, object]:
@@ -249,6 +280,23 @@ def controller_metrics(logs: dict[str, np.ndarray]) -> dict[str, object]:
         "ik_time_per_tick_median_ms": float(np.median(logs["ik_wall_time"][1:, 0]) * 1e3),
         # Eq. 11 triggered (modes gap and lead; 0 for none and recompute).
         "mitigation_active_fraction": float(logs["mitigation_active"][1:, 0].mean()),
+        **command_limit_metrics(logs),
+    }
+
+
+def command_limit_metrics(logs: dict[str, np.ndarray]) -> dict[str, object]:
+    """How much of the run the command limiter changed the asked command, and on which axes
+    it clipped at the robot's reach (``None`` without the limiter, e.g. the paper preset)."""
+    reason = logs.get("command_limit_reason")
+    if reason is None or len(reason) < 2:
+        return {"command_clipped_fraction": None, "command_clipped_axes": None,
+                "command_ramping_fraction": None}
+    reason = np.rint(reason[1:]).astype(int)
+    clipped = reason == CLIPPED
+    return {
+        "command_clipped_fraction": float(clipped.any(axis=1).mean()),
+        "command_clipped_axes": ",".join(a for a, hit in zip(LIMITED_AXES, clipped.any(axis=0)) if hit) or None,
+        "command_ramping_fraction": float((reason == RAMPING).any(axis=1).mean()),
     }
 
 
@@ -277,7 +325,9 @@ def compute_metrics(
     yaw = np.unwrap(series["torso_yaw"])
     k0 = _window_start(t, evaluation_fraction)
     window = max(t[-1] - t[k0], 1e-9)
-    forward, sideward = heading_frame_velocities(t, com, yaw, k0)
+    # The tracking keys (heading-frame velocities, yaw rate, commanded, ratios) use whole strides.
+    ka, kb = stride_window(logs.get("stepping_state"), k0, len(t))
+    forward, sideward = heading_frame_velocities(t, com, yaw, ka, kb)
     # A foot is in stance when all four of its corners carry load.
     stance = np.stack([in_contact[:, 4 * i : 4 * i + 4].all(axis=1) for i in range(2)], axis=1)
     knees = series["knee_angles"]
@@ -326,7 +376,10 @@ def compute_metrics(
     if "push_force" in logs:
         m.update(push_metrics(logs, tilt, bool(m["fell"])))
     if "command" in logs:
-        m.update(tracking_metrics(logs["command"][k0:], (forward, sideward, m["mean_yaw_rate_radps"])))
+        stride_yaw_rate = (yaw[kb] - yaw[ka]) / max(t[kb] - t[ka], 1e-9)
+        m.update(tracking_metrics(logs["command"][ka : kb + 1], (forward, sideward, stride_yaw_rate)))
+        m.update(tracked_yaw_rate_radps=float(stride_yaw_rate),
+                 tracking_window_start_s=float(t[ka]), tracking_window_end_s=float(t[kb]))
     if controller:
         unknown = set(controller) - set(METRIC_KEYS)
         if unknown:

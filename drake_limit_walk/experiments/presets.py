@@ -29,6 +29,7 @@ PRESETS: dict[str, list[str]] = {
         "walking.controller.swing_foot_weight=1.0",
         "walking.controller.contact_ramp=false",
         "walking.stabilizer.enabled=false",
+        "walking.command_limits.enabled=false",
     ],
     "proposed": ["walking.integrator.mode=bounded", "walking.mitigation.mode=gap",
                  "walking.task_weights.gap_scaling=true"],

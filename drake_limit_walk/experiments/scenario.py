@@ -22,6 +22,7 @@ from pydrake.systems.analysis import SimulatorConfig
 from drake_limit_walk.experiments.presets import PRESETS
 from drake_limit_walk.ik.solver import IkConfig
 from drake_limit_walk.robot.plant import RobotConfig
+from drake_limit_walk.systems.command_limiter import CommandLimiterConfig
 from drake_limit_walk.systems.command_schedule import CommandSegment, validate_schedule
 from drake_limit_walk.systems.disturbance_source import Disturbance
 from drake_limit_walk.systems.joint_servo import JointServoConfig
@@ -78,6 +79,9 @@ class WalkingConfig:
     # Ankle strategy between the IK and the servo (physics robot; beyond the paper).
     stabilizer: TorsoStabilizerConfig = dc.field(default_factory=TorsoStabilizerConfig)
     controller: WalkingControllerConfig = dc.field(default_factory=WalkingControllerConfig)
+    # Reach and rate limits on the command, with the reason logged (ours; the paper preset
+    # leaves it out).
+    command_limits: CommandLimiterConfig = dc.field(default_factory=CommandLimiterConfig)
     # The command: piecewise-constant segments (start [s], vx, vy [m/s], yaw_rate [rad/s], refz [m]).
     schedule: list[CommandSegment] = dc.field(default_factory=lambda: [CommandSegment()])
 
@@ -91,7 +95,7 @@ class WalkingConfig:
             if value not in allowed:
                 raise ScenarioError(f"walking.{name}={value!r} is not one of {allowed}")
         for block in (self.integrator, self.mitigation, self.task_weights, self.ik,
-                      self.controller, self.stabilizer):
+                      self.controller, self.stabilizer, self.command_limits):
             try:
                 block.validate()
             except ValueError as e:

@@ -3,6 +3,7 @@
 | Fig. 2 block | module |
 |---|---|
 | command (vx, vy, yaw rate, refz) | `command_schedule` |
+| reach and rate limits on the command (ours) | `command_limiter` |
 | input design + stepping (eqs. 1-6) | `walking_controller` |
 | reference COM integrator (eqs. 8-9) | `reference_com_integrator` |
 | velocity mitigation (eqs. 10-12) | `velocity_mitigation` |
@@ -15,6 +16,7 @@
 """
 
 from drake_limit_walk.systems.com_state_estimator import ComStateEstimator
+from drake_limit_walk.systems.command_limiter import CommandLimiter, CommandLimiterConfig
 from drake_limit_walk.systems.command_schedule import CommandSchedule, CommandSegment
 from drake_limit_walk.systems.contact_monitor import ContactMonitor
 from drake_limit_walk.systems.ideal_robot import IdealRobot
@@ -29,6 +31,8 @@ from drake_limit_walk.systems.walking_controller import WalkingController, Walki
 
 __all__ = [
     "ComStateEstimator",
+    "CommandLimiter",
+    "CommandLimiterConfig",
     "CommandSchedule",
     "CommandSegment",
     "ContactMonitor",

@@ -63,6 +63,7 @@ SteppingState = namedview("SteppingState", [
     "kick",  # 1: apply the lateral start-up kick on the next update
     "target_x", "target_y", "target_yaw",  # the swing foot's landing target, rate-limited
     "stopping",  # 1 from a stop command until the next touchdown
+    "t_touchdown",  # time of the last touchdown [s] (the sideward placement's step time)
 ])
 
 
@@ -104,6 +105,11 @@ class WalkingControllerConfig:
     # 4 mm. Without it a sideward walk lands the trailing foot vy x (step time) closer than
     # foot_distance, through the other foot (measured: 15 mm interpenetration at vy 0.05).
     min_foot_separation: float = 0.080
+    # Sideward stance [ours]: while vy != 0 the soles land min_foot_separation + gain |vy| T
+    # apart around c (T = pi / omega, the nominal step time) [-]. The trailing foot lands
+    # min_foot_separation away without the clip below when gain >= 1 + the leading/trailing step
+    # time difference over T (measured 0.46 / 0.64 s at vy 0.05: gain >= 1.33).
+    sideward_width_gain: float = 1.5
     # Longest step from the support foot, along the heading [m] (a sanity cap).
     max_step_length: float = 0.10
     # Foot-task weight factor of a swinging foot (stance = 1) [-].
@@ -123,6 +129,11 @@ class WalkingControllerConfig:
     # Fastest change of the landing target during a swing [m/s] (the capture point moves with
     # the COM state; this keeps the swing foot's path smooth).
     max_target_speed: float = 0.5
+    # Fastest change of the landing target's yaw during a swing [rad/s] (ours). The yaw had the
+    # 0.5 limit of max_target_speed before; at 0.3 rad/s the feet then landed 0.3 rad behind the
+    # heading, the lag grew with each step and the IK jumped to a crouched posture at 2.5 s
+    # (kinematic robot, measured).
+    max_target_yaw_speed: float = 2.0
     # A foot target that jumps (ours, for the abrupt-change scenarios): swings that lift off at
     # or after landing_height_time [s] land at z = landing_height [m] instead of 0. On the flat
     # floor of the physics robot, -h is a floor h higher than planned (the foot meets it early
@@ -138,10 +149,11 @@ class WalkingControllerConfig:
             if not np.isfinite(v):
                 raise ValueError(f"controller.{f.name}={v!r} must be finite")
         for name in ("q_x2", "q_y1", "q_y2", "q_z1", "q_z2", "foot_distance", "min_foot_separation", "max_step_length",
-                     "contact_height", "contact_ramp_duration", "max_target_speed"):
+                     "contact_height", "contact_ramp_duration", "max_target_speed",
+                     "max_target_yaw_speed"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"controller.{name}={getattr(self, name)!r} must be positive")
-        for name in ("q_x1_stand", "q_x1_walk", "k_r", "step_height", "start_kick",
+        for name in ("q_x1_stand", "q_x1_walk", "k_r", "step_height", "start_kick", "sideward_width_gain",
                      "min_swing_time", "min_double_support_time"):
             if getattr(self, name) < 0:
                 raise ValueError(f"controller.{name}={getattr(self, name)!r} must be >= 0")
@@ -236,12 +248,14 @@ class WalkingController(LeafSystem):
         self._corner_offsets = corners
         self.sole_center = corners[0].mean(axis=0)[:2]  # in the sole frame (same for both)
         self.sole_half_width = float(np.ptp(corners[0][:, 1]) / 2)
+        self.sole_half_length = float(np.ptp(corners[0][:, 0]) / 2)
         feet = np.asarray(initial_foot_poses, float).reshape(2, 6)
         x0 = SteppingState.Zero()
         for i in range(2):
             x0[_FOOT[i]] = [feet[i, 0], feet[i, 1], feet[i, 2], feet[i, 5]]
             setattr(x0, _RAMP_WEIGHT[i], 1.0)
         x0.t_switch = -1.0
+        x0.t_touchdown = -1.0
         x0.heading = 0.5 * (feet[0, 5] + feet[1, 5])
         c = self._feet_centre(x0)
         x0.c_x, x0.c_y = c
@@ -377,7 +391,7 @@ class WalkingController(LeafSystem):
             t_rem = info[1] / omega if info is not None else 0.0
             plan.landing_estimate = self._landing_target(
                 x, support, p_H, v_H, c_H, zeta, t_rem, vy if walking else 0.0,
-                yaw_rate if walking else 0.0, R)
+                yaw_rate if walking else 0.0, R, t)
         plan.phase = phase
         poses = np.zeros((2, 6))
         for i in range(2):
@@ -414,7 +428,7 @@ class WalkingController(LeafSystem):
         cfg = self.config
         return cfg.landing_height if lift_off_time >= cfg.landing_height_time - 1e-9 else 0.0
 
-    def _landing_target(self, x, support, p_H, v_H, c_H, zeta, t_rem, vy, yaw_rate, R) -> np.ndarray:
+    def _landing_target(self, x, support, p_H, v_H, c_H, zeta, t_rem, vy, yaw_rate, R, t) -> np.ndarray:
         """Where the swing foot's sole frame lands: (x, y, yaw), world (design note §1.4)."""
         cfg = self.config
         # Capture point at touchdown, along the heading.
@@ -426,9 +440,29 @@ class WalkingController(LeafSystem):
         # Lateral: the swing foot lands on its side of the centre, where the centre will be, and
         # at least min_foot_separation from the support foot (side -support).
         y_star = c_H[1] + vy * t_rem - support * cfg.foot_distance / 2
-        if -support * (y_star - sup_H[1]) < cfg.min_foot_separation:
-            y_star = sup_H[1] - support * cfg.min_foot_separation
+        if vy != 0.0:
+            # Sideward [choice, ours]: each touchdown re-centres c between the feet, and the
+            # support foot landed one step time T earlier, when c was vy T behind; landing
+            # vy T / 2 ahead puts the new middle of the feet where c is, so the re-centring takes
+            # nothing back (without it c kept half its drift: measured 39-56 % of vy). T is this
+            # step's, from the last touchdown to the predicted one.
+            step_time = (t - x.t_touchdown) + t_rem if x.t_touchdown > -1.0 else 0.0
+            # The stance widens with |vy| so the trailing foot, which closes by vy T, still lands
+            # min_foot_separation away. The width is the same for both feet (from the nominal
+            # step time pi / omega): a width from each step's own T made the feet's mean
+            # offset from c differ and lost 14 % (the trailing steps take ~0.64 s, the leading
+            # ~0.46 s at vy 0.05).
+            nominal_step_time = math.pi / (zeta * math.sqrt(cfg.q_y1 * cfg.q_y2))
+            width = max(cfg.foot_distance,
+                        cfg.min_foot_separation + cfg.sideward_width_gain * abs(vy) * nominal_step_time)
+            y_star = c_H[1] + vy * (t_rem + step_time / 2) - support * width / 2
         yaw = x.heading + yaw_rate * t_rem
+        # A sole turned by d_yaw against the support sole swings its heel or toe in by
+        # half-length x |sin d_yaw| (ours; measured without it: the soles 1-2 mm through each
+        # other at 0.3 rad/s on the kinematic robot, where the feet differ by up to 0.24 rad).
+        separation = cfg.min_foot_separation + self.sole_half_length * abs(math.sin(yaw - sup[3]))
+        if -support * (y_star - sup_H[1]) < separation:
+            y_star = sup_H[1] - support * separation
         centre_W = R @ np.array([x_star, y_star])
         # Sole frame origin = sole centre minus the centre's offset (rotated by the foot yaw).
         origin = centre_W - _rot(yaw) @ self.sole_center
@@ -472,7 +506,7 @@ class WalkingController(LeafSystem):
             estimate = info[0] if info is not None else 1.0
             x.phase = min(max(estimate, x.phase), x.phase + rate, 1.0)
             # Landing target: towards the capture-point estimate at a bounded speed.
-            step = cfg.max_target_speed * self.period
+            step = np.array([cfg.max_target_speed, cfg.max_target_speed, cfg.max_target_yaw_speed]) * self.period
             target = x[_TARGET]
             target += np.clip(plan.landing_estimate - target, -step, step)
             x[_TARGET] = target
@@ -482,7 +516,7 @@ class WalkingController(LeafSystem):
                 x.swing, x.support, x.steps = 0.0, 0.0, x.steps + 1
                 x.phase = 1.0
                 self._switch_ramp(x, j, plan.weights[j], t)
-                x.t_switch = t
+                x.t_switch = x.t_touchdown = t
                 centre = self._feet_centre(x)
                 # Re-anchor the lateral centre between the feet; the standing x too if stopped.
                 c_H = R.T @ centre

@@ -1,0 +1,128 @@
+"""`CommandLimiter`: the walking command the robot can follow, and why it differs from the asked.
+
+    walking_command (asked) ──►┌────────────────┐──► limited_command = [vx, vy, yaw_rate, refz]
+                               │ CommandLimiter │──► limit_reason    = [vx, vy, yaw_rate] codes
+                               └────────────────┘
+
+Ours, beyond the paper (its commands were gentle steps; the paper preset leaves this block out).
+Two limits per velocity axis (heading frame):
+
+- **reach**: |v| <= the largest speed the stepping can follow on this robot (reason 1, "clipped":
+  the user asked for more than the robot can do);
+- **rate**: the applied command moves towards the clipped one by at most ``max_acceleration`` x
+  period per tick (reason 2, "ramping"). Measured why: a step from rest to vx 0.12 m/s at refz
+  0.30 falls in physics at 1.7 s (the ZMP outside S on 63 % of ticks before the first step lands),
+  the same command reached in 2 s walks at 0.92 of it.
+
+Reason 0: passed as asked. refz passes unchanged (its jumps are the abrupt-change experiments).
+The defaults are measured on the physics robot (docs/walking.md, "Following the command").
+
+State: the applied velocities of the last tick (discrete, updated every period). The outputs are
+direct feedthrough of the asked command and that state, so the controller sees this tick's value.
+"""
+
+import dataclasses as dc
+
+import numpy as np
+from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
+
+# Reason codes of the limit_reason output, per axis.
+PASSED, CLIPPED, RAMPING = 0, 1, 2
+AXES = ("vx", "vy", "yaw_rate")
+
+
+@dc.dataclass
+class CommandLimiterConfig:
+    """Reach and rate limits of the velocity command (ours; heading frame)."""
+
+    # False: no limiter in the diagram (the controller gets the schedule as is).
+    enabled: bool = True
+    # Largest |vx| [m/s], |vy| [m/s], |yaw rate| [rad/s] the stepping follows.
+    max_forward_speed: float = 0.15
+    max_sideward_speed: float = 0.06
+    max_yaw_rate: float = 0.35
+    # Fastest change of vx and vy [m/s^2] and of the yaw rate [rad/s^2].
+    max_acceleration: float = 0.1
+    max_yaw_acceleration: float = 0.5
+
+    def validate(self) -> None:
+        for f in dc.fields(self):
+            if f.name == "enabled":
+                if not isinstance(self.enabled, bool):
+                    raise ValueError(f"command_limits.enabled={self.enabled!r} must be true or false")
+                continue
+            value = getattr(self, f.name)
+            if not isinstance(value, (int, float)) or not np.isfinite(value) or value <= 0:
+                raise ValueError(f"command_limits.{f.name}={value!r} must be a positive number")
+
+    def reach(self) -> np.ndarray:
+        return np.array([self.max_forward_speed, self.max_sideward_speed, self.max_yaw_rate])
+
+    def rates(self) -> np.ndarray:
+        return np.array([self.max_acceleration, self.max_acceleration, self.max_yaw_acceleration])
+
+
+def limit(asked: np.ndarray, previous: np.ndarray, reach: np.ndarray, rate_step: np.ndarray
+          ) -> tuple[np.ndarray, np.ndarray]:
+    """(applied velocities, reason codes) for the asked [vx, vy, yaw_rate] after ``previous``."""
+    clipped = np.clip(asked, -reach, reach)
+    applied = previous + np.clip(clipped - previous, -rate_step, rate_step)
+    reason = np.where(np.abs(applied - clipped) > 1e-12, RAMPING,
+                      np.where(np.abs(clipped - asked) > 1e-12, CLIPPED, PASSED))
+    return applied, reason.astype(float)
+
+
+def reach_messages(schedule, config: CommandLimiterConfig) -> list[str]:
+    """One line per schedule segment and axis asking for more than the reach (for the log)."""
+    out = []
+    for i, segment in enumerate(schedule):
+        for axis, reach in zip(AXES, config.reach()):
+            asked = getattr(segment, axis)
+            if abs(asked) > reach:
+                unit = "rad/s" if axis == "yaw_rate" else "m/s"
+                out.append(f"walking.schedule[{i}].{axis}={asked!r} is beyond the robot's reach "
+                           f"{reach} {unit} (walking.command_limits): the controller follows "
+                           f"{float(np.copysign(reach, asked))!r}")
+    return out
+
+
+class CommandLimiter(LeafSystem):
+    """Reach and rate limits on the walking command (see the module docstring).
+
+    Input ports:
+        walking_command: [vx, vy, yaw_rate, refz] as asked [m/s, m/s, rad/s, m].
+    Output ports:
+        limited_command: [vx, vy, yaw_rate, refz] the controller follows (refz unchanged).
+        limit_reason: per velocity axis 0 (as asked), 1 (clipped at the reach), 2 (ramping).
+    """
+
+    def __init__(self, config: CommandLimiterConfig | None = None, *, period: float, offset: float = 0.0):
+        super().__init__()
+        self.config = config or CommandLimiterConfig()
+        self.config.validate()
+        if not period > 0:
+            raise ValueError(f"command limiter period={period!r} must be positive")
+        self._reach, self._step = self.config.reach(), self.config.rates() * period
+        self._asked = self.DeclareVectorInputPort("walking_command", 4)
+        self._state = self.DeclareDiscreteState(3)  # the applied velocities of the last tick
+        self.DeclarePeriodicDiscreteUpdateEvent(period, offset, self._update)
+        self.DeclareVectorOutputPort("limited_command", 4, self._calc_command)
+        self.DeclareVectorOutputPort("limit_reason", 3, self._calc_reason)
+
+    def _compute(self, context: Context) -> tuple[np.ndarray, np.ndarray, float]:
+        asked = np.array(self._asked.Eval(context))
+        if not np.all(np.isfinite(asked)):
+            raise ValueError(f"walking_command={asked.tolist()} must be finite")
+        previous = context.get_discrete_state(self._state).value()
+        applied, reason = limit(asked[:3], previous, self._reach, self._step)
+        return applied, reason, float(asked[3])
+
+    def _calc_command(self, context: Context, output: BasicVector) -> None:
+        applied, _, refz = self._compute(context)
+        output.SetFromVector([*applied, refz])
+
+    def _calc_reason(self, context: Context, output: BasicVector) -> None:
+        output.SetFromVector(self._compute(context)[1])
+
+    def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
+        discrete_state.set_value(self._state, self._compute(context)[0])

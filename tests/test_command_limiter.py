@@ -1,0 +1,65 @@
+"""CommandLimiter: the reach clip and the rate limit, their reason codes, its place in the diagram."""
+
+import numpy as np
+import pytest
+from pydrake.systems.analysis import Simulator
+
+from drake_limit_walk.experiments.scenario import ScenarioError, load_scenario
+from drake_limit_walk.systems.command_limiter import (
+    CLIPPED,
+    PASSED,
+    RAMPING,
+    CommandLimiter,
+    CommandLimiterConfig,
+    limit,
+)
+from drake_limit_walk.walking_diagram import MakeWalkingDiagram
+
+PERIOD = 0.005
+
+
+def test_limit_clips_at_the_reach_and_ramps_at_the_rate():
+    reach, step = np.array([0.15, 0.06, 0.35]), np.array([0.1, 0.1, 0.5]) * PERIOD
+    # From rest, asked (0.3, -0.02, 0.1): vx clipped to 0.15 but first ramping, vy and yaw too.
+    applied, reason = limit(np.array([0.3, -0.02, 0.1]), np.zeros(3), reach, step)
+    assert np.allclose(applied, [5e-4, -5e-4, 2.5e-3], atol=1e-15)
+    assert reason.tolist() == [RAMPING] * 3
+    # At the reach already: clipped (the robot cannot), not ramping.
+    applied, reason = limit(np.array([0.3, -0.02, 0.1]), np.array([0.15, -0.02, 0.1]), reach, step)
+    assert np.allclose(applied, [0.15, -0.02, 0.1], atol=1e-15)
+    assert reason.tolist() == [CLIPPED, PASSED, PASSED]
+    # Within half a step of the asked value: reached this tick, passed.
+    applied, reason = limit(np.array([0.1, 0.0, 0.0]), np.array([0.1 - 2e-4, 0.0, 0.0]), reach, step)
+    assert applied[0] == pytest.approx(0.1, abs=1e-15) and reason[0] == PASSED
+
+
+def test_block_ramps_in_time_and_passes_refz():
+    """Asked vx 0.2 from rest: vx reaches the 0.15 reach after 0.15 / 0.1 = 1.5 s (within one
+    tick), then reports clipped; refz passes unchanged from the first tick."""
+    dut = CommandLimiter(CommandLimiterConfig(), period=PERIOD)
+    context = dut.CreateDefaultContext()
+    dut.GetInputPort("walking_command").FixValue(context, [0.2, 0.0, 0.0, 0.22])
+    sim = Simulator(dut, context)
+    out, reason = dut.GetOutputPort("limited_command"), dut.GetOutputPort("limit_reason")
+    sim.AdvanceTo(0.75)
+    assert out.Eval(context)[0] == pytest.approx(0.075, abs=0.1 * PERIOD + 1e-12)
+    assert out.Eval(context)[3] == 0.22 and reason.Eval(context)[0] == RAMPING
+    sim.AdvanceTo(1.5 + 2 * PERIOD)
+    assert out.Eval(context)[0] == pytest.approx(0.15, abs=1e-12)
+    assert reason.Eval(context).tolist() == [CLIPPED, PASSED, PASSED]
+
+
+@pytest.mark.parametrize("override, message", [
+    ("walking.command_limits.max_forward_speed=0", r"command_limits.max_forward_speed=0.0 must be a positive number"),
+    ("walking.command_limits.max_yaw_acceleration=-1", r"command_limits.max_yaw_acceleration=-1.0 must be a positive"),
+])
+def test_bad_limits_are_refused_at_load(override, message):
+    with pytest.raises(ScenarioError, match=message):
+        load_scenario("walk_forward", [override])
+
+
+def test_in_the_walking_diagram_and_left_out_by_the_paper_preset():
+    built = MakeWalkingDiagram(load_scenario("walk_forward", ["walking.robot=ideal"]), log=False)
+    assert built.diagram.HasSubsystemNamed("command_limiter")
+    paper = MakeWalkingDiagram(load_scenario("walk_forward", ["preset=paper"]), log=False)
+    assert not paper.diagram.HasSubsystemNamed("command_limiter")
