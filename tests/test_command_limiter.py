@@ -19,23 +19,29 @@ PERIOD = 0.005
 
 
 def test_limit_clips_at_the_reach_and_ramps_at_the_rate():
-    reach, step = np.array([0.15, 0.06, 0.35]), np.array([0.1, 0.1, 0.5]) * PERIOD
-    # From rest, asked (0.3, -0.02, 0.1): vx clipped to 0.15 but first ramping, vy and yaw too.
-    applied, reason = limit(np.array([0.3, -0.02, 0.1]), np.zeros(3), reach, step)
-    assert np.allclose(applied, [5e-4, -5e-4, 2.5e-3], atol=1e-15)
-    assert reason.tolist() == [RAMPING] * 3
+    reach, step = np.array([0.15, 0.06, 0.35]), np.array([0.1, 0.3, 0.5]) * PERIOD
+    # From rest, asked (0.3, 0, 0.1): vx clipped to 0.15 but first ramping, yaw too.
+    applied, reason = limit(np.array([0.3, 0.0, 0.1]), np.zeros(3), reach, step)
+    assert np.allclose(applied, [5e-4, 0.0, 2.5e-3], atol=1e-15)
+    assert reason.tolist() == [RAMPING, PASSED, RAMPING]
     # At the reach already: clipped (the robot cannot), not ramping.
-    applied, reason = limit(np.array([0.3, -0.02, 0.1]), np.array([0.15, -0.02, 0.1]), reach, step)
-    assert np.allclose(applied, [0.15, -0.02, 0.1], atol=1e-15)
+    applied, reason = limit(np.array([0.3, 0.0, 0.1]), np.array([0.15, 0.0, 0.1]), reach, step)
+    assert np.allclose(applied, [0.15, 0.0, 0.1], atol=1e-15)
     assert reason.tolist() == [CLIPPED, PASSED, PASSED]
+    # vx and vy together: on the ellipse of the two reaches, in the asked direction.
+    asked = np.array([0.12, 0.05, 0.0])
+    applied, reason = limit(asked, np.array([0.1, 0.04, 0.0]), reach, np.full(3, 1.0))
+    assert (applied[0] / 0.15) ** 2 + (applied[1] / 0.06) ** 2 == pytest.approx(1.0, abs=1e-12)
+    assert applied[1] / applied[0] == pytest.approx(0.05 / 0.12, abs=1e-12)
+    assert reason.tolist() == [CLIPPED, CLIPPED, PASSED]
     # Within half a step of the asked value: reached this tick, passed.
     applied, reason = limit(np.array([0.1, 0.0, 0.0]), np.array([0.1 - 2e-4, 0.0, 0.0]), reach, step)
     assert applied[0] == pytest.approx(0.1, abs=1e-15) and reason[0] == PASSED
 
 
 def test_block_ramps_in_time_and_passes_refz():
-    """Asked vx 0.2 from rest: vx reaches the 0.15 reach after 0.15 / 0.1 = 1.5 s (within one
-    tick), then reports clipped; refz passes unchanged from the first tick."""
+    """Asked vx 0.2 from rest: vx reaches the 0.15 reach after 0.15 / 0.1 = 1.5 s (the default
+    forward acceleration; within one tick), then reports clipped; refz passes unchanged."""
     dut = CommandLimiter(CommandLimiterConfig(), period=PERIOD)
     context = dut.CreateDefaultContext()
     dut.GetInputPort("walking_command").FixValue(context, [0.2, 0.0, 0.0, 0.22])

@@ -22,6 +22,7 @@ direct feedthrough of the asked command and that state, so the controller sees t
 """
 
 import dataclasses as dc
+import math
 
 import numpy as np
 from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
@@ -41,8 +42,9 @@ class CommandLimiterConfig:
     max_forward_speed: float = 0.15
     max_sideward_speed: float = 0.06
     max_yaw_rate: float = 0.35
-    # Fastest change of vx and vy [m/s^2] and of the yaw rate [rad/s^2].
-    max_acceleration: float = 0.1
+    # Fastest change of vx and of vy [m/s^2] and of the yaw rate [rad/s^2].
+    max_forward_acceleration: float = 0.1
+    max_sideward_acceleration: float = 0.3
     max_yaw_acceleration: float = 0.5
 
     def validate(self) -> None:
@@ -59,13 +61,18 @@ class CommandLimiterConfig:
         return np.array([self.max_forward_speed, self.max_sideward_speed, self.max_yaw_rate])
 
     def rates(self) -> np.ndarray:
-        return np.array([self.max_acceleration, self.max_acceleration, self.max_yaw_acceleration])
+        return np.array([self.max_forward_acceleration, self.max_sideward_acceleration,
+                         self.max_yaw_acceleration])
 
 
 def limit(asked: np.ndarray, previous: np.ndarray, reach: np.ndarray, rate_step: np.ndarray
           ) -> tuple[np.ndarray, np.ndarray]:
     """(applied velocities, reason codes) for the asked [vx, vy, yaw_rate] after ``previous``."""
     clipped = np.clip(asked, -reach, reach)
+    # vx and vy share the legs' reach: (vx, vy) within the ellipse of the two reaches.
+    radius = math.hypot(clipped[0] / reach[0], clipped[1] / reach[1])
+    if radius > 1.0:
+        clipped[:2] /= radius
     applied = previous + np.clip(clipped - previous, -rate_step, rate_step)
     reason = np.where(np.abs(applied - clipped) > 1e-12, RAMPING,
                       np.where(np.abs(clipped - asked) > 1e-12, CLIPPED, PASSED))

@@ -423,6 +423,16 @@ class WalkingController(LeafSystem):
                                      x.c_x, x.c_y, float(walking)])
         return plan
 
+    def stance_width(self, vy: float, zeta: float) -> float:
+        """Lateral distance between the sole centres the stepping aims at, for a sideward speed
+        vy [m/s] (``foot_distance`` when vy = 0; see ``sideward_width_gain``) [m]."""
+        cfg = self.config
+        if vy == 0.0:
+            return cfg.foot_distance
+        nominal_step_time = math.pi / (zeta * math.sqrt(cfg.q_y1 * cfg.q_y2))
+        return max(cfg.foot_distance,
+                   cfg.min_foot_separation + cfg.sideward_width_gain * abs(vy) * nominal_step_time)
+
     def _landing_z(self, lift_off_time: float) -> float:
         """The planned landing height of a swing that lifted off at ``lift_off_time`` [m]."""
         cfg = self.config
@@ -452,9 +462,7 @@ class WalkingController(LeafSystem):
             # step time pi / omega): a width from each step's own T made the feet's mean
             # offset from c differ and lost 14 % (the trailing steps take ~0.64 s, the leading
             # ~0.46 s at vy 0.05).
-            nominal_step_time = math.pi / (zeta * math.sqrt(cfg.q_y1 * cfg.q_y2))
-            width = max(cfg.foot_distance,
-                        cfg.min_foot_separation + cfg.sideward_width_gain * abs(vy) * nominal_step_time)
+            width = self.stance_width(vy, zeta)
             y_star = c_H[1] + vy * (t_rem + step_time / 2) - support * width / 2
         yaw = x.heading + yaw_rate * t_rem
         # A sole turned by d_yaw against the support sole swings its heel or toe in by
