@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from drake_limit_walk.experiments.metrics import heading_frame_velocities, tracking_metrics
+from drake_limit_walk.experiments.metrics import heading_frame_velocities, stride_window, tracking_metrics
 
 
 def test_a_circle_walked_at_constant_speed_is_forward_in_the_heading_frame():
@@ -40,3 +40,24 @@ def test_tracking_ratios_per_axis_and_none_without_a_command():
     assert m["yaw_tracking_ratio"] == pytest.approx(0.5)
     assert m["sideward_tracking_ratio"] is None  # no sideward command: no ratio, not inf
     assert m["commanded_forward_velocity_mps"] == pytest.approx(0.1)
+
+
+def test_whole_strides_take_the_sway_out_of_the_mean_velocity():
+    """A sideward walk at 0.04 m/s with a +-2 cm sway of period 1.1 s (one stride = two steps):
+    the mean from the window's endpoints is off by up to 2 x 0.02 / 6 s = 6.7e-3 m/s (17 %); over
+    whole strides (first touchdown to the last touchdown of the same foot) it is the drift to
+    rounding, because the sway has the same phase at both ends."""
+    t = np.arange(0.0, 10.0, 0.005)
+    period = 1.1
+    y = 0.04 * t + 0.02 * np.sin(2 * np.pi * t / period + 0.3)
+    steps = np.floor(2 * t / period + 0.2)  # a touchdown every half period
+    stepping = np.zeros((len(t), 8))
+    stepping[:, 3] = steps
+    k0 = int(np.searchsorted(t, 4.0))
+    ka, kb = stride_window(stepping, k0, len(t))
+    assert t[ka] >= 4.0 and (steps[kb] - steps[ka]) % 2 == 0 and steps[kb] - steps[ka] >= 2
+    assert (y[kb] - y[ka]) / (t[kb] - t[ka]) == pytest.approx(0.04, abs=2e-4)  # phase at 5 ms
+    assert abs((y[-1] - y[k0]) / (t[-1] - t[k0]) - 0.04) > 1e-3  # the endpoints are off
+    # Fewer than three touchdowns in the window (standing): the whole window.
+    assert stride_window(np.zeros((len(t), 8)), k0, len(t)) == (k0, len(t) - 1)
+    assert stride_window(None, k0, len(t)) == (k0, len(t) - 1)

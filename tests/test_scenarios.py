@@ -9,6 +9,7 @@ duration; the tests read its metrics and logs.
 import numpy as np
 import pytest
 
+from drake_limit_walk.experiments.metrics import stride_window
 from drake_limit_walk.experiments.runner import run_scenario
 from drake_limit_walk.experiments.scenario import load_scenario
 
@@ -114,21 +115,24 @@ def test_walk_backward():
 
 def test_walk_sideward_both_ways():
     """vy +0.05 for 5 s then -0.05 for 5 s: no fall, no foot through the other; each segment's
-    mean vy (over its last 3 s) in the commanded direction at 40-100 % of the command.
+    mean vy over whole strides of its last 3 s within 15 % of the command (the tracking issue's
+    must-show).
 
-    Measured with the legs' self-collision and the stepping's min_foot_separation (both on by
-    default): +0.0273 and -0.0325 m/s (55 %, 65 %), the legs 1.4 mm apart at the closest. The
-    first release's 30 % tolerance passed only because the trailing foot landed 15 mm inside the
-    other: with self-collision on and no separation the robot trips and falls at 2.05 s
-    (docs/walking.md). Following the sideward command is the tracking issue's work."""
+    Measured: 0.978 and 0.976 of the command over strides (the endpoint mean of the same 3 s,
+    0.69 / 0.71, holds half a sway of +-2 cm; metrics.stride_window); the legs >= 1 mm apart.
+    Before the sideward lead and the widened stance (docs/walking.md, "Following the command"):
+    55 / 65 %. The reversal at 5 s ramps vy at the limiter's 0.3 m/s^2 (at 0.1 m/s^2 or as a
+    step the reversal fell at 9-11 of 15 switch times; at 0.3 at 1 of 15)."""
     r = run("walk_sideward")
     _no_fall(r.metrics)
     assert r.metrics["min_leg_distance_m"] > 0.0 and r.metrics["self_contact_time_s"] == 0.0
-    t, y = r.logs["t"], r.logs["com_position"][:, 1]
+    t, y, stepping = r.logs["t"], r.logs["com_position"][:, 1], r.logs["stepping_state"]
     for (a, b), v in (((2.0, 5.0), 0.05), ((7.0, 10.0), -0.05)):
         ka, kb = np.searchsorted(t, a), np.searchsorted(t, b) - 1
-        mean_vy = (y[kb] - y[ka]) / (t[kb] - t[ka])
-        assert 0.4 * abs(v) < mean_vy * np.sign(v) <= abs(v), (a, b, mean_vy)
+        k1, k2 = stride_window(stepping[: kb + 1], ka, kb + 1)
+        assert t[k2] - t[k1] > 1.5, (t[k1], t[k2])  # whole strides over at least half of the 3 s
+        mean_vy = (y[k2] - y[k1]) / (t[k2] - t[k1])
+        assert mean_vy / v == pytest.approx(1.0, abs=0.15), (a, b, mean_vy)
 
 
 def test_walk_turn():

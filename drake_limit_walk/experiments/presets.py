@@ -6,10 +6,11 @@ the command line (``--set preset=paper``) and as a sweep's ``method`` axis.
   the sole corners within 1 mm of the ground, every foot corner at high priority (the swing
   foot's too, no contact ramps), the two-level priority of [7] (feet > COM, multiplier LM: the
   closest to RoKi's "forced" cells), bounded integrator + gap mitigation (techniques 1 and 2),
-  no weight manipulation, no COM x-y multipliers, no stabilizer.
+  no weight manipulation, no COM x-y multipliers, no stabilizer, no command limiter (the schedule
+  feeds the controller as is).
 - **proposed**: bounded integrator + gap mitigation + gap-scaled COM weight, on the scenario's
   robot with the package's defaults (which include our additions: COM x-y multipliers, a swing
-  foot at weight 0.3 with ramps, the torso stabilizer in physics).
+  foot at weight 0.3 with ramps, the torso stabilizer in physics, the command limiter).
 - **conventional**: naive integrator, no mitigation, no weight manipulation.
 
 A preset in a scenario file is applied first and the file's own fields on top of it; on the

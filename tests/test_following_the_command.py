@@ -1,0 +1,58 @@
+"""Following the command on the kinematic robot: sideward placement, turning in place, the
+command limiter in a run (docs/walking.md, "Following the command"). The physics numbers are in
+test_scenarios.py (walk_sideward) and in the `directions` sweeps."""
+
+import numpy as np
+import pytest
+
+from drake_limit_walk.experiments.runner import run_scenario
+from drake_limit_walk.experiments.scenario import load_scenario
+
+
+def _walk(vx=0.0, vy=0.0, yaw_rate=0.0, duration=8.0, *extra):
+    return run_scenario(load_scenario("walk_forward", [
+        f"duration={duration}", "walking.robot=ideal", f"walking.schedule[0].vx={vx}",
+        f"walking.schedule[0].vy={vy}", f"walking.schedule[0].yaw_rate={yaw_rate}", *extra]),
+        progress=False)
+
+
+def test_sideward_walk_follows_vy_within_15_percent():
+    """vy 0.05 from standing: the landing leads by vy T / 2, so the re-centring of c at each
+    touchdown takes nothing back. Measured (8 s, strides of the last 60 %): 0.96 of the command,
+    the soles 4.0 mm apart at the closest; the first release's stepping (307b86c, same metric)
+    kept half of c's drift: 0.51."""
+    m = _walk(vy=0.05).metrics
+    assert not m["fell"]
+    assert m["sideward_tracking_ratio"] == pytest.approx(1.0, abs=0.15)
+    assert abs(m["mean_forward_velocity_mps"]) < 0.005
+    assert m["min_leg_distance_m"] > 0.0
+
+
+def test_turning_in_place_at_0_3_rad_s_keeps_the_posture_and_the_soles_apart():
+    """yaw rate 0.3 rad/s in place. Before (landing yaw at the 0.5 m/s target limit, lateral
+    clearance blind to the feet's yaw): the feet lagged the heading by 0.3 rad, the IK jumped to
+    a crouched posture at 2.5 s (COM 0.29 -> 0.19 m) and the soles went 66 mm through each
+    other (307b86c: COM min 0.194 m, 8.3 m/s peak COM speed, soles -66 mm). Measured now: yaw
+    ratio 1.00, soles 4.0 mm apart at the closest, COM >= 0.270 m, COM speed <= 0.12 m/s."""
+    r = _walk(yaw_rate=0.3)
+    m = r.metrics
+    assert not m["fell"]
+    assert m["yaw_tracking_ratio"] == pytest.approx(1.0, abs=0.15)
+    assert m["min_leg_distance_m"] > 1e-3
+    assert m["com_height_min_m"] > 0.265  # starts at 0.27; the jump went to 0.19
+    assert np.abs(r.logs["com_velocity"][:, :2]).max() < 0.3  # the jump peaked at 8.3 m/s
+
+
+def test_a_command_beyond_the_reach_is_clipped_and_says_so():
+    """vx 0.2 asked, reach 0.15 m/s, ramp 0.1 m/s^2: the controller gets 0.15 from 1.5 s on (to
+    one tick), every tick is logged as ramping or clipped, and the metrics name the axis."""
+    r = _walk(0.2, 0.0, 0.0, 4.0)
+    t, applied, reason = r.logs["t"], r.logs["applied_command"], r.logs["command_limit_reason"]
+    assert applied[:, 0].max() == pytest.approx(0.15, abs=1e-12)
+    reached = t[np.argmax(applied[:, 0] >= 0.15 - 1e-12)]
+    assert reached == pytest.approx(1.5, abs=0.011)  # the 5 ms log and the 5 ms tick
+    assert np.all(reason[t > reached + 0.01, 0] == 1) and np.all(reason[1:, 1:] == 0)
+    m = r.metrics
+    assert m["command_clipped_axes"] == "vx"
+    assert m["command_clipped_fraction"] == pytest.approx((4.0 - 1.5) / 4.0, abs=0.01)
+    assert m["commanded_forward_velocity_mps"] == pytest.approx(0.2)  # the ratio is of the asked
