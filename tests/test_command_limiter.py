@@ -28,10 +28,10 @@ def test_limit_clips_at_the_reach_and_ramps_at_the_rate():
     applied, reason = limit(np.array([0.3, 0.0, 0.1]), np.array([0.15, 0.0, 0.1]), reach, step)
     assert np.allclose(applied, [0.15, 0.0, 0.1], atol=1e-15)
     assert reason.tolist() == [CLIPPED, PASSED, PASSED]
-    # vx and vy together: on the ellipse of the two reaches, in the asked direction.
+    # vx and vy together: on the line |vx| / 0.15 + |vy| / 0.06 = 1, in the asked direction.
     asked = np.array([0.12, 0.05, 0.0])
     applied, reason = limit(asked, np.array([0.1, 0.04, 0.0]), reach, np.full(3, 1.0))
-    assert (applied[0] / 0.15) ** 2 + (applied[1] / 0.06) ** 2 == pytest.approx(1.0, abs=1e-12)
+    assert applied[0] / 0.15 + applied[1] / 0.06 == pytest.approx(1.0, abs=1e-12)
     assert applied[1] / applied[0] == pytest.approx(0.05 / 0.12, abs=1e-12)
     assert reason.tolist() == [CLIPPED, CLIPPED, PASSED]
     # Within half a step of the asked value: reached this tick, passed.

@@ -22,7 +22,6 @@ direct feedthrough of the asked command and that state, so the controller sees t
 """
 
 import dataclasses as dc
-import math
 
 import numpy as np
 from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
@@ -41,7 +40,7 @@ class CommandLimiterConfig:
     # Largest |vx| [m/s], |vy| [m/s], |yaw rate| [rad/s] the stepping follows.
     max_forward_speed: float = 0.15
     max_sideward_speed: float = 0.06
-    max_yaw_rate: float = 0.35
+    max_yaw_rate: float = 0.3
     # Fastest change of vx and of vy [m/s^2] and of the yaw rate [rad/s^2].
     max_forward_acceleration: float = 0.1
     max_sideward_acceleration: float = 0.3
@@ -69,10 +68,13 @@ def limit(asked: np.ndarray, previous: np.ndarray, reach: np.ndarray, rate_step:
           ) -> tuple[np.ndarray, np.ndarray]:
     """(applied velocities, reason codes) for the asked [vx, vy, yaw_rate] after ``previous``."""
     clipped = np.clip(asked, -reach, reach)
-    # vx and vy share the legs' reach: (vx, vy) within the ellipse of the two reaches.
-    radius = math.hypot(clipped[0] / reach[0], clipped[1] / reach[1])
-    if radius > 1.0:
-        clipped[:2] /= radius
+    # vx and vy share the legs' reach: |vx| / reach_x + |vy| / reach_y <= 1, scaled along the
+    # asked direction. Measured at refz 0.30 (physics, 10 s): on the ellipse of the two reaches
+    # six of the grid's combined corners fell (2.1-9.3 s); clipped to this line five of the six
+    # walked (tracking 0.92-0.99 of the clipped command), (-0.073, 0.031) fell at 8.7 s.
+    share = abs(clipped[0]) / reach[0] + abs(clipped[1]) / reach[1]
+    if share > 1.0:
+        clipped[:2] /= share
     applied = previous + np.clip(clipped - previous, -rate_step, rate_step)
     reason = np.where(np.abs(applied - clipped) > 1e-12, RAMPING,
                       np.where(np.abs(clipped - asked) > 1e-12, CLIPPED, PASSED))
