@@ -37,6 +37,9 @@ def test_limit_clips_at_the_reach_and_ramps_at_the_rate():
     # Within half a step of the asked value: reached this tick, passed.
     applied, reason = limit(np.array([0.1, 0.0, 0.0]), np.array([0.1 - 2e-4, 0.0, 0.0]), reach, step)
     assert applied[0] == pytest.approx(0.1, abs=1e-15) and reason[0] == PASSED
+    # A stop passes at once (the controller's stopping law takes one more step).
+    applied, reason = limit(np.zeros(3), np.array([0.15, 0.06, 0.3]), reach, step)
+    assert applied.tolist() == [0.0, 0.0, 0.0] and reason.tolist() == [PASSED] * 3
 
 
 def test_block_ramps_in_time_and_passes_refz():

@@ -9,8 +9,9 @@ Two limits per velocity axis (heading frame):
 
 - **reach**: |v| <= the largest speed the stepping can follow on this robot (reason 1, "clipped":
   the user asked for more than the robot can do);
-- **rate**: the applied command moves towards the clipped one by at most ``max_acceleration`` x
-  period per tick (reason 2, "ramping"). Measured why: a step from rest to vx 0.12 m/s at refz
+- **rate**: the applied command moves towards the clipped one by at most the axis' acceleration x
+  period per tick (reason 2, "ramping"); a stop (all three asked 0) passes at once, the
+  controller's stopping law takes it from there. Measured why: a step from rest to vx 0.12 m/s at refz
   0.30 falls in physics at 1.7 s (the ZMP outside S on 63 % of ticks before the first step lands),
   the same command reached in 2 s walks at 0.92 of it.
 
@@ -66,7 +67,13 @@ class CommandLimiterConfig:
 
 def limit(asked: np.ndarray, previous: np.ndarray, reach: np.ndarray, rate_step: np.ndarray
           ) -> tuple[np.ndarray, np.ndarray]:
-    """(applied velocities, reason codes) for the asked [vx, vy, yaw_rate] after ``previous``."""
+    """(applied velocities, reason codes) for the asked [vx, vy, yaw_rate] after ``previous``.
+
+    A stop (all three asked exactly 0) passes at once: the controller has its own stopping law
+    (one more step to the capture point, then stand; docs/walking.md), and ramping down took
+    three steps instead of one (start_walk_stop, measured)."""
+    if not np.any(asked):
+        return np.zeros(3), np.full(3, float(PASSED))
     clipped = np.clip(asked, -reach, reach)
     # vx and vy share the legs' reach: |vx| / reach_x + |vy| / reach_y <= 1, scaled along the
     # asked direction. Measured at refz 0.30 (physics, 10 s): on the ellipse of the two reaches
