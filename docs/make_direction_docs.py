@@ -100,10 +100,9 @@ def main() -> None:
         table = read_table(folder)
         table.to_csv(data / f"{name}.csv", index=False)
         text.append(f"### {name}\n\n{counts(table, second)}\n\n{grid_markdown(table, y_axis, second, label)}")
-        for png in sorted(Path(folder).glob("*.png")):
-            if "_fell" in png.name or "tracking_ratio" in png.name:
-                shutil.copy(png, images / f"{name}_{png.name.split(name + '_', 1)[-1]}"
-                            if png.name.startswith(name) else images / f"{name}_{png.name}")
+        for png in sorted((Path(folder) / "maps").glob("*.png")):
+            if png.stem == "fell" or png.stem.endswith("tracking_ratio"):
+                shutil.copy(png, images / f"{name}_{png.name}")
     (data / "directions_tables.md").write_text("\n".join(text), encoding="utf-8")
 
 
