@@ -6,7 +6,7 @@ stride metric, run on the same specs):
     drake-limit-walk sweep directions_turn --out results/sweeps/directions_turn --jobs 2
     drake-limit-walk sweep crouched --out results/sweeps/crouched --jobs 2
     python docs/make_direction_docs.py [--directions DIR] [--directions-turn DIR] [--crouched DIR]
-        [--before-directions DIR] [--before-directions-turn DIR]
+        [--before-directions DIR] [--before-directions-turn DIR] [--before-crouched DIR]
 
 Cells: F<t> fell at t [s]; otherwise achieved ÷ commanded on the two axes of the plane (forward /
 sideward or forward / yaw; '-' where an axis has no command), '*' where a ratio is outside
@@ -86,6 +86,7 @@ def main() -> None:
     parser.add_argument("--crouched", default="results/sweeps/crouched")
     parser.add_argument("--before-directions", default=None)
     parser.add_argument("--before-directions-turn", default=None)
+    parser.add_argument("--before-crouched", default=None)
     args = parser.parse_args()
     data, images = DOCS / "data", DOCS / "images" / "sweeps"
     text = []
@@ -94,7 +95,8 @@ def main() -> None:
             ("directions_turn", args.directions_turn, YAW, "yaw_tracking_ratio", "yaw rate"),
             ("crouched", args.crouched, YAW, "yaw_tracking_ratio", "yaw rate"),
             ("directions_before", args.before_directions, VY, "sideward_tracking_ratio", "vy"),
-            ("directions_turn_before", args.before_directions_turn, YAW, "yaw_tracking_ratio", "yaw rate")):
+            ("directions_turn_before", args.before_directions_turn, YAW, "yaw_tracking_ratio", "yaw rate"),
+            ("crouched_before", args.before_crouched, YAW, "yaw_tracking_ratio", "yaw rate")):
         if folder is None:
             continue
         table = read_table(folder)

@@ -10,20 +10,23 @@ from drake_limit_walk.experiments.cli import main
 def test_the_quick_ablation_measures_what_the_bounded_integrator_and_the_mitigation_buy(tmp_path, capsys):
     """stand_limit (refz 0.30, out of reach) for 1.5 s with the gap mitigation, naive vs bounded,
     in the paper setting and in physics (4 cells). Measured: the naive reference winds up to
-    0.167 m in both settings, the bounded one stays within 0.2 mm; behind the naive integrator
-    eq. 11 acts on 66 % of the ticks, behind the bounded one never (|dp[k] - p[k-1]| = |dv| dt <
-    eps_e: docs/mitigation.md). Bounds: gap > 0.1 m vs < 1 mm (three orders apart), acted > 0.5
-    vs 0."""
+    0.167 m in the paper setting and 0.067 m in physics (the package's vertical law saturates the
+    height error at 1 cm, so it pushes the naive reference up more gently; 0.167 m without), the
+    bounded one stays within 0.2 mm; behind the naive integrator eq. 11 acts on 66 % of the ticks
+    (physics: 39 %, the gentler wind-up crosses eps_e later), behind the bounded one never
+    (|dp[k] - p[k-1]| = |dv| dt < eps_e: docs/mitigation.md). Bounds: gap > 0.1 m (paper) and
+    > 0.05 m (physics) vs < 1 mm, acted > 0.5 (paper) and > 0.25 (physics) vs 0."""
     out = tmp_path / "ablation"
     assert main(["ablate", "--quick", "--out", str(out), "--jobs", "2", "--no-progress"]) == 0
     cells = pd.read_csv(out / "ablation.csv")
     assert len(cells) == 4 and set(cells["setting"]) == {"paper", "physics"}
     naive, bounded = cells[cells["integrator"] == "naive"], cells[cells["integrator"] == "bounded"]
-    assert (naive["max_com_gap_m"] > 0.1).all() and (naive["outcome"] == "wound up").all()
+    gap = naive.set_index("setting")["max_com_gap_m"]
+    assert gap["paper"] > 0.1 and gap["physics"] > 0.05 and (naive["outcome"] == "wound up").all()
     assert (bounded["max_com_gap_m"] < 1e-3).all() and (bounded["outcome"] == "ok").all()
     acted = cells.set_index(["setting", "integrator"])["mitigation_active_fraction"]
-    for setting in ("paper", "physics"):
-        assert acted[setting, "naive"] > 0.5 and acted[setting, "bounded"] == 0.0
+    for setting, least in (("paper", 0.5), ("physics", 0.25)):
+        assert acted[setting, "naive"] > least and acted[setting, "bounded"] == 0.0
     # Physics has motors (a saturation fraction); the kinematic robot has none.
     assert cells[cells["setting"] == "physics"]["servo_saturation_fraction"].notna().all()
     assert cells[cells["setting"] == "paper"]["servo_saturation_fraction"].isna().all()

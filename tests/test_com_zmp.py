@@ -94,3 +94,16 @@ def test_step_phase_on_the_cycle():
             assert remaining == pytest.approx(2 * alpha * (1 - frac), abs=1e-8)
         # Outside the single-support arc of this foot: None.
         assert com_zmp.step_phase(-side * 0.02, 0.0, u_in, side) is None
+
+
+def test_vertical_force_height_error_saturation():
+    """max_error (ours): beyond it the P term stops growing; within it the law is unchanged.
+    refz 0.20 with the COM held at 0.228 m: 0.86 mg as is, 0.95 mg saturated at 1 cm."""
+    m, g = 5.531, com_zmp.GRAVITY
+    as_is = com_zmp.vertical_force(m, 0.228, 0.0, 0.20)
+    saturated = com_zmp.vertical_force(m, 0.228, 0.0, 0.20, max_error=0.01)
+    assert as_is / (m * g) == pytest.approx(1 - 0.028 / 0.20, abs=1e-12)
+    assert saturated / (m * g) == pytest.approx(1 - 0.01 / 0.20, abs=1e-12)
+    # Within 1 cm of refz, or with max_error 0: bit for bit the law.
+    assert com_zmp.vertical_force(m, 0.292, 0.01, 0.30, max_error=0.01) == com_zmp.vertical_force(m, 0.292, 0.01, 0.30)
+    assert com_zmp.vertical_force(m, 0.228, 0.0, 0.20, max_error=0.0) == as_is

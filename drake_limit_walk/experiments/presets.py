@@ -7,7 +7,7 @@ the command line (``--set preset=paper``) and as a sweep's ``method`` axis.
   foot's too, no contact ramps), the two-level priority of [7] (feet > COM, multiplier LM: the
   closest to RoKi's "forced" cells), bounded integrator + gap mitigation (techniques 1 and 2),
   no weight manipulation, no COM x-y multipliers, no stabilizer, no command limiter (the schedule
-  feeds the controller as is).
+  feeds the controller as is), the vertical law without our height-error saturation.
 - **proposed**: bounded integrator + gap mitigation + gap-scaled COM weight, on the scenario's
   robot with the package's defaults (which include our additions: COM x-y multipliers, a swing
   foot at weight 0.3 with ramps, the torso stabilizer in physics, the command limiter).
@@ -31,6 +31,7 @@ PRESETS: dict[str, list[str]] = {
         "walking.controller.contact_ramp=false",
         "walking.stabilizer.enabled=false",
         "walking.command_limits.enabled=false",
+        "walking.controller.max_height_error=0",
     ],
     "proposed": ["walking.integrator.mode=bounded", "walking.mitigation.mode=gap",
                  "walking.task_weights.gap_scaling=true"],

@@ -27,12 +27,18 @@ GRAVITY = 9.81
 
 
 def vertical_force(mass: float, z: float, zdot: float, z_ref: float, q1: float = 1.0, q2: float = 1.0,
-                   g: float = GRAVITY) -> float:
-    """f_z [N] regulating the COM height to z_ref, clamped to f_z >= 0 (eq. 6)."""
+                   g: float = GRAVITY, max_error: float = 0.0) -> float:
+    """f_z [N] regulating the COM height to z_ref, clamped to f_z >= 0 (eq. 6).
+
+    max_error > 0 (ours): the height error z - z_ref is saturated at +-max_error [m], so a
+    reference the legs cannot reach asks for at most m xi^2 q1 q2 max_error of force off mg."""
     if z_ref <= 0:
         raise ValueError(f"z_ref={z_ref!r} must be positive")
     xi = math.sqrt(g / z_ref)
-    fz = mass * (g - xi * xi * q1 * q2 * (z - z_ref) - xi * (q1 + q2) * zdot)
+    error = z - z_ref
+    if max_error > 0:
+        error = min(max(error, -max_error), max_error)
+    fz = mass * (g - xi * xi * q1 * q2 * error - xi * (q1 + q2) * zdot)
     return max(0.0, fz)
 
 

@@ -2,6 +2,9 @@
 # constraints and limit of kinematics"): the referential height jumps between out of reach
 # (0.30 m: knees stretched) and well inside it (0.20 m: knees bent), so the knees leave the
 # stretched singularity and come back to it. docs/abrupt_changes.md compares the mitigations.
+# The vertical law is the paper's, without our 1 cm height-error saturation: saturated, the COM
+# follows a 10 cm jump at a few cm/s (0.30 -> 0.20 at 2 s: down to 0.26 m by 4 s, measured), so
+# the jump would no longer be abrupt.
 name: walk_height_jumps
 description: "vx 0.1 m/s with refz jumping 0.30 -> 0.20 -> 0.30 -> 0.20 m every 2 s, bounded + gap, 8 s"
 controller: walking
@@ -10,6 +13,7 @@ initial_com_height: 0.27
 walking:
   integrator: {mode: bounded}
   mitigation: {mode: gap}
+  controller: {max_height_error: 0.0}
   schedule:
   - {start: 0.0, vx: 0.1, refz: 0.30}
   - {start: 2.0, vx: 0.1, refz: 0.20}

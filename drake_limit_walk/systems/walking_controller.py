@@ -96,6 +96,14 @@ class WalkingControllerConfig:
     # Vertical gains q_z1, q_z2 [-].
     q_z1: float = 1.0
     q_z2: float = 1.0
+    # Saturation of the vertical law's height error [m] (ours; 0: off, the law as is; the paper
+    # preset sets 0). Below reach (refz 0.20, the legs hold the COM at 0.226-0.230 m) the law
+    # kept asking f_z = 0.82-0.88 mg, so the model's zeta^2 = f_z / (m z) was 12-18 % low and the
+    # horizontal ZMP saturated: backward 0.1 m/s and turning while walking fell (crouched sweep:
+    # 6 of 24 commands walked). Saturated at 1 cm (f_z >= 0.95 mg at refz 0.20) all 24 walk,
+    # the COM still at its lowest (0.222 m). Within 1 cm of refz (e.g. 0.292 m under 0.30) the
+    # law is unchanged.
+    max_height_error: float = 0.01
     # Lateral distance between the sole centres while walking [m] (the model's 0.084).
     foot_distance: float = 0.084
     # Swing apex height of all four corners [m].
@@ -154,6 +162,7 @@ class WalkingControllerConfig:
             if not getattr(self, name) > 0:
                 raise ValueError(f"controller.{name}={getattr(self, name)!r} must be positive")
         for name in ("q_x1_stand", "q_x1_walk", "k_r", "step_height", "start_kick", "sideward_width_gain",
+                     "max_height_error",
                      "min_swing_time", "min_double_support_time"):
             if getattr(self, name) < 0:
                 raise ValueError(f"controller.{name}={getattr(self, name)!r} must be >= 0")
@@ -346,7 +355,8 @@ class WalkingController(LeafSystem):
         c_H = R.T @ x[_C]
         # Ground height under the robot: the mean height of the corners in contact.
         z_ground = float(corners[contact, 2].mean()) if contact.any() else 0.0
-        fz = com_zmp.vertical_force(self.mass, p[2], v[2], refz, cfg.q_z1, cfg.q_z2)
+        fz = com_zmp.vertical_force(self.mass, p[2], v[2], refz, cfg.q_z1, cfg.q_z2,
+                                    max_error=cfg.max_height_error)
         zeta = math.sqrt(max(com_zmp.zeta_squared(self.mass, fz, p[2], z_ground), 1e-2))
         q_x1 = cfg.q_x1_walk if walking else cfg.q_x1_stand
         x_zmp = com_zmp.sagittal_zmp(p_H[0], v_H[0], c_H[0], vx if walking else 0.0, zeta, q_x1, cfg.q_x2)
