@@ -37,6 +37,7 @@ BLOCKS = {
     "systems/reference_com_integrator": "integrator, mitigation, weights",
     "systems/velocity_mitigation": "integrator, mitigation, weights",
     "systems/task_weight_scheduler": "integrator, mitigation, weights",
+    "systems/command_limiter": "command limiter",
 }
 
 

@@ -19,13 +19,15 @@ Reason 0: passed as asked. refz passes unchanged (its jumps are the abrupt-chang
 The defaults are measured on the physics robot (docs/walking.md, "Following the command").
 
 State: the applied velocities of the last tick (discrete, updated every period). The outputs are
-direct feedthrough of the asked command and that state, so the controller sees this tick's value.
+direct feedthrough of the asked command and that state, so the controller sees this tick's value;
+they and the update share one cached computation per tick.
 """
 
 import dataclasses as dc
 
 import numpy as np
-from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
+from pydrake.common.value import AbstractValue
+from pydrake.systems.framework import Context, DiscreteValues, LeafSystem, ValueProducer
 
 # Reason codes of the limit_reason output, per axis.
 PASSED, CLIPPED, RAMPING = 0, 1, 2
@@ -122,23 +124,24 @@ class CommandLimiter(LeafSystem):
         self._asked = self.DeclareVectorInputPort("walking_command", 4)
         self._state = self.DeclareDiscreteState(3)  # the applied velocities of the last tick
         self.DeclarePeriodicDiscreteUpdateEvent(period, offset, self._update)
-        self.DeclareVectorOutputPort("limited_command", 4, self._calc_command)
-        self.DeclareVectorOutputPort("limit_reason", 3, self._calc_reason)
+        # [applied vx, vy, yaw_rate, refz, reason x 3], computed once per input or state change
+        # (the two outputs and the update read it).
+        self._limited = self.DeclareCacheEntry(
+            "limited", ValueProducer(allocate=lambda: AbstractValue.Make(np.zeros(7)), calc=self._calc_limited),
+            {self._asked.ticket(), self.discrete_state_ticket(self._state)})
+        t = {self._limited.ticket()}
+        self.DeclareVectorOutputPort(
+            "limited_command", 4, lambda c, o: o.SetFromVector(self._limited.Eval(c)[:4]), t)
+        self.DeclareVectorOutputPort(
+            "limit_reason", 3, lambda c, o: o.SetFromVector(self._limited.Eval(c)[4:]), t)
 
-    def _compute(self, context: Context) -> tuple[np.ndarray, np.ndarray, float]:
+    def _calc_limited(self, context: Context, value: AbstractValue) -> None:
         asked = np.array(self._asked.Eval(context))
         if not np.all(np.isfinite(asked)):
             raise ValueError(f"walking_command={asked.tolist()} must be finite")
         previous = context.get_discrete_state(self._state).value()
         applied, reason = limit(asked[:3], previous, self._reach, self._step)
-        return applied, reason, float(asked[3])
-
-    def _calc_command(self, context: Context, output: BasicVector) -> None:
-        applied, _, refz = self._compute(context)
-        output.SetFromVector([*applied, refz])
-
-    def _calc_reason(self, context: Context, output: BasicVector) -> None:
-        output.SetFromVector(self._compute(context)[1])
+        value.set_value(np.concatenate([applied, asked[3:], reason]))
 
     def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
-        discrete_state.set_value(self._state, self._compute(context)[0])
+        discrete_state.set_value(self._state, self._limited.Eval(context)[:3])

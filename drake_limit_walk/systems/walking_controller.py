@@ -246,6 +246,9 @@ class WalkingController(LeafSystem):
         if not period > 0:
             raise ValueError(f"controller period={period!r} must be positive")
         self.mass, self.period = mass, period
+        # The landing target's largest change per tick: x, y [m] and yaw [rad].
+        self._target_step = np.array([self.config.max_target_speed, self.config.max_target_speed,
+                                      self.config.max_target_yaw_speed]) * period
         # Sole geometry from the model: corner offsets in the sole frame, the sole centre, and
         # the half-width (inner edge offset from the centre, laterally).
         context = plant.CreateDefaultContext()
@@ -459,21 +462,17 @@ class WalkingController(LeafSystem):
         x_star = float(np.clip(x_star, sup_H[0] - cfg.max_step_length, sup_H[0] + cfg.max_step_length))
         # Lateral: the swing foot lands on its side of the centre, where the centre will be, and
         # at least min_foot_separation from the support foot (side -support).
-        y_star = c_H[1] + vy * t_rem - support * cfg.foot_distance / 2
-        if vy != 0.0:
-            # Sideward [choice, ours]: each touchdown re-centres c between the feet, and the
-            # support foot landed one step time T earlier, when c was vy T behind; landing
-            # vy T / 2 ahead puts the new middle of the feet where c is, so the re-centring takes
-            # nothing back (without it c kept half its drift: measured 39-56 % of vy). T is this
-            # step's, from the last touchdown to the predicted one.
-            step_time = (t - x.t_touchdown) + t_rem if x.t_touchdown > -1.0 else 0.0
-            # The stance widens with |vy| so the trailing foot, which closes by vy T, still lands
-            # min_foot_separation away. The width is the same for both feet (from the nominal
-            # step time pi / omega): a width from each step's own T made the feet's mean
-            # offset from c differ and lost 14 % (the trailing steps take ~0.64 s, the leading
-            # ~0.46 s at vy 0.05).
-            width = self.stance_width(vy, zeta)
-            y_star = c_H[1] + vy * (t_rem + step_time / 2) - support * width / 2
+        # Sideward [choice, ours]: each touchdown re-centres c between the feet, and the support
+        # foot landed one step time T earlier, when c was vy T behind; landing vy T / 2 ahead
+        # puts the new middle of the feet where c is, so the re-centring takes nothing back
+        # (without it c kept half its drift: measured 39-56 % of vy). T is this step's, from the
+        # last touchdown to the predicted one. The stance widens with |vy| (stance_width) so the
+        # trailing foot, which closes by vy T, still lands min_foot_separation away; one width
+        # for both feet (a width from each step's own T made the feet's mean offset from c
+        # differ and lost 14 %: trailing steps ~0.64 s, leading ~0.46 s at vy 0.05). With vy = 0
+        # this is c + vy t_rem - support foot_distance / 2 to the bit.
+        step_time = (t - x.t_touchdown) + t_rem if x.t_touchdown > -1.0 else 0.0
+        y_star = c_H[1] + vy * (t_rem + step_time / 2) - support * self.stance_width(vy, zeta) / 2
         yaw = x.heading + yaw_rate * t_rem
         # A sole turned by d_yaw against the support sole swings its heel or toe in by
         # half-length x |sin d_yaw| (ours; measured without it: the soles 1-2 mm through each
@@ -524,7 +523,7 @@ class WalkingController(LeafSystem):
             estimate = info[0] if info is not None else 1.0
             x.phase = min(max(estimate, x.phase), x.phase + rate, 1.0)
             # Landing target: towards the capture-point estimate at a bounded speed.
-            step = np.array([cfg.max_target_speed, cfg.max_target_speed, cfg.max_target_yaw_speed]) * self.period
+            step = self._target_step
             target = x[_TARGET]
             target += np.clip(plan.landing_estimate - target, -step, step)
             x[_TARGET] = target
