@@ -32,6 +32,7 @@ PRESETS: dict[str, list[str]] = {
         "walking.stabilizer.enabled=false",
         "walking.command_limits.enabled=false",
         "walking.controller.max_height_error=0",
+        "walking.controller.reanchor_time=0",
     ],
     "proposed": ["walking.integrator.mode=bounded", "walking.mitigation.mode=gap",
                  "walking.task_weights.gap_scaling=true"],

@@ -23,6 +23,20 @@ Sideward walking [choice]: the lateral centre drifts at v_y and the oscillator r
 each touchdown re-centres c between the feet. Turning [choice]: the swing foot lands with the yaw
 the heading will have at touchdown; the torso follows the heading.
 
+Re-anchoring [choice, ours]: the landed feet are stored as planned, where the IK holds them, but
+on the physics robot the stance feet creep under the contact model (mostly in yaw while turning),
+so the IK's world and the measured one drift apart: turning at |vx| 0.12 x |yaw| 0.3 the real
+torso lagged the planned heading by 0.17 rad after 7 s, the COM sat 5 cm outside c in the planned
+frame and the walk fell at 8-10 s. At each touchdown the controller takes the support foot's drift
+(stored -> measured pose, when >= 3 of its corners touch) and moves the stored feet, the swing's
+start and target, c and the heading by it, a fraction period / reanchor_time per tick. Measured
+(physics, 10 s, the 11 commands of the direction grids that fell): 10 walk. Applied at once, or
+to the feet without the heading, 7-11 of the 11 fell earlier: a step of a few mm in the feet
+relative to the COM target asks the COM for tens of m/s^2, and holding the planned heading
+against the drift turns the torso against the stance feet. The heading therefore follows the
+measured feet: the yaw-rate tracking reads the real turn (0.89-1.04 of the command there).
+On the kinematic robot the measured soles are the IK's, within its 1e-5 m residual.
+
 Stopping: when the command returns to zero the sagittal law switches to q_x1 = 1 (regulate to c),
 the oscillator to rho = 0 (a regulator); a swing in progress finishes, then c is the middle of the
 soles, so the robot stops over its feet.
@@ -64,6 +78,9 @@ SteppingState = namedview("SteppingState", [
     "target_x", "target_y", "target_yaw",  # the swing foot's landing target, rate-limited
     "stopping",  # 1 from a stop command until the next touchdown
     "t_touchdown",  # time of the last touchdown [s] (the sideward placement's step time)
+    # The re-anchoring still to apply (reanchor_time): a rigid motion of the stored poses about
+    # (centre_x, centre_y) by yaw d, then a translation (shift_x, shift_y), world [m, rad].
+    "reanchor_cx", "reanchor_cy", "reanchor_tx", "reanchor_ty", "reanchor_d",
 ])
 
 
@@ -148,6 +165,11 @@ class WalkingControllerConfig:
     # and the target stays h below it), +h a floor h lower (the foot stops h above it).
     landing_height: float = 0.0
     landing_height_time: float = 0.0
+    # Re-anchoring to the measured feet [ours; 0: off, the paper preset]: at every touchdown the
+    # rigid motion that takes the support foot's stored pose (where the IK holds it) to its
+    # measured one (from the sole corners) is applied to the stored feet, the swing, c and the
+    # heading, as a first-order approach with this time constant [s] (module docstring).
+    reanchor_time: float = 0.5
 
     def validate(self) -> None:
         for f in dc.fields(self):
@@ -162,7 +184,7 @@ class WalkingControllerConfig:
             if not getattr(self, name) > 0:
                 raise ValueError(f"controller.{name}={getattr(self, name)!r} must be positive")
         for name in ("q_x1_stand", "q_x1_walk", "k_r", "step_height", "start_kick", "sideward_width_gain",
-                     "max_height_error",
+                     "max_height_error", "reanchor_time",
                      "min_swing_time", "min_double_support_time"):
             if getattr(self, name) < 0:
                 raise ValueError(f"controller.{name}={getattr(self, name)!r} must be >= 0")
@@ -199,6 +221,7 @@ class ControllerPlan:
     torso: np.ndarray = dc.field(default_factory=lambda: np.zeros(3))  # torso rpy target
     weights: np.ndarray = dc.field(default_factory=lambda: np.ones(2))  # foot contact weights
     stepping: np.ndarray = dc.field(default_factory=lambda: np.zeros(8))  # see stepping_state
+    corners: np.ndarray = dc.field(default_factory=lambda: np.zeros((8, 3)))  # measured [m]
 
 
 def _rot(psi: float) -> np.ndarray:
@@ -311,6 +334,49 @@ class WalkingController(LeafSystem):
         return np.array([x.support, x.swing, x.phase, x.steps, x.heading,
                          x.c_x, x.c_y, x.walking])
 
+    def measured_sole_pose(self, corners: np.ndarray, foot: int) -> tuple[float, float, float]:
+        """The sole frame's (x, y, yaw) in the world that best fits a foot's 4 measured corners
+        (least squares in the floor plane) [m, rad]."""
+        o = self._corner_offsets[foot][:, :2]
+        m = np.asarray(corners)[:, :2]
+        do, dm = o - o.mean(axis=0), m - m.mean(axis=0)
+        yaw = math.atan2(float(np.sum(do[:, 0] * dm[:, 1] - do[:, 1] * dm[:, 0])), float(np.sum(do * dm)))
+        origin = m.mean(axis=0) - _rot(yaw) @ o.mean(axis=0)
+        return float(origin[0]), float(origin[1]), yaw
+
+    def _start_reanchor(self, x: np.ndarray, i_sup: int, corners: np.ndarray, contact: np.ndarray) -> None:
+        """Set the pending rigid motion: support foot stored -> measured (>= 3 corners touching)."""
+        if contact[4 * i_sup : 4 * i_sup + 4].sum() < 3:
+            return
+        mx, my, myaw = self.measured_sole_pose(corners[4 * i_sup : 4 * i_sup + 4], i_sup)
+        sx, sy, _, syaw = x[_FOOT[i_sup]]
+        x.reanchor_cx, x.reanchor_cy = sx, sy
+        x.reanchor_tx, x.reanchor_ty = mx - sx, my - sy
+        x.reanchor_d = math.remainder(myaw - syaw, 2 * math.pi)
+
+    def _apply_reanchor(self, x: np.ndarray, alpha: float) -> None:
+        """Apply the fraction alpha of the pending rigid motion to the stored poses."""
+        d, t = alpha * x.reanchor_d, alpha * np.array([x.reanchor_tx, x.reanchor_ty])
+        if d == 0.0 and not t.any():
+            return
+        centre = np.array([x.reanchor_cx, x.reanchor_cy])
+        Rd = _rot(d)
+
+        def move(p):
+            return centre + Rd @ (np.asarray(p) - centre) + t
+
+        for i in range(2):
+            f = x[_FOOT[i]]
+            x[_FOOT[i]] = [*move(f[:2]), f[2], f[3] + d]
+        for sl in (_SWING0, _TARGET):
+            f = x[sl]
+            x[sl] = [*move(f[:2]), f[2] + d]
+        x[_C] = move(x[_C])
+        x.heading += d
+        x.reanchor_cx, x.reanchor_cy = centre + t
+        x.reanchor_d -= d
+        x.reanchor_tx, x.reanchor_ty = (1 - alpha) * np.array([x.reanchor_tx, x.reanchor_ty])
+
     def _feet_centre(self, x: np.ndarray) -> np.ndarray:
         """Middle of the two sole centres (world xy) for the landed foot targets in x."""
         pts = []
@@ -394,7 +460,8 @@ class WalkingController(LeafSystem):
             fz=fz, zeta=zeta, designed_zmp=designed, zmp=np.array([*zmp_xy, z_ground]),
             outside=outside, bounds=bounds, walking=walking, eta=eta, phase_info=phase_info,
             omega=omega, R=R, p_H=p_H, v_H=v_H, c_H=c_H,
-            command=np.array([vx, vy, yaw_rate, refz]), commanded=commanded, stopping=stopping)
+            command=np.array([vx, vy, yaw_rate, refz]), commanded=commanded, stopping=stopping,
+            corners=corners)
         # Foot targets: landed feet, and the swing foot along its profile. The swing uses the
         # phase and the landing target of the state (advanced once per tick by next_state); the
         # estimates here feed that update.
@@ -534,6 +601,8 @@ class WalkingController(LeafSystem):
                 x.phase = 1.0
                 self._switch_ramp(x, j, plan.weights[j], t)
                 x.t_switch = x.t_touchdown = t
+                if cfg.reanchor_time > 0:
+                    self._start_reanchor(x, 0 if support == 1 else 1, plan.corners, contact)
                 centre = self._feet_centre(x)
                 # Re-anchor the lateral centre between the feet; the standing x too if stopped.
                 c_H = R.T @ centre
@@ -557,6 +626,8 @@ class WalkingController(LeafSystem):
                     self._switch_ramp(x, j, plan.weights[j], t)
                     x.t_switch = t
                     break
+        if cfg.reanchor_time > 0:
+            self._apply_reanchor(x, min(1.0, self.period / cfg.reanchor_time))
         if x.walking < 0.5 and x.stopping < 0.5 and x.swing < 0.5:
             # Standing: regulate to the middle of the soles.
             x[_C] = self._feet_centre(x)
