@@ -16,12 +16,17 @@ def _walk(vx=0.0, vy=0.0, yaw_rate=0.0, duration=8.0, *extra):
         progress=False)
 
 
-def test_sideward_walk_follows_vy_within_15_percent():
+@pytest.fixture(scope="module")
+def sideward():
+    return _walk(vy=0.05)
+
+
+def test_sideward_walk_follows_vy_within_15_percent(sideward):
     """vy 0.05 from standing: the landing leads by vy T / 2, so the re-centring of c at each
     touchdown takes nothing back. Measured (8 s, strides of the last 60 %): 0.96 of the command,
     the soles 4.0 mm apart at the closest; the first release's stepping (307b86c, same metric)
     kept half of c's drift: 0.51."""
-    m = _walk(vy=0.05).metrics
+    m = sideward.metrics
     assert not m["fell"]
     assert m["sideward_tracking_ratio"] == pytest.approx(1.0, abs=0.15)
     assert abs(m["mean_forward_velocity_mps"]) < 0.005
@@ -56,3 +61,23 @@ def test_a_command_beyond_the_reach_is_clipped_and_says_so():
     assert m["command_clipped_axes"] == "vx"
     assert m["command_clipped_fraction"] == pytest.approx((4.0 - 1.5) / 4.0, abs=0.01)
     assert m["commanded_forward_velocity_mps"] == pytest.approx(0.2)  # the ratio is of the asked
+
+
+def test_the_sideward_reach_is_not_the_legs_kinematic_reach(sideward):
+    """Issue 13 asks for a lateral reach from the model (hip abduction -30..90 deg, ankle roll
+    -90..20 deg). The widest stance the stepping lands at vy 0.05 (sole centres, laterally) is
+    0.137 m (measured here); the model stands with flat soles 0.30 m apart and the COM up to
+    0.283 m (SNOPT, torso upright, COM over the support; 0.293 at 0.084 m). So the legs reach
+    twice as wide as the stepping asks: the sideward reach 0.06 m/s is the measured dynamic
+    one (docs/walking.md), not a kinematic limit."""
+    from pydrake.math import RigidTransform
+
+    from drake_limit_walk.ik.posture import FindComHeightLimits
+    from drake_limit_walk.robot.plant import MakeMightyPlant
+
+    feet = sideward.logs["foot_targets"].reshape(-1, 2, 6)
+    widest = float(np.max(feet[:, 0, 1] - feet[:, 1, 1]))  # heading 0: y is lateral
+    assert 0.12 < widest < 0.16  # measured 0.137 m (sole frames; their centres share the offset)
+    soles = {"left": RigidTransform([0, 0.15, 0]), "right": RigidTransform([0, -0.15, 0])}
+    _, (z_max, _) = FindComHeightLimits(MakeMightyPlant(), sole_poses=soles)
+    assert z_max > 0.28  # refz 0.30 asks for what the legs give at 0.084 m too (0.293)

@@ -19,9 +19,12 @@ def test_the_paper_preset_is_the_paper_method_alone():
     assert (w.ik.priority, w.ik.foot_task) == ("multiplier", "corners")
     assert w.controller.swing_foot_weight == 1.0 and w.controller.contact_ramp is False  # every corner high
     assert w.stabilizer.enabled is False  # ours
+    assert w.controller.reanchor_time == 0.0 and w.controller.max_height_error == 0.0  # ours
+    assert w.command_limits.enabled is False  # ours
     # The package defaults carry the additions the paper setting removes.
     d = load_scenario("walk_forward").walking
     assert d.ik.com_horizontal_multiplier and d.controller.swing_foot_weight < 1 and d.stabilizer.enabled
+    assert d.controller.reanchor_time > 0 and d.controller.max_height_error > 0 and d.command_limits.enabled
 
 
 def test_a_preset_comes_first_in_a_file_and_in_place_on_the_command_line():
