@@ -42,21 +42,21 @@ def test_limit_clips_at_the_reach_and_ramps_at_the_rate():
     assert applied.tolist() == [0.0, 0.0, 0.0] and reason.tolist() == [PASSED] * 3
 
 
-def test_backward_walking_and_turning_share_a_reach():
-    """With vx < 0: |vx| / 0.15 + |yaw| / 0.75 <= 1 along the asked direction (measured: backward
-    0.11-0.12 m/s turning at 0.3 rad/s fell, 0.10 walked); forward turning is not coupled, and
-    (-0.12, 0.15) is on the line, so it passes."""
+def test_walking_and_turning_share_a_reach():
+    """|vx| / 0.15 + |yaw| / 0.75 <= 1 along the asked direction (measured: (+-0.12, 0.3) fell
+    after 5-11 s with the ZMP outside S on 2-7 % of ticks, (-0.10, 0.3) walked); (0.12, 0.15) is
+    on the line and (0.08, 0.3) inside, so they pass."""
     reach, step = np.array([0.15, 0.06, 0.3]), np.full(3, 1.0)
-    for yaw in (0.3, -0.3):
-        asked = np.array([-0.12, 0.0, yaw])
+    for vx, yaw in ((-0.12, 0.3), (-0.12, -0.3), (0.12, 0.3), (0.1, -0.3)):
+        asked = np.array([vx, 0.0, yaw])
         applied, reason = limit(asked, asked, reach, step, 0.75)
-        assert -applied[0] / 0.15 + abs(applied[2]) / 0.75 == pytest.approx(1.0, abs=1e-12)
-        assert applied[2] / applied[0] == pytest.approx(yaw / -0.12, abs=1e-12)
+        assert abs(applied[0]) / 0.15 + abs(applied[2]) / 0.75 == pytest.approx(1.0, abs=1e-12)
+        assert applied[2] / applied[0] == pytest.approx(yaw / vx, abs=1e-12)
         assert reason.tolist() == [CLIPPED, PASSED, CLIPPED]
-    for asked in ([0.12, 0.0, 0.3], [-0.12, 0.0, 0.15], [-0.08, 0.0, 0.3]):
+    for asked in ([0.12, 0.0, 0.15], [-0.12, 0.0, -0.15], [0.08, 0.0, 0.3], [0.0, 0.0, 0.3]):
         applied, reason = limit(np.array(asked), np.array(asked), reach, step, 0.75)
         assert applied.tolist() == pytest.approx(asked, abs=1e-15) and reason.tolist() == [PASSED] * 3
-    assert CommandLimiterConfig().backward_turn_yaw_rate == 0.75
+    assert CommandLimiterConfig().turn_yaw_rate == 0.75
 
 
 def test_block_ramps_in_time_and_passes_refz():

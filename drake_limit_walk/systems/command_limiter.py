@@ -8,7 +8,7 @@ Ours, beyond the paper (its commands were gentle steps; the paper preset leaves 
 Two limits per velocity axis (heading frame):
 
 - **reach**: |v| <= the largest speed the stepping can follow on this robot, with two shared
-  reaches (vx with vy; backward vx with the yaw rate) (reason 1, "clipped": the user asked for
+  reaches (vx with vy; vx with the yaw rate) (reason 1, "clipped": the user asked for
   more than the robot can do);
 - **rate**: the applied command moves towards the clipped one by at most the axis' acceleration x
   period per tick (reason 2, "ramping"); a stop (all three asked 0) passes at once, the
@@ -46,14 +46,15 @@ class CommandLimiterConfig:
     max_forward_speed: float = 0.15
     max_sideward_speed: float = 0.06
     max_yaw_rate: float = 0.3
-    # Backward walking and turning share a reach: with vx < 0, |vx| / max_forward_speed +
-    # |yaw rate| / backward_turn_yaw_rate <= 1 (scaled along the asked direction) [rad/s]. Measured
-    # (physics, 10 s, re-anchoring on): backward 0.11-0.12 m/s turning left at 0.3 rad/s fell at
-    # 5.3-9.6 s at refz 0.30 and 0.25, (-0.12, 0.25) at 8.5 s at 0.30; (-0.10, 0.3) walks at both.
-    # 0.75 keeps |vx| <= 0.09 at 0.3 rad/s and passes (-0.12, 0.15), which walks. (Turning right
-    # walked at -0.12 x 0.3: the share is symmetric, so it also clips there. Forward turning walks
-    # at 0.12 x 0.3 and is not coupled.)
-    backward_turn_yaw_rate: float = 0.75
+    # Walking and turning share a reach: |vx| / max_forward_speed + |yaw rate| / turn_yaw_rate
+    # <= 1 (scaled along the asked direction) [rad/s]. Measured (physics, re-anchoring on): the
+    # only commands of the direction grids whose ZMP left S on more than 0.3 % of ticks were
+    # |vx| at the forward reach with |yaw| 0.3 (1.8-7 %), and those fall: (0.12, 0.3) at 10.5 and
+    # 10.9 s in 15 s runs at refz 0.30 and 0.25, (0.1, +-0.3) crouched (refz 0.20) at 9.8-10.3 s
+    # (without re-anchoring at 11.6-12.2 s), backward 0.11-0.12 turning left at 0.3 at 5.3-9.6 s;
+    # (-0.10, 0.3), (0.1, 0.15) and (0.05, 0.3) crouched walk 15 s with the ZMP in S. 0.75 keeps
+    # |vx| <= 0.09 at 0.3 rad/s and passes (0.12, 0.15) and (0.08, 0.3).
+    turn_yaw_rate: float = 0.75
     # Fastest change of vx and of vy [m/s^2] and of the yaw rate [rad/s^2].
     max_forward_acceleration: float = 0.1
     max_sideward_acceleration: float = 0.3
@@ -78,7 +79,7 @@ class CommandLimiterConfig:
 
 
 def limit(asked: np.ndarray, previous: np.ndarray, reach: np.ndarray, rate_step: np.ndarray,
-          backward_turn_yaw_rate: float = math.inf) -> tuple[np.ndarray, np.ndarray]:
+          turn_yaw_rate: float = math.inf) -> tuple[np.ndarray, np.ndarray]:
     """(applied velocities, reason codes) for the asked [vx, vy, yaw_rate] after ``previous``.
 
     A stop (all three asked exactly 0) passes at once: the controller has its own stopping law
@@ -94,10 +95,9 @@ def limit(asked: np.ndarray, previous: np.ndarray, reach: np.ndarray, rate_step:
     share = abs(clipped[0]) / reach[0] + abs(clipped[1]) / reach[1]
     if share > 1.0:
         clipped[:2] /= share
-    if clipped[0] < 0:
-        share = -clipped[0] / reach[0] + abs(clipped[2]) / backward_turn_yaw_rate
-        if share > 1.0:
-            clipped[[0, 2]] /= share
+    share = abs(clipped[0]) / reach[0] + abs(clipped[2]) / turn_yaw_rate
+    if share > 1.0:
+        clipped[[0, 2]] /= share
     applied = previous + np.clip(clipped - previous, -rate_step, rate_step)
     reason = np.where(np.abs(applied - clipped) > 1e-12, RAMPING,
                       np.where(np.abs(clipped - asked) > 1e-12, CLIPPED, PASSED))
@@ -155,7 +155,7 @@ class CommandLimiter(LeafSystem):
             raise ValueError(f"walking_command={asked.tolist()} must be finite")
         previous = context.get_discrete_state(self._state).value()
         applied, reason = limit(asked[:3], previous, self._reach, self._step,
-                                self.config.backward_turn_yaw_rate)
+                                self.config.turn_yaw_rate)
         value.set_value(np.concatenate([applied, asked[3:], reason]))
 
     def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
