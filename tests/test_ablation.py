@@ -2,11 +2,14 @@
 picture and per-technique effects; the outcome classes on the measured numbers."""
 
 import pandas as pd
+import pytest
 
 from drake_limit_walk.experiments.ablation import OUTCOMES, WIND_UP_GAP, outcome
 from drake_limit_walk.experiments.cli import main
 
 
+@pytest.mark.physics
+@pytest.mark.slow  # a product command's many runs: Python 3.11 only in CI (.ci/run)
 def test_the_quick_ablation_measures_what_the_bounded_integrator_and_the_mitigation_buy(tmp_path, capsys):
     """stand_limit (refz 0.30, out of reach) for 1.5 s with the gap mitigation, naive vs bounded,
     in the paper setting and in physics (4 cells). Measured: the naive reference winds up to

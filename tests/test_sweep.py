@@ -144,17 +144,19 @@ FAULTS = """
 name: faults
 base: walk_forward
 set: [record.replay=false, "disturbances=[{start: 0.1, duration: 0.05, magnitude: 1.0}]"]
-timeout_s: 12
+timeout_s: 30
 axes:
-  duration: [0.2, 0.25, 60.0]
+  duration: [0.2, 0.25, 600.0]
   disturbances[0].body: [body, nose]
 """
 
 
 @pytest.mark.physics
+@pytest.mark.slow  # a product command's many runs: Python 3.11 only in CI (.ci/run)
 def test_a_raising_a_hanging_and_an_interrupted_point_lose_nothing(tmp_path):
-    """6 points: 'nose' is no body of the robot (the worker raises at build), 60 s of simulation
-    cannot finish in timeout_s = 12 s (killed), the rest are short. The first run is killed
+    """6 points: 'nose' is no body of the robot (the worker raises at build), 600 s of simulation
+    cannot finish in timeout_s = 30 s (killed), the rest are short (~4 s alone; a CI machine
+    running both suites beside the sweep's two points took > 12 s for one, hence 30 s). The first run is killed
     (SIGKILL, no clean-up) once a point is recorded; the second finishes the rest; the third
     runs nothing. Rows recorded before the kill are read back, not recomputed."""
     spec_path = _spec(tmp_path, FAULTS)
@@ -171,9 +173,14 @@ def test_a_raising_a_hanging_and_an_interrupted_point_lose_nothing(tmp_path):
     first = [json.loads(line) for line in log.read_text().splitlines()]
     assert 1 <= len(first) < 6
     spec = parse_sweep(FAULTS)
+    # What a point killed while writing its folder leaves (results.write_folder's temporary).
+    for p in expand(spec):
+        if p.id not in {f["point"] for f in first}:
+            (out / "runs" / f".{p.index:04d}-{p.id}.tmp-killed").mkdir(parents=True)
     second = run_sweep(spec, out, engine=LocalEngine(2), progress=False, keep_runs=True)
     assert second.reused == len(first) and second.ran == 6 - len(first)
-    # --keep-runs: a results folder per point run now and finished (the others have none).
+    # --keep-runs: a results folder per point run now and finished (the others have none, and
+    # no temporary folder is left).
     kept = {p.name.split("-", 1)[1] for p in (out / "runs").iterdir()} if (out / "runs").exists() else set()
     ran_ok = {r["point"] for r in second.table.to_dict("records")
               if r["status"] == "ok" and r["point"] not in {f["point"] for f in first}}
@@ -185,20 +192,21 @@ def test_a_raising_a_hanging_and_an_interrupted_point_lose_nothing(tmp_path):
         kept = second.table[second.table["point"] == row["point"]].iloc[0]
         assert kept["started_at"] == row["started_at"]
         assert kept["point_wall_time_s"] == row["point_wall_time_s"]
-    for duration in (0.2, 0.25, 60.0):
+    for duration in (0.2, 0.25, 600.0):
         nose = table.loc[(duration, "nose")]
         assert nose["status"] == "failed"
         assert "'nose' is not a body of the robot" in nose["error"]
     assert (table.loc[(0.2, "body"), "status"], table.loc[(0.25, "body"), "status"]) == ("ok", "ok")
     assert table.loc[(0.2, "body"), "push_peak_force_n"] == pytest.approx(1.0)
-    slow = table.loc[(60.0, "body")]
-    assert slow["status"] == "timeout" and "timeout_s=12" in slow["error"]
+    slow = table.loc[(600.0, "body")]
+    assert slow["status"] == "timeout" and "timeout_s=30" in slow["error"]
     third = run_sweep(spec, out, engine=LocalEngine(2), progress=False)
     assert third.ran == 0 and third.reused == 6
     pd.testing.assert_frame_equal(third.table, second.table)
 
 
 @pytest.mark.physics
+@pytest.mark.slow  # a product command's many runs: Python 3.11 only in CI (.ci/run)
 def test_the_quick_envelope_from_the_command_line_writes_table_maps_and_summary(tmp_path, capsys):
     out = tmp_path / "envelope"
     assert main(["sweep", "envelope", "--quick", "--out", str(out), "--jobs", "2", "--no-progress"]) == 0

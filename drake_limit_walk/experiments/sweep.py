@@ -30,6 +30,7 @@ import itertools
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 import threading
@@ -375,6 +376,7 @@ def run_task(task: dict) -> dict:
     """
     started = time.time()
     t0 = time.perf_counter()
+    _remove_partial_results(task["keep_dir"])  # left by an interrupted sweep
     env = {**os.environ, **PINNED_THREADS}
     proc = subprocess.Popen([sys.executable, "-m", "drake_limit_walk.experiments.sweep_point"],
                             stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
@@ -401,11 +403,24 @@ def run_task(task: dict) -> dict:
     finally:
         with _LIVE_LOCK:
             _LIVE.discard(proc)
+    if status != "ok":  # a point killed while writing its folder leaves the temporary one
+        _remove_partial_results(task["keep_dir"])
     row = {"point": task["point"], "index": task["index"], "seed": task["seed"], **task["axes"],
            "status": status, "error": error, "started_at": started,
            "point_wall_time_s": time.perf_counter() - t0}
     row.update({k: metrics.get(k) for k in METRIC_KEYS})
     return row
+
+
+def _remove_partial_results(keep_dir: str | None) -> None:
+    """Removes the temporary folders a killed point left beside its results folder
+    (`results.write_folder` writes ``.<name>.tmp-*`` and renames it only when complete)."""
+    if keep_dir is None:
+        return
+    keep = Path(keep_dir)
+    if keep.parent.is_dir():
+        for tmp in keep.parent.glob(f".{keep.name}.tmp-*"):
+            shutil.rmtree(tmp, ignore_errors=True)
 
 
 def kill_running_points() -> None:
