@@ -179,6 +179,7 @@ class PrioritizedIkSolver:
         self._acc_limit = np.array(limits, float)
         self._acc_foot = np.array(foot_of, dtype=int)
         self._row_weight_cache = None
+        self._eye = np.eye(self.n_var)
 
     # ----------------------------------------------------------------------------------
     def default_positions(self) -> np.ndarray:
@@ -236,7 +237,7 @@ class PrioritizedIkSolver:
 
     def row_weights(self, task_weights: np.ndarray) -> np.ndarray:
         """Per-row weights from the five task weights (cached for the last weights seen)."""
-        key = tuple(float(x) for x in task_weights)
+        key = tuple(np.asarray(task_weights, float).tolist())
         if self._row_weight_cache is not None and self._row_weight_cache[0] == key:
             return self._row_weight_cache[1]
         out = np.concatenate([t.row_weights(task_weights[t.weight_index]) for t in self.tasks])
@@ -317,7 +318,7 @@ class PrioritizedIkSolver:
         """
         cfg = self.config
         weights = cfg.default_weights() if task_weights is None else np.asarray(task_weights, float)
-        if weights.shape != (5,) or not np.all(np.isfinite(weights)) or np.any(weights < 0):
+        if weights.shape != (5,) or not all(math.isfinite(x) and x >= 0 for x in weights.tolist()):
             raise ValueError(f"task_weights={weights!r} must be 5 finite numbers >= 0 ({TASKS})")
         n_iter = cfg.max_iterations if max_iterations is None else max_iterations
         q = self.sanitize(q0)
@@ -361,7 +362,7 @@ class PrioritizedIkSolver:
         e = self._errors(q)
         e_eff, E = effective(e)
         iterations = 0
-        eye = np.eye(self.n_var)
+        eye = self._eye  # read only
         for iterations in range(1, n_iter + 1):
             if E < cfg.energy_tolerance:
                 iterations -= 1

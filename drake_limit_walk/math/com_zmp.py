@@ -78,21 +78,25 @@ def com_acceleration(p: np.ndarray, zmp: np.ndarray, fz: float, mass: float,
 # Support polygon
 def convex_hull(points: np.ndarray) -> np.ndarray:
     """Counter-clockwise convex hull of 2-D points (Andrew's monotone chain); (k, 2)."""
-    pts = sorted({(float(p[0]), float(p[1])) for p in points})
+    pts = sorted({(p[0], p[1]) for p in np.asarray(points, float).tolist()})
     if len(pts) <= 2:
         return np.array(pts).reshape(-1, 2)
-
-    def cross(o, a, b):
-        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
-
+    # The turn test, cross(o, a, b) = (a - o) x (b - o) <= 1e-15, is written out in both chains
+    # (this runs 2-3 times a control tick).
     lower: list = []
     for p in pts:
-        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 1e-15:
+        while len(lower) >= 2:
+            (ox, oy), (ax, ay) = lower[-2], lower[-1]
+            if (ax - ox) * (p[1] - oy) - (ay - oy) * (p[0] - ox) > 1e-15:
+                break
             lower.pop()
         lower.append(p)
     upper: list = []
     for p in reversed(pts):
-        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 1e-15:
+        while len(upper) >= 2:
+            (ox, oy), (ax, ay) = upper[-2], upper[-1]
+            if (ax - ox) * (p[1] - oy) - (ay - oy) * (p[0] - ox) > 1e-15:
+                break
             upper.pop()
         upper.append(p)
     return np.array(lower[:-1] + upper[:-1])
@@ -112,9 +116,11 @@ def inside_polygon(point: np.ndarray, hull: np.ndarray, tol: float = 1e-12) -> b
         return False
     if n < 3:
         return bool(np.linalg.norm(project_to_polygon(point, hull) - point) <= tol)
+    px, py = float(point[0]), float(point[1])
+    h = hull.tolist()  # Python floats: the same arithmetic, without numpy's per-item cost
     for i in range(n):
-        a, b = hull[i], hull[(i + 1) % n]
-        if (b[0] - a[0]) * (point[1] - a[1]) - (b[1] - a[1]) * (point[0] - a[0]) < -tol:
+        (ax, ay), (bx, by) = h[i], h[(i + 1) % n]
+        if (bx - ax) * (py - ay) - (by - ay) * (px - ax) < -tol:
             return False
     return True
 

@@ -408,7 +408,8 @@ class WalkingController(LeafSystem):
         cfg = self.config
         x = SteppingState(x)
         vx, vy, yaw_rate, refz = command
-        if not (np.all(np.isfinite(command)) and refz > 0):
+        if not (math.isfinite(vx) and math.isfinite(vy) and math.isfinite(yaw_rate)
+                and math.isfinite(refz) and refz > 0):
             raise ValueError(f"walking_command={command.tolist()}: must be finite with refz > 0")
         commanded = abs(vx) > 1e-9 or abs(vy) > 1e-9 or abs(yaw_rate) > 1e-9
         stopping = not commanded and x.stopping > 0.5
@@ -442,7 +443,8 @@ class WalkingController(LeafSystem):
         hull = com_zmp.convex_hull(pts)
         zmp_xy = com_zmp.project_to_polygon(designed[:2], hull)
         outside = bool(np.linalg.norm(zmp_xy - designed[:2]) > 1e-9) or not contact.any()
-        bounds = np.array([pts[:, 0].min(), pts[:, 0].max(), pts[:, 1].min(), pts[:, 1].max()])
+        xs, ys = pts[:, 0].tolist(), pts[:, 1].tolist()
+        bounds = np.array([min(xs), max(xs), min(ys), max(ys)])
         # Stepping: the phase of single support from the lateral state (heading frame).
         omega = zeta * math.sqrt(cfg.q_y1 * cfg.q_y2)
         u = y_zmp - c_H[1]
@@ -456,23 +458,17 @@ class WalkingController(LeafSystem):
             # Offset of this foot's inner edge from the lateral centre, positive.
             u_in = side * (feet_H_y[i] - c_H[1]) - self.sole_half_width
             phase_info[side] = com_zmp.step_phase(u, w, max(u_in, 1e-4), side)
-        plan = ControllerPlan(
-            fz=fz, zeta=zeta, designed_zmp=designed, zmp=np.array([*zmp_xy, z_ground]),
-            outside=outside, bounds=bounds, walking=walking, eta=eta, phase_info=phase_info,
-            omega=omega, R=R, p_H=p_H, v_H=v_H, c_H=c_H,
-            command=np.array([vx, vy, yaw_rate, refz]), commanded=commanded, stopping=stopping,
-            corners=corners)
         # Foot targets: landed feet, and the swing foot along its profile. The swing uses the
         # phase and the landing target of the state (advanced once per tick by next_state); the
         # estimates here feed that update.
         phase = x.phase
+        landing_estimate = None
         if swinging:
             info = phase_info[support]
             t_rem = info[1] / omega if info is not None else 0.0
-            plan.landing_estimate = self._landing_target(
+            landing_estimate = self._landing_target(
                 x, support, p_H, v_H, c_H, zeta, t_rem, vy if walking else 0.0,
                 yaw_rate if walking else 0.0, R, t)
-        plan.phase = phase
         poses = np.zeros((2, 6))
         for i in range(2):
             poses[i] = [feet[i, 0], feet[i, 1], feet[i, 2], 0.0, 0.0, feet[i, 3]]
@@ -489,8 +485,6 @@ class WalkingController(LeafSystem):
                 z0 = feet[j, 2]
                 z += z0 + (self._landing_z(x.t_switch) - z0) * fh
             poses[j] = [xy[0], xy[1], z, 0.0, 0.0, yaw]
-        plan.feet = poses.reshape(-1)
-        plan.torso = np.array([0.0, 0.0, psi])
         weights = np.zeros(2)
         for i in range(2):
             stance = not (swinging and i == (0 if support == -1 else 1))
@@ -498,10 +492,16 @@ class WalkingController(LeafSystem):
             w_from, t_switch = getattr(x, _RAMP_WEIGHT[i]), getattr(x, _RAMP_TIME[i])
             duration = cfg.contact_ramp_duration if cfg.contact_ramp else 0.0
             weights[i] = ramp(w_from, target, t - t_switch, duration) if t_switch > -1e9 else target
-        plan.weights = weights
-        plan.stepping = np.array([support, float(swinging), phase, x.steps, psi,
-                                     x.c_x, x.c_y, float(walking)])
-        return plan
+        # Every field given (no default factories run: this is evaluated 2-3 times a tick).
+        return ControllerPlan(
+            fz=fz, zeta=zeta, designed_zmp=designed, zmp=np.array([*zmp_xy, z_ground]),
+            outside=outside, bounds=bounds, walking=walking, commanded=commanded, stopping=stopping,
+            eta=eta, phase_info=phase_info, omega=omega, R=R, p_H=p_H, v_H=v_H, c_H=c_H,
+            command=np.array([vx, vy, yaw_rate, refz]), landing_estimate=landing_estimate,
+            phase=phase, feet=poses.reshape(-1), torso=np.array([0.0, 0.0, psi]), weights=weights,
+            stepping=np.array([support, float(swinging), phase, x.steps, psi, x.c_x, x.c_y,
+                               float(walking)]),
+            corners=corners)
 
     def stance_width(self, vy: float, zeta: float) -> float:
         """Lateral distance between the sole centres the stepping aims at, for a sideward speed
@@ -526,7 +526,7 @@ class WalkingController(LeafSystem):
         i_sup = 0 if support == 1 else 1
         sup = x[_FOOT[i_sup]]
         sup_H = R.T @ (sup[:2] + _rot(sup[3]) @ self.sole_center)
-        x_star = float(np.clip(x_star, sup_H[0] - cfg.max_step_length, sup_H[0] + cfg.max_step_length))
+        x_star = float(min(max(x_star, sup_H[0] - cfg.max_step_length), sup_H[0] + cfg.max_step_length))
         # Lateral: the swing foot lands on its side of the centre, where the centre will be, and
         # at least min_foot_separation from the support foot (side -support).
         # Sideward [choice, ours]: each touchdown re-centres c between the feet, and the support
