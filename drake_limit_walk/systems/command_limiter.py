@@ -92,16 +92,23 @@ def limit(asked: np.ndarray, previous: np.ndarray, reach: np.ndarray, rate_step:
     # asked direction. Measured at refz 0.30 (physics, 10 s): on the ellipse of the two reaches
     # six of the grid's combined corners fell (2.1-9.3 s); clipped to this line five of the six
     # walked (tracking 0.92-0.99 of the clipped command), (-0.073, 0.031) fell at 8.7 s.
-    share = abs(clipped[0]) / reach[0] + abs(clipped[1]) / reach[1]
-    if share > 1.0:
-        clipped[:2] /= share
-    share = abs(clipped[0]) / reach[0] + abs(clipped[2]) / turn_yaw_rate
-    if share > 1.0:
-        clipped[[0, 2]] /= share
+    _share_reach(clipped, 1, reach[0], reach[1])
+    # vx and the yaw rate share it too (|vx| / reach_x + |yaw| / turn_yaw_rate <= 1): measured
+    # in 15 s runs, (0.12, 0.3) fell at 10.5-10.9 s, crouched (0.1, +-0.3) at 9.8-10.3 s; clipped
+    # to (0.10, 0.25) they walk (docs/walking.md).
+    _share_reach(clipped, 2, reach[0], turn_yaw_rate)
     applied = previous + np.clip(clipped - previous, -rate_step, rate_step)
     reason = np.where(np.abs(applied - clipped) > 1e-12, RAMPING,
                       np.where(np.abs(clipped - asked) > 1e-12, CLIPPED, PASSED))
     return applied, reason.astype(float)
+
+
+def _share_reach(v: np.ndarray, axis: int, reach_x: float, reach_axis: float) -> None:
+    """Scales v[0] and v[axis] (in place) onto |v_0| / reach_x + |v_axis| / reach_axis <= 1,
+    along the direction they point in."""
+    share = abs(v[0]) / reach_x + abs(v[axis]) / reach_axis
+    if share > 1.0:
+        v[[0, axis]] /= share
 
 
 def reach_messages(schedule, config: CommandLimiterConfig) -> list[str]:
