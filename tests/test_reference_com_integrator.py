@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from drake_limit_walk.math.com_zmp import com_acceleration
+from drake_limit_walk.math.com_zmp import GRAVITY, com_acceleration, vertical_force
 from drake_limit_walk.systems.reference_com_integrator import ReferenceComIntegrator
 
 M, DT = 5.531, 0.005
@@ -55,6 +55,33 @@ def test_bounded_stays_at_the_limit_naive_winds_up():
         else:
             t = 100 * DT
             assert state[2] - p[2] == pytest.approx(a[2] * t * (t + DT) / 2, rel=1e-9)
+
+
+def test_bounded_turns_a_steady_tracking_offset_into_a_height_error_naive_absorbs_it():
+    """The IK's achieved COM sits a steady e = 5.8 um above its target (measured in physics at
+    refz 0.28, docs/sweeps.md); closed here with the vertical law (eq. 6) on the actual height,
+    10 s. Naive: its own state absorbs the offset and the actual COM settles at refz. Bounded:
+    the offset returns every tick after the restart, so the law must ask a = -e / dt^2, which it
+    gives only at z - refz = e / (dt^2 g / refz) = 6.6 mm (measured in physics: 6.6 mm).
+    Tolerances: 10 um for naive (the offset's size), 2 % for the bounded error (the law's
+    damping term is zero only at rest)."""
+    refz, e = 0.28, 5.8e-6
+    zmp = np.zeros(3)
+    predicted = e / (DT**2 * GRAVITY / refz)
+    assert predicted == pytest.approx(0.0066, abs=1e-4)
+    for mode in ("naive", "bounded"):
+        dut = _dut(mode)
+        state = np.array([0.0, 0.0, refz, 0.0, 0.0, 0.0])
+        p_prev = p = state[:3] + [0.0, 0.0, e]
+        for _ in range(2000):
+            v = (p - p_prev) / DT
+            fz = vertical_force(M, p[2], v[2], refz)
+            state = _update(dut, state, p, v, zmp, fz)
+            p_prev, p = p, state[:3] + [0.0, 0.0, e]  # the IK meets its target but for e
+        if mode == "naive":
+            assert abs(p[2] - refz) < 1e-5
+        else:
+            assert p[2] - refz == pytest.approx(predicted, rel=0.02)
 
 
 def test_outputs_read_state_only():
