@@ -12,6 +12,7 @@ from drake_limit_walk.systems.command_limiter import (
     CommandLimiter,
     CommandLimiterConfig,
     limit,
+    reach_messages,
 )
 from drake_limit_walk.walking_diagram import MakeWalkingDiagram
 
@@ -57,6 +58,22 @@ def test_walking_and_turning_share_a_reach():
         applied, reason = limit(np.array(asked), np.array(asked), reach, step, 0.75)
         assert applied.tolist() == pytest.approx(asked, abs=1e-15) and reason.tolist() == [PASSED] * 3
     assert CommandLimiterConfig().turn_yaw_rate == 0.75
+
+
+def test_the_build_time_warning_names_every_axis_the_reach_clips_shared_ones_too():
+    """One line per segment and clipped axis with what the controller follows: a per-axis clip
+    (vx 0.2 -> 0.15), the walk-turn share ((0.12, 0.3) -> (0.1, 0.25), neither above its own
+    reach), and nothing for a command inside every reach."""
+    schedule = load_scenario("walk_forward", [
+        "walking.schedule=[{start: 0.0, vx: 0.2}, {start: 1.0, vx: 0.12, yaw_rate: 0.3},"
+        " {start: 2.0, vx: 0.1, yaw_rate: 0.2}]"]).walking.schedule
+    lines = reach_messages(schedule, CommandLimiterConfig())
+    assert len(lines) == 3, lines
+    assert lines[0].startswith("walking.schedule[0].vx=0.2 is beyond the robot's reach 0.15 m/s (")
+    assert lines[0].endswith("the controller follows 0.15")
+    assert lines[1].startswith("walking.schedule[1].vx=0.12 ") and "shared" in lines[1]
+    assert lines[1].endswith("follows 0.1")
+    assert lines[2].startswith("walking.schedule[1].yaw_rate=0.3 ") and lines[2].endswith("follows 0.25")
 
 
 def test_block_ramps_in_time_and_passes_refz():

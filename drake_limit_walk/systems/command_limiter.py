@@ -112,16 +112,21 @@ def _share_reach(v: np.ndarray, axis: int, reach_x: float, reach_axis: float) ->
 
 
 def reach_messages(schedule, config: CommandLimiterConfig) -> list[str]:
-    """One line per schedule segment and axis asking for more than the reach (for the log)."""
+    """One line per schedule segment and axis the reach clips (for the log): the per-axis reach
+    and the shared ones, as `limit` applies them (what the controller follows once ramped)."""
     out = []
+    reach = config.reach()
     for i, segment in enumerate(schedule):
-        for axis, reach in zip(AXES, config.reach()):
-            asked = getattr(segment, axis)
-            if abs(asked) > reach:
-                unit = "rad/s" if axis == "yaw_rate" else "m/s"
-                out.append(f"walking.schedule[{i}].{axis}={asked!r} is beyond the robot's reach "
-                           f"{reach} {unit} (walking.command_limits): the controller follows "
-                           f"{float(np.copysign(reach, asked))!r}")
+        asked = np.array([getattr(segment, axis) for axis in AXES], float)
+        followed, _ = limit(asked, asked, reach, np.full(3, np.inf), config.turn_yaw_rate)
+        for k, axis in enumerate(AXES):
+            if abs(followed[k] - asked[k]) <= 1e-12:
+                continue
+            unit = "rad/s" if axis == "yaw_rate" else "m/s"
+            shared = "" if abs(asked[k]) > reach[k] else ", shared with the other axes"
+            out.append(f"walking.schedule[{i}].{axis}={float(asked[k])!r} is beyond the robot's reach "
+                       f"{reach[k]} {unit}{shared} (walking.command_limits): the controller follows "
+                       f"{followed[k]:.6g}")
     return out
 
 
