@@ -12,7 +12,7 @@ from drake_limit_walk.ik.posture import (
     default_sole_poses,
     support_center,
 )
-from drake_limit_walk.ik.solver import IkConfig, IkTargets, PrioritizedIkSolver, rotation_error
+from drake_limit_walk.ik.solver import IkConfig, IkTargets, PrioritizedIkSolver, _spd_solve, rotation_error
 
 
 @pytest.fixture(scope="module")
@@ -322,3 +322,16 @@ def test_bad_weights_and_config_are_clear_errors(plant, q_stand):
         IkConfig(priority="strict").validate()
     with pytest.raises(ValueError, match="ik.foot_task='pose' is not one of"):
         IkConfig(foot_task="pose").validate()
+
+
+def test_the_spd_solve_matches_lu_and_falls_back_when_not_positive_definite():
+    """The LM's Cholesky solve: on an SPD H it agrees with LU to round-off (1e-10 relative on a
+    condition number ~30); on an indefinite H (dposv reports info > 0) it returns LU's answer."""
+    rng = np.random.default_rng(5)
+    A = rng.normal(size=(30, 18))
+    H = A.T @ A + 1e-2 * np.eye(18)
+    g = rng.normal(size=18)
+    x = _spd_solve(H, g)
+    np.testing.assert_allclose(x, np.linalg.solve(H, g), rtol=1e-10, atol=1e-12)
+    indefinite = H - 2.0 * np.linalg.eigvalsh(H).max() * np.diag(np.r_[np.ones(9), np.zeros(9)])
+    np.testing.assert_allclose(_spd_solve(indefinite, g), np.linalg.solve(indefinite, g), rtol=1e-12)

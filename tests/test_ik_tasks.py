@@ -110,3 +110,18 @@ def test_bind_rejects_a_wrong_view(plant):
     solver = PrioritizedIkSolver(plant)
     with pytest.raises(ValueError, match=r"task 'com': views \(2,\), \(2, 18\) do not fit 3 rows x 18"):
         solver.tasks[2].bind(np.zeros(2), np.zeros((2, 18)))
+
+
+def test_constant_jacobians_are_written_once_and_match_drake(plant, q_bent):
+    """The torso's angular Jacobian is Drake's at any q (the quaternion floating base's first
+    three velocities are its world angular velocity), so it is written at bind and skipped in
+    the iteration; exact equality, since Drake's own Jacobian is the exact selector [I 0]."""
+    solver = PrioritizedIkSolver(plant)
+    torso, posture = solver.tasks[3], solver.tasks[4]
+    assert torso.constant_jacobian and posture.constant_jacobian
+    assert torso not in solver._varying_jacobians and posture not in solver._varying_jacobians
+    written = torso.jacobian.copy()
+    context = plant.CreateDefaultContext()
+    plant.SetPositions(context, q_bent)
+    np.testing.assert_array_equal(torso._drake_jacobian(context), written)
+    assert np.array_equal(written[:, :3], np.eye(3)) and not written[:, 3:].any()

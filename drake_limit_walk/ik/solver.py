@@ -54,6 +54,7 @@ import math
 import numpy as np
 from pydrake.math import RigidTransform
 from pydrake.multibody.plant import MultibodyPlant
+from scipy.linalg import lapack
 
 from drake_limit_walk.ik.config import (
     FOOT_TASK_MODES,
@@ -102,6 +103,22 @@ class IkResult:
     sole_tilt: np.ndarray | None
     # Multiplier mode: the accumulators after the solve [m] (zeros otherwise).
     multipliers: np.ndarray = dc.field(default_factory=lambda: np.zeros(0))
+
+
+def _spd_solve(H: np.ndarray, g: np.ndarray) -> np.ndarray:
+    """H x = g for the LM's symmetric positive definite H (J^T W J + (E + w_bar) I).
+
+    LAPACK's Cholesky solve (``dposv``, one call: ~2.6 us for 18 x 18 against ~10 us for
+    `numpy.linalg.solve`'s LU, which also pays numpy's error-state setup); it reads H's upper
+    triangle. Falls back to the LU solve if H is not numerically positive definite.
+    """
+    _, x, info = _dposv(H, g)
+    if info != 0:
+        return np.linalg.solve(H, g)
+    return x
+
+
+_dposv = lapack.dposv
 
 
 class PrioritizedIkSolver:
@@ -180,6 +197,8 @@ class PrioritizedIkSolver:
         self._acc_foot = np.array(foot_of, dtype=int)
         self._row_weight_cache = None
         self._eye = np.eye(self.n_var)
+        # The tasks whose Jacobian depends on q (the others wrote theirs at bind).
+        self._varying_jacobians = [t for t in self.tasks if not t.constant_jacobian]
 
     # ----------------------------------------------------------------------------------
     def default_positions(self) -> np.ndarray:
@@ -214,10 +233,10 @@ class PrioritizedIkSolver:
     def _jacobian(self) -> np.ndarray:
         """The stacked Jacobian (rows x 18) at the configuration last passed to `_errors`.
 
-        The posture rows are constant (written at bind). The buffer is reused: callers consume
-        it before the next call.
+        The constant rows (posture, torso) were written at bind. The buffer is reused: callers
+        consume it before the next call.
         """
-        for task in self.tasks[:-1]:
+        for task in self._varying_jacobians:
             task.compute_jacobian()
         return self._J
 
@@ -265,11 +284,12 @@ class PrioritizedIkSolver:
         lower = self.lower if lower is None else lower
         upper = self.upper if upper is None else upper
         q = q.copy()
-        qb, vb = self._qb, 0
-        w, v = dv[vb : vb + 3], dv[vb + 3 : vb + 6]
-        q_new = quat_multiply(quat_exp(w), q[qb : qb + 4])
-        q[qb : qb + 4] = q_new / math.sqrt(q_new @ q_new)
-        q[qb + 4 : qb + 7] += v
+        qb = self._qb
+        step = dv[:6].tolist()  # base: angular then translational (Python floats: ~3x faster)
+        qw, qx, qy, qz = quat_multiply(quat_exp(step[:3]), q[qb : qb + 4].tolist()).tolist()
+        n = math.sqrt(qw * qw + qx * qx + qy * qy + qz * qz)
+        q[qb : qb + 4] = (qw / n, qx / n, qy / n, qz / n)
+        q[qb + 4 : qb + 7] += step[3:]
         q[self._leg_q] = np.minimum(np.maximum(q[self._leg_q] + dv[6:], lower), upper)
         return q
 
@@ -380,7 +400,7 @@ class PrioritizedIkSolver:
                 # The accumulator integrates what the step left of the feet error: at a fixed
                 # point the feet error is zero and acc balances the low-priority pull.
                 acc = np.where(gains > 0, acc + gains * e[acc_rows], 0.5 * acc)
-                acc = np.clip(acc, -limit, limit)
+                np.minimum(np.maximum(acc, -limit, out=acc), limit, out=acc)
             e_eff, E_new = effective(e)
             # Converged: the step became negligible and (multiplier) the feet are met.
             feet_met = not multiplier or np.abs(e[:n_high]).max() <= cfg.foot_tolerance
@@ -427,10 +447,10 @@ class PrioritizedIkSolver:
     def _solve_free(self, H: np.ndarray, g: np.ndarray, free: np.ndarray | None) -> np.ndarray:
         """H dv = g over the free variables (None: all), the others zero."""
         if free is None:
-            return np.linalg.solve(H, g)
+            return _spd_solve(H, g)
         dv = np.zeros(self.n_var)
         idx = np.flatnonzero(free)
-        dv[idx] = np.linalg.solve(H[np.ix_(idx, idx)], g[idx])
+        dv[idx] = _spd_solve(H.take(idx, 0).take(idx, 1), g[idx])
         return dv
 
     def _solve_with_limits(
@@ -441,22 +461,22 @@ class PrioritizedIkSolver:
         Returns:
             (dv, the free-variable mask; None when every variable is free).
         """
-        dv = np.linalg.solve(H, g)
+        dv = _spd_solve(H, g)
         q_leg = q[self._leg_q]
         at_lower = q_leg <= lower + 1e-12
         at_upper = q_leg >= upper - 1e-12
         if not (at_lower.any() or at_upper.any()):
             return dv, None
-        free = np.ones(self.n_var, dtype=bool)
+        held = np.zeros(12, dtype=bool)  # leg joints removed from the solve so far
         for _ in range(3):
-            blocked = (at_lower & (dv[6:] < 0)) | (at_upper & (dv[6:] > 0))
-            new_free = free.copy()
-            new_free[6:] &= ~blocked
-            if np.array_equal(new_free, free):
+            legs = dv[6:]
+            blocked = (at_lower & (legs < 0)) | (at_upper & (legs > 0))
+            if not (blocked & ~held).any():
                 break
-            free = new_free
+            held |= blocked
+            free = np.concatenate([np.ones(6, dtype=bool), ~held])
             dv = self._solve_free(H, g, free)
-        return dv, (None if free.all() else free)
+        return dv, (np.concatenate([np.ones(6, dtype=bool), ~held]) if held.any() else None)
 
     # ----------------------------------------------------------------------------------
     def foot_poses_from_q(self, q: np.ndarray) -> tuple[RigidTransform, RigidTransform]:

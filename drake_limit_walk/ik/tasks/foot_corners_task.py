@@ -39,6 +39,9 @@ class FootCornersTask(Task):
         self.foot_index = foot_index
         # The sole frame, its body, and the corner positions in the sole frame (3 x 4).
         self.sole, self.body, self.p_SC = sole_geometry(plant, side)
+        # The corners as homogeneous rows (4 x 4: x, y, z, 1), so that one product with the
+        # sole's 3 x 4 pose [R p] gives the four world positions row by row (as e's rows).
+        self._corner_rows = np.vstack([self.p_SC, np.ones((1, 4))]).T.copy()
         self._world = plant.world_frame()
         self._target = np.zeros(12)
         self._R_target = np.eye(3)
@@ -49,9 +52,8 @@ class FootCornersTask(Task):
         self._target = (self._R_target @ self.p_SC + X.translation()[:, None]).T.reshape(-1)
 
     def compute_error(self) -> None:
-        X = self.plant.EvalBodyPoseInWorld(self.context, self.body)
-        p = X.rotation().matrix() @ self.p_SC + X.translation()[:, None]
-        np.subtract(self._target, p.T.reshape(-1), out=self._e)
+        X = self.plant.EvalBodyPoseInWorld(self.context, self.body).GetAsMatrix34()
+        np.subtract(self._target, (self._corner_rows @ X.T).reshape(-1), out=self._e)
 
     def compute_jacobian(self) -> None:
         J = self.plant.CalcJacobianTranslationalVelocity(

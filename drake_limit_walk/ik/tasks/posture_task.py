@@ -12,6 +12,7 @@ from drake_limit_walk.ik.tasks.task import Task
 class PostureTask(Task):
     name = "posture"
     rows = 12
+    constant_jacobian = True
 
     def __init__(self, plant, context, columns, *, leg_position_indices: np.ndarray,
                  q_nominal: np.ndarray):

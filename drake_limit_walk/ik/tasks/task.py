@@ -36,6 +36,9 @@ class Task(abc.ABC):
     rotation_rows: tuple[int, ...] = ()
     #: High-priority task (multiplier mode: accumulators on every row; convergence test).
     high_priority: bool = False
+    #: The Jacobian does not depend on q: it is written at `bind` and the solver never asks
+    #: for it again (the posture's selector; the torso's, see `TorsoTask`).
+    constant_jacobian: bool = False
 
     def __init__(self, plant: MultibodyPlant, context: Context, columns: np.ndarray):
         """
