@@ -10,6 +10,7 @@ quantities leave ~1e-9 of truncation and round-off; a wrong column or sign is O(
 import numpy as np
 import pytest
 from pydrake.math import RollPitchYaw, RotationMatrix
+from pydrake.multibody.tree import JacobianWrtVariable
 
 from drake_limit_walk.ik.config import IkConfig, IkTargets
 from drake_limit_walk.ik.posture import SolveStandingPosture
@@ -37,7 +38,7 @@ def check_task_jacobian(solver: PrioritizedIkSolver, task, q: np.ndarray, *, h=1
     """Central differences of ``task``'s error at its zero-error target vs its Jacobian."""
     targets = _self_targets(solver, q)
     task.set_target(targets)
-    solver.plant.SetPositions(task.context, q)
+    task.kinematics.set_positions(q)
     task.compute_jacobian()
     J = task.jacobian.copy()
     rng = np.random.default_rng(11)
@@ -45,18 +46,21 @@ def check_task_jacobian(solver: PrioritizedIkSolver, task, q: np.ndarray, *, h=1
         dv = rng.normal(size=solver.n_var)
         errors = []
         for sign in (+1, -1):
-            solver.plant.SetPositions(task.context, solver.apply_step(q, sign * h * dv, -np.inf * np.ones(12),
-                                                                      np.inf * np.ones(12)))
+            task.kinematics.set_positions(solver.apply_step(q, sign * h * dv, -np.inf * np.ones(12),
+                                                            np.inf * np.ones(12)))
             task.compute_error()
             errors.append(task.error.copy())
         fd = -(errors[0] - errors[1]) / (2 * h)
         np.testing.assert_allclose(fd, J @ dv, atol=atol, err_msg=f"task {task.name!r}")
 
 
+@pytest.mark.parametrize("kinematics", ["compiled", "drake"])
 @pytest.mark.parametrize("foot_task", ["corners", "attitude"])
-def test_every_task_jacobian_by_finite_differences(plant, q_bent, foot_task):
-    """Each of the five tasks (feet in the mode given) matches its finite differences."""
-    solver = PrioritizedIkSolver(plant, IkConfig(foot_task=foot_task, com_horizontal_multiplier=True))
+def test_every_task_jacobian_by_finite_differences(plant, q_bent, foot_task, kinematics):
+    """Each of the five tasks (feet in the mode given, either kinematics backend) matches its
+    finite differences."""
+    solver = PrioritizedIkSolver(plant, IkConfig(foot_task=foot_task, com_horizontal_multiplier=True,
+                                                 kinematics=kinematics))
     kinds = [type(t) for t in solver.tasks]
     foot = FootCornersTask if foot_task == "corners" else FootPoseTask
     assert kinds == [foot, foot, ComTask, TorsoTask, PostureTask]
@@ -116,12 +120,15 @@ def test_constant_jacobians_are_written_once_and_match_drake(plant, q_bent):
     """The torso's angular Jacobian is Drake's at any q (the quaternion floating base's first
     three velocities are its world angular velocity), so it is written at bind and skipped in
     the iteration; exact equality, since Drake's own Jacobian is the exact selector [I 0]."""
-    solver = PrioritizedIkSolver(plant)
-    torso, posture = solver.tasks[3], solver.tasks[4]
-    assert torso.constant_jacobian and posture.constant_jacobian
-    assert torso not in solver._varying_jacobians and posture not in solver._varying_jacobians
-    written = torso.jacobian.copy()
-    context = plant.CreateDefaultContext()
-    plant.SetPositions(context, q_bent)
-    np.testing.assert_array_equal(torso._drake_jacobian(context), written)
-    assert np.array_equal(written[:, :3], np.eye(3)) and not written[:, 3:].any()
+    for backend in ("compiled", "drake"):
+        solver = PrioritizedIkSolver(plant, IkConfig(kinematics=backend))
+        torso, posture = solver.tasks[3], solver.tasks[4]
+        assert torso.constant_jacobian and posture.constant_jacobian
+        assert torso not in solver._varying_jacobians and posture not in solver._varying_jacobians
+        written = torso.jacobian.copy()
+        context = plant.CreateDefaultContext()
+        plant.SetPositions(context, q_bent)
+        J = plant.CalcJacobianSpatialVelocity(context, JacobianWrtVariable.kV, torso.body.body_frame(),
+                                              np.zeros(3), plant.world_frame(), plant.world_frame())
+        np.testing.assert_array_equal(J[:3, torso.columns], written)
+        assert np.array_equal(written[:, :3], np.eye(3)) and not written[:, 3:].any()

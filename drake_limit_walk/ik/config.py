@@ -10,6 +10,8 @@ import numpy as np
 from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 
 PRIORITY_MODES = ("weighted", "multiplier")
+# The kinematics backends (drake_limit_walk.ik.kinematics).
+KINEMATICS_BACKENDS = ("compiled", "drake")
 FOOT_TASK_MODES = ("corners", "attitude")
 # Order of the task weights (and of the per-task residuals).
 TASKS = ("left_foot", "right_foot", "com", "torso", "posture")
@@ -23,6 +25,10 @@ class IkConfig:
     priority: str = "multiplier"
     # "corners" (four sole-corner points per foot) | "attitude" (sole position + attitude).
     foot_task: str = "corners"
+    # Where the iteration's poses, COM and Jacobians come from: "compiled" (ours: the plant's
+    # tree read once and evaluated in numba kernels, ~2.5x faster an iteration) | "drake" (the
+    # plant's own functions on a scratch context). Same numbers to round-off (1e-12, tested).
+    kinematics: str = "compiled"
     # Iterations per solve (per control tick when warm-started).
     max_iterations: int = 20
     # Stop when E < this [weighted m^2] ...
@@ -101,6 +107,8 @@ class IkConfig:
             raise ValueError(f"ik.priority={self.priority!r} is not one of {PRIORITY_MODES}")
         if self.foot_task not in FOOT_TASK_MODES:
             raise ValueError(f"ik.foot_task={self.foot_task!r} is not one of {FOOT_TASK_MODES}")
+        if self.kinematics not in KINEMATICS_BACKENDS:
+            raise ValueError(f"ik.kinematics={self.kinematics!r} is not one of {KINEMATICS_BACKENDS}")
         if not isinstance(self.max_iterations, int) or self.max_iterations < 1:
             raise ValueError(f"ik.max_iterations={self.max_iterations!r} must be an integer >= 1")
         for name in ("energy_tolerance", "step_tolerance", "posture_weight",

@@ -45,6 +45,11 @@ what makes the knee settle exactly at 0 deg under a too-high COM target.
 
 The floating base is updated on the manifold: R <- Exp(dw) R (world-frame angular step), so the
 quaternion stays unit-norm by construction (and is renormalised against round-off).
+
+Speed (ours, docs/speed.md): the kinematics come from `drake_limit_walk.ik.kinematics` (by
+default the plant's tree in numba kernels, the same numbers as Drake's to round-off), the linear
+solves are LAPACK's Cholesky (`_spd_solve`), and constant Jacobian rows (torso, posture) are
+written once at bind.
 """
 
 
@@ -63,6 +68,7 @@ from drake_limit_walk.ik.config import (
     IkConfig,
     IkTargets,
 )
+from drake_limit_walk.ik.kinematics import make_kinematics
 from drake_limit_walk.ik.tasks import (
     ComTask,
     FootCornersTask,
@@ -124,8 +130,10 @@ _dposv = lapack.dposv
 class PrioritizedIkSolver:
     """LM prioritized IK on a mighty plant (see the module docstring).
 
-    The solver keeps one scratch plant context; every evaluation overwrites all of its positions
-    first, so no state carries over between calls (the warm start is the caller's ``q0``).
+    The solver keeps one kinematics object (``kinematics``: the compiled tree or Drake's
+    functions on a scratch context, `IkConfig.kinematics`); every evaluation overwrites all of
+    its positions first, so no state carries over between calls (the warm start is the caller's
+    ``q0``).
 
     Attributes:
         tasks: the task objects in stacking order (feet, COM, torso, posture).
@@ -153,7 +161,8 @@ class PrioritizedIkSolver:
         self.lower = np.array([j.position_lower_limits()[0] for j in leg_joints])
         self.upper = np.array([j.position_upper_limits()[0] for j in leg_joints])
         self.q_nominal_legs = np.clip(np.zeros(12), self.lower, self.upper)
-        ctx = self._context
+        # The kinematics the tasks read (Drake's or the compiled tree: IkConfig.kinematics).
+        self.kinematics = ctx = make_kinematics(cfg.kinematics, plant, cols)
         if cfg.foot_task == "corners":
             feet = [FootCornersTask(plant, ctx, cols, s, foot_index=i) for i, s in enumerate(SIDES)]
         else:
@@ -193,10 +202,13 @@ class PrioritizedIkSolver:
                 foot = feet.index(task) if task in feet else -1
                 foot_of.extend([foot] * len(task.multiplier_rows))
         self._acc_rows = np.array(acc_rows, dtype=int)
+        # The accumulator rows are the stack's first rows (feet, then the COM's x, y, which
+        # follow the feet): a slice then indexes them without a copy.
+        if np.array_equal(self._acc_rows, np.arange(len(acc_rows))):
+            self._acc_rows = slice(0, len(acc_rows))
         self._acc_limit = np.array(limits, float)
         self._acc_foot = np.array(foot_of, dtype=int)
         self._row_weight_cache = None
-        self._eye = np.eye(self.n_var)
         # The tasks whose Jacobian depends on q (the others wrote theirs at bind).
         self._varying_jacobians = [t for t in self.tasks if not t.constant_jacobian]
 
@@ -224,8 +236,8 @@ class PrioritizedIkSolver:
             task.set_target(targets)
 
     def _errors(self, q: np.ndarray) -> np.ndarray:
-        """Sets the scratch context to q; every task writes its error rows (the stacked e)."""
-        self.plant.SetPositions(self._context, q)
+        """Sets the kinematics to q; every task writes its error rows (the stacked e)."""
+        self.kinematics.set_positions(q)
         for task in self.tasks:
             task.compute_error()
         return self._e
@@ -353,10 +365,11 @@ class PrioritizedIkSolver:
         multiplier = cfg.priority == "multiplier"
         n_high = self._n_high
         acc_rows, limit = self._acc_rows, self._acc_limit
+        n_acc = len(limit)
         # A foot whose weight is below its full weight (a swinging foot) is a trajectory to
         # follow, not a contact: its rows get no accumulator (and any left over decays), so an
         # unreachable swing target yields instead of dragging the base with it.
-        gains = np.full(len(acc_rows), cfg.multiplier_gain)
+        gains = np.full(n_acc, cfg.multiplier_gain)
         if multiplier:
             foot_w = weights[:2]
             full = foot_w.max()
@@ -364,11 +377,11 @@ class PrioritizedIkSolver:
                 if full > 0 and foot_w[i] < cfg.multiplier_weight_fraction * full:
                     gains[self._acc_foot == i] = 0.0
         if multipliers is None:
-            acc = np.zeros(len(acc_rows))
+            acc = np.zeros(n_acc)
         else:
             acc = np.asarray(multipliers, float)
-            if acc.shape != (len(acc_rows),) or not np.all(np.isfinite(acc)):
-                acc = np.zeros(len(acc_rows))
+            if acc.shape != (n_acc,) or not math.isfinite(acc.sum()):
+                acc = np.zeros(n_acc)
         if q_previous is not None and cfg.warm_start_extrapolation:
             q = self._extrapolate(q, self.sanitize(q_previous), lower, upper)
         self._set_targets(targets)
@@ -382,14 +395,16 @@ class PrioritizedIkSolver:
         e = self._errors(q)
         e_eff, E = effective(e)
         iterations = 0
-        eye = self._eye  # read only
+        n_var = self.n_var
+        integrating = gains > 0
         for iterations in range(1, n_iter + 1):
             if E < cfg.energy_tolerance:
                 iterations -= 1
                 break
             J = self._jacobian()
             JtW = J.T * w
-            H = JtW @ J + (E + cfg.damping) * eye
+            H = JtW @ J
+            H.flat[::n_var + 1] += E + cfg.damping  # + (E + w_bar) I
             dv, free = self._solve_with_limits(H, JtW @ e_eff, q, lower, upper)
             step = np.abs(dv).max()
             if step > cfg.max_step:
@@ -399,7 +414,7 @@ class PrioritizedIkSolver:
             if multiplier:
                 # The accumulator integrates what the step left of the feet error: at a fixed
                 # point the feet error is zero and acc balances the low-priority pull.
-                acc = np.where(gains > 0, acc + gains * e[acc_rows], 0.5 * acc)
+                acc = np.where(integrating, acc + gains * e[acc_rows], 0.5 * acc)
                 np.minimum(np.maximum(acc, -limit, out=acc), limit, out=acc)
             e_eff, E_new = effective(e)
             # Converged: the step became negligible and (multiplier) the feet are met.
@@ -413,7 +428,7 @@ class PrioritizedIkSolver:
                 if cfg.predict_convergence:
                     # The next step with this iteration's Jacobian (it changes little over a
                     # step this small): if it is negligible too, stop without a new Jacobian.
-                    H += (E_new - E) * eye
+                    H.flat[::n_var + 1] += E_new - E
                     if np.abs(self._solve_free(H, JtW @ e_eff, free)).max() <= cfg.step_tolerance:
                         break
             E = E_new

@@ -1,6 +1,6 @@
 """`ComTask`: the whole-body centre of mass (the paper's low-priority task).
 
-3 rows, e = p_d - p_COM(q), J = Drake's COM translational Jacobian. Row weights (1, 1,
+3 rows, e = p_d - p_COM(q), J = the COM's translational Jacobian. Row weights (1, 1,
 ``vertical_weight_ratio``). With ``horizontal_multiplier`` the x and y rows get accumulators in
 the multiplier mode, clamped at ``multiplier_limit`` (ours, beyond the paper: a three-level order
 feet > COM x, y > COM z; see `IkConfig.com_horizontal_multiplier`). After `compute_error`, `com`
@@ -8,7 +8,6 @@ holds the configuration's COM: the "achieved" (kinematically saturated) COM of e
 """
 
 import numpy as np
-from pydrake.multibody.tree import JacobianWrtVariable
 
 from drake_limit_walk.ik.config import IkTargets
 from drake_limit_walk.ik.tasks.task import Task
@@ -18,14 +17,13 @@ class ComTask(Task):
     name = "com"
     rows = 3
 
-    def __init__(self, plant, context, columns, *, vertical_weight_ratio: float = 1.0,
+    def __init__(self, plant, kinematics, columns, *, vertical_weight_ratio: float = 1.0,
                  horizontal_multiplier: bool = False, multiplier_limit: float = 0.0):
-        super().__init__(plant, context, columns)
+        super().__init__(plant, kinematics, columns)
         self._row_scale = np.array([1.0, 1.0, vertical_weight_ratio])
         if horizontal_multiplier:
             self.multiplier_rows = np.array([0, 1])
             self.multiplier_limit = multiplier_limit
-        self._world = plant.world_frame()
         self._target = np.zeros(3)
         self.com = np.zeros(3)
 
@@ -33,13 +31,11 @@ class ComTask(Task):
         self._target = np.asarray(targets.com, float)
 
     def compute_error(self) -> None:
-        self.com = self.plant.CalcCenterOfMassPositionInWorld(self.context)
+        self.com = np.array(self.kinematics.com())
         np.subtract(self._target, self.com, out=self._e)
 
     def compute_jacobian(self) -> None:
-        J = self.plant.CalcJacobianCenterOfMassTranslationalVelocity(
-            self.context, JacobianWrtVariable.kV, self._world, self._world)
-        self._J[:] = J[:, self.columns]
+        self.kinematics.com_jacobian(self._J)
 
     def row_weights(self, weight: float) -> np.ndarray:
         return weight * self._row_scale

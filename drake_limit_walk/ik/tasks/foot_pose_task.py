@@ -9,7 +9,6 @@ residual is the position error norm [m].
 """
 
 import numpy as np
-from pydrake.multibody.tree import JacobianWrtVariable
 
 from drake_limit_walk.ik.config import IkTargets
 from drake_limit_walk.ik.tasks.foot_corners_task import _SIDE_TASK, sole_geometry
@@ -22,16 +21,15 @@ class FootPoseTask(Task):
     rotation_rows = (0, 1, 2)
     high_priority = True
 
-    def __init__(self, plant, context, columns, side: str, *, foot_index: int,
+    def __init__(self, plant, kinematics, columns, side: str, *, foot_index: int,
                  attitude_weight_scale: float = 0.0):
         self.name = _SIDE_TASK[side]
-        super().__init__(plant, context, columns)
+        super().__init__(plant, kinematics, columns)
         self.side, self.foot_index = side, foot_index
         self.sole, self.body, p_SC = sole_geometry(plant, side)
         scale = attitude_weight_scale or float(np.sum(p_SC ** 2))
         self._row_scale = np.concatenate([np.full(3, scale), np.full(3, 4.0)])
-        self._world = plant.world_frame()
-        self._zero3 = np.zeros(3)
+        self._body = kinematics.body(self.body)
         self._R_target = np.eye(3)
         self._p_target = np.zeros(3)
 
@@ -40,14 +38,12 @@ class FootPoseTask(Task):
         self._R_target, self._p_target = X.rotation().matrix(), X.translation()
 
     def compute_error(self) -> None:
-        X = self.plant.EvalBodyPoseInWorld(self.context, self.body)
-        self._e[:3] = rotation_error(self._R_target, X.rotation().matrix())
-        np.subtract(self._p_target, X.translation(), out=self._e[3:])
+        X = self.kinematics.pose(self._body)
+        self._e[:3] = rotation_error(self._R_target, X[:, :3])
+        np.subtract(self._p_target, X[:, 3], out=self._e[3:])
 
     def compute_jacobian(self) -> None:
-        J = self.plant.CalcJacobianSpatialVelocity(
-            self.context, JacobianWrtVariable.kV, self.sole, self._zero3, self._world, self._world)
-        self._J[:] = J[:, self.columns]
+        self.kinematics.origin_spatial_jacobian(self._body, self._J)
 
     def row_weights(self, weight: float) -> np.ndarray:
         return weight * self._row_scale
@@ -58,5 +54,5 @@ class FootPoseTask(Task):
 
     def tilt(self) -> float:
         """Attitude error of the sole against its target [rad] (a diagnostic)."""
-        R = self.plant.EvalBodyPoseInWorld(self.context, self.body).rotation().matrix()
+        R = self.kinematics.pose(self._body)[:, :3]
         return float(np.linalg.norm(rotation_error(self._R_target, R)))

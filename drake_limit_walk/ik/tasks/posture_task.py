@@ -14,9 +14,9 @@ class PostureTask(Task):
     rows = 12
     constant_jacobian = True
 
-    def __init__(self, plant, context, columns, *, leg_position_indices: np.ndarray,
+    def __init__(self, plant, kinematics, columns, *, leg_position_indices: np.ndarray,
                  q_nominal: np.ndarray):
-        super().__init__(plant, context, columns)
+        super().__init__(plant, kinematics, columns)
         self._leg_q = np.asarray(leg_position_indices)
         self.q_nominal = np.asarray(q_nominal, float)
 
@@ -28,7 +28,7 @@ class PostureTask(Task):
         pass  # the nominal posture is fixed
 
     def compute_error(self) -> None:
-        q = self.plant.GetPositions(self.context)
+        q = self.kinematics.positions()
         np.subtract(self.q_nominal, q[self._leg_q], out=self._e)
 
     def compute_jacobian(self) -> None:

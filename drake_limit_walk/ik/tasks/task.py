@@ -2,8 +2,9 @@
 
 A task owns ``rows`` consecutive rows of the stacked error e and Jacobian J. The solver allocates
 e and J once and binds each task to its slice (`bind`), so an iteration allocates nothing: it
-sets the scratch plant context to q, then calls `compute_error` on every task, and
-`compute_jacobian` when it needs J.
+sets the solver's kinematics to q (`drake_limit_walk.ik.kinematics`: Drake's functions or the
+compiled tree, one interface), then calls `compute_error` on every task, and `compute_jacobian`
+when it needs J.
 
 Conventions (world frame): e = x_d - x(q) for position rows, e = log(R_d R^T) for attitude rows;
 J = dx/dv on the IK's variables v (base angular then translational velocity, then the 12 leg
@@ -20,7 +21,6 @@ import abc
 
 import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
-from pydrake.systems.framework import Context
 
 from drake_limit_walk.ik.config import TASKS, IkTargets
 
@@ -40,15 +40,16 @@ class Task(abc.ABC):
     #: for it again (the posture's selector; the torso's, see `TorsoTask`).
     constant_jacobian: bool = False
 
-    def __init__(self, plant: MultibodyPlant, context: Context, columns: np.ndarray):
+    def __init__(self, plant: MultibodyPlant, kinematics, columns: np.ndarray):
         """
         Args:
             plant: the kinematic plant.
-            context: the solver's scratch context (set to q by the solver before each use).
+            kinematics: the solver's kinematics backend (set to q by the solver before each
+                use), a `DrakeKinematics` or `TreeKinematics` built on ``plant`` and ``columns``.
             columns: the plant velocity indices of the IK's variables (base 6, legs 12).
         """
         self.plant = plant
-        self.context = context
+        self.kinematics = kinematics
         self.columns = columns
         # The task's weight (and residual slot) among the five task weights.
         self.weight_index = TASKS.index(self.name)
@@ -80,11 +81,11 @@ class Task(abc.ABC):
 
     @abc.abstractmethod
     def compute_error(self) -> None:
-        """Writes e at the configuration of the scratch context."""
+        """Writes e at the kinematics' configuration."""
 
     @abc.abstractmethod
     def compute_jacobian(self) -> None:
-        """Writes J at the configuration of the scratch context."""
+        """Writes J at the kinematics' configuration."""
 
     def row_weights(self, weight: float) -> np.ndarray:
         """Per-row weights for the task weight ``weight``."""

@@ -2,13 +2,12 @@
 
 The torso is the floating base, whose first three velocities are its angular velocity in the
 world frame (Drake's quaternion floating joint), so J is the constant selector [I 0]. `bind`
-checks that with Drake's Jacobian at two configurations and then marks the task
-``constant_jacobian`` (the solver stops asking for it, ~9 us an iteration); a base that Drake
-parametrises otherwise keeps the per-iteration call.
+checks that with the kinematics' Jacobian at two configurations and then marks the task
+``constant_jacobian`` (the solver stops asking for it); a base parametrised otherwise keeps the
+per-iteration evaluation.
 """
 
 import numpy as np
-from pydrake.multibody.tree import JacobianWrtVariable
 
 from drake_limit_walk.ik.config import IkTargets
 from drake_limit_walk.ik.tasks.task import Task
@@ -21,11 +20,11 @@ class TorsoTask(Task):
     rows = 3
     rotation_rows = (0, 1, 2)
 
-    def __init__(self, plant, context, columns):
-        super().__init__(plant, context, columns)
+    def __init__(self, plant, kinematics, columns):
+        super().__init__(plant, kinematics, columns)
         self.body = plant.GetBodyByName(ROOT_BODY)
-        self._world = plant.world_frame()
-        self._zero3 = np.zeros(3)
+        self._body = kinematics.body(self.body)
+        self._spatial = np.zeros((6, len(columns)))
         self._R_target = np.eye(3)
         self.constant_jacobian = False
 
@@ -37,11 +36,10 @@ class TorsoTask(Task):
         plant, start = self.plant, self.body.floating_positions_start()
         samples = []
         for turn in (0.0, 0.7):  # the default pose, then the base turned and every joint moved
-            ctx = plant.CreateDefaultContext()
-            q = plant.GetPositions(ctx) + turn
+            q = plant.GetPositions(plant.CreateDefaultContext()) + turn
             q[start : start + 4] = [np.cos(turn), 0.6 * np.sin(turn), 0.0, 0.8 * np.sin(turn)]
-            plant.SetPositions(ctx, q)
-            samples.append(self._drake_jacobian(ctx))
+            self.kinematics.set_positions(q)
+            samples.append(self._angular_jacobian())
         if np.array_equal(samples[0], samples[1]):
             self._J[:] = samples[0]
             self.constant_jacobian = True
@@ -50,15 +48,13 @@ class TorsoTask(Task):
         self._R_target = targets.torso.matrix()
 
     def compute_error(self) -> None:
-        R = self.plant.EvalBodyPoseInWorld(self.context, self.body).rotation().matrix()
+        R = self.kinematics.pose(self._body)[:, :3]
         self._e[:] = rotation_error(self._R_target, R)
 
     def compute_jacobian(self) -> None:
         if not self.constant_jacobian:
-            self._J[:] = self._drake_jacobian(self.context)
+            self._J[:] = self._angular_jacobian()
 
-    def _drake_jacobian(self, context) -> np.ndarray:
-        J = self.plant.CalcJacobianSpatialVelocity(
-            context, JacobianWrtVariable.kV, self.body.body_frame(), self._zero3,
-            self._world, self._world)
-        return J[:3, self.columns]
+    def _angular_jacobian(self) -> np.ndarray:
+        self.kinematics.origin_spatial_jacobian(self._body, self._spatial)
+        return self._spatial[:3].copy()
