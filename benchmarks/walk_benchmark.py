@@ -4,9 +4,11 @@ same plant and servo holding a fixed posture (the cost floor), and the time spli
 Every variant runs in this process, alternating round by round, so their ratios are meaningful
 on a noisy machine: the default (Python servo at the 1 ms plant step), the servo as the plant's
 own PD controllers (``servo.implementation=plant``), and a 2 ms plant step, each beside its own
-floor. The split per block comes from cProfile on a shorter run (profiling slows Python down,
-so only the fractions are reported). Last, the sweep throughput: runs per minute of the same
-walk on 1 and 2 worker processes (BLAS/OpenMP threads pinned to 1). Usage::
+floor; and the same walk on the ideal robot (no plant: the control loop's own cost, which the
+physics loop pays on top of its floor). The split per block comes from cProfile on a shorter
+run (profiling slows Python down, so only the fractions are reported). Last, the sweep
+throughput: runs per minute of the same walk on 1 and 2 worker processes (BLAS/OpenMP threads
+pinned to 1). Usage::
 
     python benchmarks/walk_benchmark.py [--duration 10] [--repeats 3] [--sweep-runs 4]
 """
@@ -43,7 +45,7 @@ BLOCKS = {
 
 def _block_of(filename: str) -> str:
     if "drake_limit_walk" not in filename:
-        return "Drake (plant, simulator, bindings), numpy, the rest"
+        return "Drake (plant, simulator, bindings), numpy, the IK's numba kernels, the rest"
     rel = filename.split("drake_limit_walk/", 1)[-1]
     for prefix, block in BLOCKS.items():
         if rel.startswith(prefix):
@@ -115,6 +117,7 @@ def main(argv=None) -> None:
     variants = {
         "walk": ("walk_forward", None, ()),
         "stand": ("stand", None, ()),
+        "walk_ideal": ("walk_forward", None, ("walking.robot=ideal",)),
         "walk_pd": ("walk_forward", None, plant_pd),
         "stand_pd": ("stand", None, plant_pd),
         "walk2": ("walk_forward", 0.002, ()),
@@ -130,6 +133,8 @@ def main(argv=None) -> None:
     print("|---|---|---|---|")
     print(_row("walk_forward (whole loop of Fig. 2)", w["walk"], d, w["stand"]))
     print(_row("stand (same plant, servo holding a posture): the floor", w["stand"], d, None))
+    print(_row("walk_forward, ideal robot (the control loop alone, no plant)", w["walk_ideal"], d,
+               w["stand"], "x of the floor"))
     print(_row("walk_forward, servo = plant PD", w["walk_pd"], d, w["stand_pd"], "x of its floor"))
     print(_row("stand, servo = plant PD", w["stand_pd"], d, None))
     print(_row("walk_forward, plant step 2 ms", w["walk2"], d, w["stand2"], "x of its floor"))
