@@ -85,30 +85,35 @@ def limit(asked: np.ndarray, previous: np.ndarray, reach: np.ndarray, rate_step:
     A stop (all three asked exactly 0) passes at once: the controller has its own stopping law
     (one more step to the capture point, then stand; docs/walking.md), and ramping down took
     three steps instead of one (start_walk_stop, measured)."""
-    if not np.any(asked):
+    # On Python floats (3 axes: numpy's per-call cost was most of the time; the same
+    # arithmetic, so the same numbers to the bit).
+    a, prev, r, step = (np.asarray(x, float).tolist() for x in (asked, previous, reach, rate_step))
+    if not any(a):
         return np.zeros(3), np.full(3, float(PASSED))
-    clipped = np.clip(asked, -reach, reach)
+    clipped = [min(max(a[k], -r[k]), r[k]) for k in range(3)]
     # vx and vy share the legs' reach: |vx| / reach_x + |vy| / reach_y <= 1, scaled along the
     # asked direction. Measured at refz 0.30 (physics, 10 s): on the ellipse of the two reaches
     # six of the grid's combined corners fell (2.1-9.3 s); clipped to this line five of the six
     # walked (tracking 0.92-0.99 of the clipped command), (-0.073, 0.031) fell at 8.7 s.
-    _share_reach(clipped, 1, reach[0], reach[1])
+    _share_reach(clipped, 1, r[0], r[1])
     # vx and the yaw rate share it too (|vx| / reach_x + |yaw| / turn_yaw_rate <= 1): measured
     # in 15 s runs, (0.12, 0.3) fell at 10.5-10.9 s, crouched (0.1, +-0.3) at 9.8-10.3 s; clipped
     # to (0.10, 0.25) they walk (docs/walking.md).
-    _share_reach(clipped, 2, reach[0], turn_yaw_rate)
-    applied = previous + np.clip(clipped - previous, -rate_step, rate_step)
-    reason = np.where(np.abs(applied - clipped) > 1e-12, RAMPING,
-                      np.where(np.abs(clipped - asked) > 1e-12, CLIPPED, PASSED))
-    return applied, reason.astype(float)
+    _share_reach(clipped, 2, r[0], turn_yaw_rate)
+    applied = [prev[k] + min(max(clipped[k] - prev[k], -step[k]), step[k]) for k in range(3)]
+    reason = [float(RAMPING) if abs(applied[k] - clipped[k]) > 1e-12
+              else float(CLIPPED) if abs(clipped[k] - a[k]) > 1e-12 else float(PASSED)
+              for k in range(3)]
+    return np.array(applied), np.array(reason)
 
 
-def _share_reach(v: np.ndarray, axis: int, reach_x: float, reach_axis: float) -> None:
+def _share_reach(v: list[float], axis: int, reach_x: float, reach_axis: float) -> None:
     """Scales v[0] and v[axis] (in place) onto |v_0| / reach_x + |v_axis| / reach_axis <= 1,
     along the direction they point in."""
     share = abs(v[0]) / reach_x + abs(v[axis]) / reach_axis
     if share > 1.0:
-        v[[0, axis]] /= share
+        v[0] /= share
+        v[axis] /= share
 
 
 def reach_messages(schedule, config: CommandLimiterConfig) -> list[str]:
