@@ -37,3 +37,31 @@ def kin():
 
     plant = MakeMightyPlant()
     return plant, SolveStandingPosture(plant, 0.27)
+
+
+@pytest.fixture(scope="session")
+def solve_across_the_limit(plant):
+    """A function: (solver) -> [(iterations, q)] for 60 warm-started ticks (5 ms) whose COM target
+    rises from 0.27 m to 0.31 m and back (out of reach above ~0.29 m: the knees stretch to their
+    bound) while swaying 2 cm sideways, the feet at the default stance."""
+    import numpy as np
+
+    from drake_limit_walk.ik.config import IkTargets
+    from drake_limit_walk.ik.posture import SolveStandingPosture, default_sole_poses, support_center
+
+    soles = default_sole_poses()
+    centre = support_center(plant, soles)
+    feet = (soles["left"], soles["right"])
+    q0 = SolveStandingPosture(plant, 0.27)
+
+    def run(solver):
+        q, acc, out = q0, None, []
+        for k in range(60):
+            z = 0.27 + 0.04 * np.sin(np.pi * k / 60)
+            result = solver.solve(q, IkTargets(feet, np.array([centre[0], 0.02 * np.sin(k / 5), z])),
+                                  dt=0.005, multipliers=acc)
+            q, acc = result.q, result.multipliers
+            out.append((result.iterations, q))
+        return out
+
+    return run

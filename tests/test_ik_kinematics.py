@@ -10,9 +10,8 @@ import pytest
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import BodyIndex, PrismaticJoint, SpatialInertia
 
-from drake_limit_walk.ik.config import IkConfig, IkTargets
+from drake_limit_walk.ik.config import IkConfig
 from drake_limit_walk.ik.kinematics import DrakeKinematics, TreeKinematics, make_kinematics
-from drake_limit_walk.ik.posture import SolveStandingPosture, default_sole_poses, support_center
 from drake_limit_walk.ik.solver import PrioritizedIkSolver
 
 ATOL = 1e-12
@@ -81,27 +80,15 @@ def test_every_jacobian_matches_drake(plant, backends):
     assert not a[:, 6:].any()
 
 
-def test_the_solver_gives_the_same_solutions_with_either_backend(plant):
-    """A warm-started sequence across the kinematic limit (COM height 0.27 -> 0.31 m, out of reach
-    above ~0.29 m, swaying 2 cm): the same iteration counts and solutions within 1e-10 rad (round-
-    off of the kinematics, carried through ~2-20 LM steps a tick)."""
-    centre = support_center(plant, default_sole_poses())
-    feet = tuple(default_sole_poses()[s] for s in ("left", "right"))
-    q0 = SolveStandingPosture(plant, 0.27)
-    results = {}
-    for backend in ("compiled", "drake"):
-        solver = PrioritizedIkSolver(plant, IkConfig(kinematics=backend, com_horizontal_multiplier=True))
-        q, acc, out = q0, None, []
-        for k in range(60):
-            z = 0.27 + 0.04 * np.sin(np.pi * k / 60)
-            result = solver.solve(q, IkTargets(feet, np.array([centre[0], 0.02 * np.sin(k / 5), z])),
-                                  dt=0.005, multipliers=acc)
-            q, acc = result.q, result.multipliers
-            out.append((result.iterations, q))
-        results[backend] = out
-    iterations = [[i for i, _ in results[b]] for b in ("compiled", "drake")]
+def test_the_solver_gives_the_same_solutions_with_either_backend(plant, solve_across_the_limit):
+    """A warm-started sequence across the kinematic limit: the same iteration counts and
+    solutions within 1e-10 rad (round-off of the kinematics, carried through ~2-20 LM steps a
+    tick)."""
+    out = {backend: solve_across_the_limit(PrioritizedIkSolver(plant, IkConfig(
+        kinematics=backend, com_horizontal_multiplier=True))) for backend in ("compiled", "drake")}
+    iterations = [[i for i, _ in out[b]] for b in ("compiled", "drake")]
     assert iterations[0] == iterations[1] and max(iterations[0]) > 2
-    for (_, a), (_, b) in zip(results["compiled"], results["drake"]):
+    for (_, a), (_, b) in zip(out["compiled"], out["drake"]):
         np.testing.assert_allclose(a, b, atol=1e-10)
 
 

@@ -6,6 +6,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from pydrake.math import RigidTransform, RollPitchYaw
 
+from drake_limit_walk.ik.lm_step import lm_step
 from drake_limit_walk.ik.posture import (
     FindComHeightLimits,
     SolveStandingPosture,
@@ -335,3 +336,47 @@ def test_the_spd_solve_matches_lu_and_falls_back_when_not_positive_definite():
     np.testing.assert_allclose(x, np.linalg.solve(H, g), rtol=1e-10, atol=1e-12)
     indefinite = H - 2.0 * np.linalg.eigvalsh(H).max() * np.diag(np.r_[np.ones(9), np.zeros(9)])
     np.testing.assert_allclose(_spd_solve(indefinite, g), np.linalg.solve(indefinite, g), rtol=1e-12)
+
+
+@pytest.mark.parametrize("priority", ["multiplier", "weighted"])
+def test_the_compiled_step_gives_the_numpy_steps_solutions(plant, solve_across_the_limit, priority):
+    """`ik.compiled_step` (the LM's linear algebra in numba kernels) against the numpy path on a
+    warm-started sequence across the limit (the knees stretched at their bound, so the active
+    set works): the same iterations, solutions within 1e-10 rad (round-off of a different
+    summation order carried through the ticks; measured ~5e-14)."""
+    out = {compiled: solve_across_the_limit(PrioritizedIkSolver(plant, IkConfig(
+        priority=priority, compiled_step=compiled, com_horizontal_multiplier=True)))
+        for compiled in (True, False)}
+    assert [i for i, _ in out[True]] == [i for i, _ in out[False]]
+    solver = PrioritizedIkSolver(plant)
+    assert min(solver.leg_positions(q)[3] for _, q in out[True]) == 0.0  # the left knee's bound
+    for (_, a), (_, b) in zip(out[True], out[False]):
+        np.testing.assert_allclose(a, b, atol=1e-10)
+
+
+def test_the_lm_step_kernel_matches_the_active_set_and_reports_a_failed_factorisation(plant):
+    """`lm_step` on random normal equations with three leg joints at a bound: the step and the
+    free set of the numpy `_solve_with_limits` (within 1e-12 relative to the step), the clip to
+    max_step; an indefinite H (a negative row weight) is reported, not solved."""
+    solver = PrioritizedIkSolver(plant)
+    rng = np.random.default_rng(2)
+    n = solver.n_var
+    J, w, e = rng.normal(size=(30, n)), rng.uniform(0.1, 1.0, 30), rng.normal(size=30)
+    q = solver.default_positions()
+    legs = q[solver._leg_q]
+    lower, upper = legs - 1.0, legs + 1.0
+    lower[[0, 3]] = legs[[0, 3]]  # two at their lower bound, one at its upper
+    upper[7] = legs[7]
+    H, g, dv, free = np.zeros((n, n)), np.zeros(n), np.zeros(n), np.zeros(n, bool)
+    L, y = np.zeros((n, n)), np.zeros(n)
+    step, ok = lm_step(J, w, e, 1e-3, legs, lower, upper, 1e9, H, g, dv, free, L, y)
+    H_ref = (J.T * w) @ J + 1e-3 * np.eye(n)
+    dv_ref, free_ref = solver._solve_with_limits(H_ref, (J.T * w) @ e, q, lower, upper)
+    assert ok and free_ref is not None and not free_ref.all()
+    np.testing.assert_array_equal(free, free_ref)
+    np.testing.assert_allclose(dv, dv_ref, atol=1e-12 * np.abs(dv_ref).max())
+    assert step == pytest.approx(np.abs(dv_ref).max(), rel=1e-12)
+    lm_step(J, w, e, 1e-3, legs, lower, upper, 0.5 * step, H, g, dv, free, L, y)
+    assert np.abs(dv).max() == pytest.approx(0.5 * step, rel=1e-12)  # clipped to max_step
+    w[0] = -1e6
+    assert not lm_step(J, w, e, 1e-3, legs, lower, upper, 1e9, H, g, dv, free, L, y)[1]

@@ -29,6 +29,10 @@ class IkConfig:
     # tree read once and evaluated in numba kernels, ~2.5x faster an iteration) | "drake" (the
     # plant's own functions on a scratch context). Same numbers to round-off (1e-12, tested).
     kinematics: str = "compiled"
+    # The iteration's linear algebra (normal equations, Cholesky solve with the joint-limit
+    # active set, predicted step, accumulators) in compiled kernels (ours, `ik.lm_step`); false:
+    # the same steps in numpy (the reference). Same numbers to round-off (tested).
+    compiled_step: bool = True
     # Iterations per solve (per control tick when warm-started).
     max_iterations: int = 20
     # Stop when E < this [weighted m^2] ...

@@ -69,6 +69,7 @@ from drake_limit_walk.ik.config import (
     IkTargets,
 )
 from drake_limit_walk.ik.kinematics import make_kinematics
+from drake_limit_walk.ik.lm_step import accumulate, lm_step, predict_step
 from drake_limit_walk.ik.tasks import (
     ComTask,
     FootCornersTask,
@@ -211,6 +212,15 @@ class PrioritizedIkSolver:
         self._row_weight_cache = None
         # The tasks whose Jacobian depends on q (the others wrote theirs at bind).
         self._varying_jacobians = [t for t in self.tasks if not t.constant_jacobian]
+        # The compiled step (`ik.lm_step`) needs the accumulator rows first in the stack (they
+        # are: feet, then the COM's x, y); its work arrays, allocated once.
+        self._compiled_step = isinstance(self._acc_rows, slice) or len(self._acc_limit) == 0
+        n = self.n_var
+        self._H, self._g, self._dv, self._dv_next = (np.zeros((n, n)), np.zeros(n), np.zeros(n),
+                                                     np.zeros(n))
+        self._free = np.ones(n, dtype=bool)
+        self._L, self._y = np.zeros((n, n)), np.zeros(n)
+        self._e_eff = np.zeros(self._n_rows)
 
     # ----------------------------------------------------------------------------------
     def default_positions(self) -> np.ndarray:
@@ -379,7 +389,7 @@ class PrioritizedIkSolver:
         if multipliers is None:
             acc = np.zeros(n_acc)
         else:
-            acc = np.asarray(multipliers, float)
+            acc = np.array(multipliers, float)  # a copy: the compiled step updates it in place
             if acc.shape != (n_acc,) or not math.isfinite(acc.sum()):
                 acc = np.zeros(n_acc)
         if q_previous is not None and cfg.warm_start_extrapolation:
@@ -392,8 +402,16 @@ class PrioritizedIkSolver:
                 e[acc_rows] += acc
             return e, 0.5 * float(e @ (w * e))
 
+        # The compiled step (default) or the numpy path (the reference; also the fallback if a
+        # factorisation fails, which only non-finite inputs can cause).
+        compiled = self._compiled_step and self.config.compiled_step
+        H, g, dv, free, L, y = self._H, self._g, self._dv, self._free, self._L, self._y
         e = self._errors(q)
-        e_eff, E = effective(e)
+        if compiled:
+            e_eff = self._e_eff
+            E, _ = accumulate(e, acc, gains, limit, w, e_eff, n_high, multiplier, False)
+        else:
+            e_eff, E = effective(e)
         iterations = 0
         n_var = self.n_var
         integrating = gains > 0
@@ -402,23 +420,33 @@ class PrioritizedIkSolver:
                 iterations -= 1
                 break
             J = self._jacobian()
-            JtW = J.T * w
-            H = JtW @ J
-            H.flat[::n_var + 1] += E + cfg.damping  # + (E + w_bar) I
-            dv, free = self._solve_with_limits(H, JtW @ e_eff, q, lower, upper)
-            step = np.abs(dv).max()
-            if step > cfg.max_step:
-                dv *= cfg.max_step / step
+            if compiled:
+                step, compiled = lm_step(J, w, e_eff, E + cfg.damping, q[self._leg_q], lower, upper,
+                                         cfg.max_step, H, g, dv, free, L, y)
+                if not compiled:
+                    e_eff, E = effective(e)
+            if not compiled:
+                JtW = J.T * w
+                H = JtW @ J
+                H.flat[::n_var + 1] += E + cfg.damping  # + (E + w_bar) I
+                dv, free = self._solve_with_limits(H, JtW @ e_eff, q, lower, upper)
+                step = np.abs(dv).max()
+                if step > cfg.max_step:
+                    dv *= cfg.max_step / step
             q = self.apply_step(q, dv, lower, upper)
             e = self._errors(q)
-            if multiplier:
-                # The accumulator integrates what the step left of the feet error: at a fixed
-                # point the feet error is zero and acc balances the low-priority pull.
-                acc = np.where(integrating, acc + gains * e[acc_rows], 0.5 * acc)
-                np.minimum(np.maximum(acc, -limit, out=acc), limit, out=acc)
-            e_eff, E_new = effective(e)
+            if compiled:
+                E_new, feet_error = accumulate(e, acc, gains, limit, w, e_eff, n_high, multiplier, True)
+            else:
+                if multiplier:
+                    # The accumulator integrates what the step left of the feet error: at a
+                    # fixed point the feet error is zero and acc balances the low-priority pull.
+                    acc = np.where(integrating, acc + gains * e[acc_rows], 0.5 * acc)
+                    np.minimum(np.maximum(acc, -limit, out=acc), limit, out=acc)
+                e_eff, E_new = effective(e)
+                feet_error = np.abs(e[:n_high]).max() if n_high else 0.0
             # Converged: the step became negligible and (multiplier) the feet are met.
-            feet_met = not multiplier or np.abs(e[:n_high]).max() <= cfg.foot_tolerance
+            feet_met = not multiplier or feet_error <= cfg.foot_tolerance
             if feet_met:
                 if step <= cfg.step_tolerance:
                     break
@@ -428,9 +456,16 @@ class PrioritizedIkSolver:
                 if cfg.predict_convergence:
                     # The next step with this iteration's Jacobian (it changes little over a
                     # step this small): if it is negligible too, stop without a new Jacobian.
-                    H.flat[::n_var + 1] += E_new - E
-                    if np.abs(self._solve_free(H, JtW @ e_eff, free)).max() <= cfg.step_tolerance:
-                        break
+                    if compiled:
+                        next_step = predict_step(J, w, e_eff, E_new - E, H, g, free,
+                                                 self._dv_next, L, y)
+                        if 0.0 <= next_step <= cfg.step_tolerance:
+                            break
+                    else:
+                        H.flat[::n_var + 1] += E_new - E
+                        next_dv = self._solve_free(H, JtW @ e_eff, free)
+                        if np.abs(next_dv).max() <= cfg.step_tolerance:
+                            break
             E = E_new
         E_final = 0.5 * float(e @ (w * e))
         return IkResult(
