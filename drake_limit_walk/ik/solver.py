@@ -47,9 +47,11 @@ The floating base is updated on the manifold: R <- Exp(dw) R (world-frame angula
 quaternion stays unit-norm by construction (and is renormalised against round-off).
 
 Speed (ours, docs/speed.md): the kinematics come from `drake_limit_walk.ik.kinematics` (by
-default the plant's tree in numba kernels, the same numbers as Drake's to round-off), the linear
-solves are LAPACK's Cholesky (`_spd_solve`), and constant Jacobian rows (torso, posture) are
-written once at bind.
+default the plant's tree in numba kernels, the same numbers as Drake's to round-off), the
+iteration's linear algebra runs in the compiled kernels of `drake_limit_walk.ik.lm_step`
+(``IkConfig.compiled_step``; the numpy path below, with LAPACK's Cholesky `_spd_solve`, is the
+reference and the fallback), and constant Jacobian rows (torso, posture) are written once at
+bind.
 """
 
 
