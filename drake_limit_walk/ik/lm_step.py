@@ -64,21 +64,17 @@ def _cholesky_solve(H, g, free, dv, L, y):  # pragma: no cover - compiled
 
 @njit(cache=True)
 def _normal_equations(J, w, e, H, g, shift):  # pragma: no cover - compiled
+    """g = J^T W e and (unless H is empty) H = J^T W J + shift I (BLAS for the product)."""
     rows, n = J.shape
-    for i in range(n):
-        gi = 0.0
-        for r in range(rows):
-            gi += J[r, i] * w[r] * e[r]
-        g[i] = gi
-        if H.shape[0] == 0:
-            continue
-        for j in range(i, n):
-            s = 0.0
-            for r in range(rows):
-                s += J[r, i] * w[r] * J[r, j]
-            H[i, j] = s
-            H[j, i] = s
-        H[i, i] += shift
+    Jw = np.empty((rows, n))
+    for r in range(rows):
+        for i in range(n):
+            Jw[r, i] = J[r, i] * w[r]
+    g[:] = Jw.T @ e
+    if H.shape[0] > 0:
+        H[:, :] = Jw.T @ J
+        for i in range(n):
+            H[i, i] += shift
 
 
 @njit(cache=True)
