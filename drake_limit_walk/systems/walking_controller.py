@@ -241,6 +241,22 @@ def ramp(w_from: float, w_to: float, elapsed: float, duration: float) -> float:
     return w_from + (w_to - w_from) * (1 - math.cos(math.pi * s)) / 2
 
 
+def _mean_height(corners: np.ndarray, contact: np.ndarray) -> float:
+    """Mean z of the corners in contact (0 if none) [m], on Python floats but summed in numpy's
+    pairwise order (one by one below 8 values, the 8-way tree at 8), so that it equals
+    ``corners[contact, 2].mean()`` to the bit without numpy's per-call cost."""
+    zs = [c[2] for c, touching in zip(corners.tolist(), contact.tolist()) if touching]
+    if not zs:
+        return 0.0
+    if len(zs) == 8:
+        total = ((zs[0] + zs[1]) + (zs[2] + zs[3])) + ((zs[4] + zs[5]) + (zs[6] + zs[7]))
+    else:
+        total = 0.0
+        for z in zs:
+            total += z
+    return total / len(zs)
+
+
 class WalkingController(LeafSystem):
     """COM-ZMP input design and trajectory-free stepping (see the module docstring).
 
@@ -424,7 +440,7 @@ class WalkingController(LeafSystem):
         p_H, v_H = R.T @ p[:2], R.T @ v[:2]
         c_H = R.T @ x[_C]
         # Ground height under the robot: the mean height of the corners in contact.
-        z_ground = float(corners[contact, 2].mean()) if contact.any() else 0.0
+        z_ground = _mean_height(corners, contact)
         fz = com_zmp.vertical_force(self.mass, p[2], v[2], refz, cfg.q_z1, cfg.q_z2,
                                     max_error=cfg.max_height_error)
         zeta = math.sqrt(max(com_zmp.zeta_squared(self.mass, fz, p[2], z_ground), 1e-2))
@@ -442,7 +458,8 @@ class WalkingController(LeafSystem):
         pts = corners[contact, :2] if contact.any() else corners[:, :2]
         hull = com_zmp.convex_hull(pts)
         zmp_xy = com_zmp.project_to_polygon(designed[:2], hull)
-        outside = bool(np.linalg.norm(zmp_xy - designed[:2]) > 1e-9) or not contact.any()
+        dx, dy = float(zmp_xy[0] - designed[0]), float(zmp_xy[1] - designed[1])
+        outside = math.sqrt(dx * dx + dy * dy) > 1e-9 or not contact.any()
         xs, ys = pts[:, 0].tolist(), pts[:, 1].tolist()
         bounds = np.array([min(xs), max(xs), min(ys), max(ys)])
         # Stepping: the phase of single support from the lateral state (heading frame).
