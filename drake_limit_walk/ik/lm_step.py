@@ -63,18 +63,30 @@ def _cholesky_solve(H, g, free, dv, L, y):  # pragma: no cover - compiled
 
 
 @njit(cache=True)
-def _normal_equations(J, w, e, H, g, shift):  # pragma: no cover - compiled
-    """g = J^T W e and (unless H is empty) H = J^T W J + shift I (BLAS for the product)."""
+def _weighted_rows(J, w):  # pragma: no cover - compiled
+    """W J (each row of J times its weight)."""
     rows, n = J.shape
     Jw = np.empty((rows, n))
     for r in range(rows):
         for i in range(n):
             Jw[r, i] = J[r, i] * w[r]
+    return Jw
+
+
+@njit(cache=True)
+def _gradient(J, w, e, g):  # pragma: no cover - compiled
+    """g = J^T W e."""
+    g[:] = _weighted_rows(J, w).T @ e
+
+
+@njit(cache=True)
+def _normal_equations(J, w, e, H, g, shift):  # pragma: no cover - compiled
+    """g = J^T W e and H = J^T W J + shift I (BLAS for the products)."""
+    Jw = _weighted_rows(J, w)
     g[:] = Jw.T @ e
-    if H.shape[0] > 0:
-        H[:, :] = Jw.T @ J
-        for i in range(n):
-            H[i, i] += shift
+    H[:, :] = Jw.T @ J
+    for i in range(H.shape[0]):
+        H[i, i] += shift
 
 
 @njit(cache=True)
@@ -128,7 +140,7 @@ def predict_step(J, w, e_eff, delta, H, g, free, dv, L, y):  # pragma: no cover 
     n = H.shape[0]
     for i in range(n):
         H[i, i] += delta
-    _normal_equations(J, w, e_eff, H[:0, :0], g, 0.0)
+    _gradient(J, w, e_eff, g)
     if not _cholesky_solve(H, g, free, dv, L, y):
         return -1.0
     step = 0.0

@@ -204,19 +204,18 @@ class PrioritizedIkSolver:
                 limits.extend([task.multiplier_limit] * len(task.multiplier_rows))
                 foot = feet.index(task) if task in feet else -1
                 foot_of.extend([foot] * len(task.multiplier_rows))
-        self._acc_rows = np.array(acc_rows, dtype=int)
-        # The accumulator rows are the stack's first rows (feet, then the COM's x, y, which
-        # follow the feet): a slice then indexes them without a copy.
-        if np.array_equal(self._acc_rows, np.arange(len(acc_rows))):
-            self._acc_rows = slice(0, len(acc_rows))
+        # The accumulator rows are the stack's first rows by construction (the feet, then the
+        # COM's x, y, which follow the feet): a slice indexes them without a copy, and the
+        # compiled step (`ik.lm_step.accumulate`) relies on it.
+        if acc_rows != list(range(len(acc_rows))):
+            raise AssertionError(f"accumulator rows {acc_rows} are not the stack's first rows")
+        self._acc_rows = slice(0, len(acc_rows))
         self._acc_limit = np.array(limits, float)
         self._acc_foot = np.array(foot_of, dtype=int)
         self._row_weight_cache = None
         # The tasks whose Jacobian depends on q (the others wrote theirs at bind).
         self._varying_jacobians = [t for t in self.tasks if not t.constant_jacobian]
-        # The compiled step (`ik.lm_step`) needs the accumulator rows first in the stack (they
-        # are: feet, then the COM's x, y); its work arrays, allocated once.
-        self._compiled_step = isinstance(self._acc_rows, slice) or len(self._acc_limit) == 0
+        # The compiled step's work arrays, allocated once.
         n = self.n_var
         self._H, self._g, self._dv, self._dv_next = (np.zeros((n, n)), np.zeros(n), np.zeros(n),
                                                      np.zeros(n))
@@ -406,7 +405,7 @@ class PrioritizedIkSolver:
 
         # The compiled step (default) or the numpy path (the reference; also the fallback if a
         # factorisation fails, which only non-finite inputs can cause).
-        compiled = self._compiled_step and self.config.compiled_step
+        compiled = cfg.compiled_step
         H, g, dv, free, L, y = self._H, self._g, self._dv, self._free, self._L, self._y
         e = self._errors(q)
         if compiled:
