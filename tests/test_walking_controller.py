@@ -9,7 +9,13 @@ import pytest
 
 from drake_limit_walk.experiments.runner import run_scenario
 from drake_limit_walk.experiments.scenario import load_scenario
-from drake_limit_walk.systems.walking_controller import ramp, swing_profile
+from drake_limit_walk.robot.plant import MakeMightyPlant
+from drake_limit_walk.systems.walking_controller import (
+    SteppingState,
+    WalkingController,
+    ramp,
+    swing_profile,
+)
 
 
 @pytest.fixture(scope="module")
@@ -88,3 +94,39 @@ def test_zmp_kept_in_support(walk):
               & (z[:, 1] >= b[:, 2] - 1e-9) & (z[:, 1] <= b[:, 3] + 1e-9))
     assert inside.all()
     assert L["zmp_outside_support"][:, 0].mean() < 0.05
+
+
+def test_the_iks_targets_need_only_the_time_and_the_stepping_state():
+    """The foot poses, torso and contact weights (what the IK stage reads) come from the time
+    and the stepping state alone: they evaluate with no input connected (the input design, which
+    needs the inputs, is not computed), and equal the full plan's to the bit, mid-swing with a
+    contact ramp running and a turned heading."""
+    feet = np.array([[0.0, 0.042, 0.0, 0.0, 0.0, 0.0], [0.0, -0.042, 0.0, 0.0, 0.0, 0.0]])
+    dut = WalkingController(MakeMightyPlant(), mass=5.5, period=0.005,
+                            initial_foot_poses=feet.reshape(-1))
+    context = dut.CreateDefaultContext()
+    x = SteppingState(context.get_discrete_state_vector().CopyToVector())
+    # The right foot swings (left supports), 40 % through, lifted off 30 ms ago.
+    x.swing, x.support, x.phase, x.walking, x.heading = 1.0, 1.0, 0.4, 1.0, 0.1
+    x.swing0_x, x.swing0_y, x.swing0_yaw = 0.0, -0.042, 0.0
+    x.target_x, x.target_y, x.target_yaw = 0.05, -0.045, 0.1
+    x.t_switch, x.right_ramp_weight, x.right_ramp_time = 0.97, 1.0, 0.97
+    context.SetDiscreteState(x[:])
+    context.SetTime(1.0)
+    ports = ("desired_foot_poses", "desired_torso_rpy", "foot_contact_weights")
+    out = {name: dut.GetOutputPort(name).Eval(context) for name in ports}
+    with pytest.raises(RuntimeError, match="not connected|fix"):
+        dut.GetOutputPort("zmp").Eval(context)  # the input design needs the inputs
+    command, p = np.array([0.05, 0.0, 0.0, 0.29]), np.array([0.0, 0.0, 0.29])
+    corners = np.zeros((8, 3))
+    corners[:4, :2] = dut._corner_offsets[0][:, :2] + feet[0, :2]
+    plan = dut.plan(1.0, x[:], command, p, np.zeros(3), corners, np.r_[np.ones(4), np.zeros(4)] > 0.5)
+    assert np.array_equal(out["desired_foot_poses"], plan.feet)
+    assert np.array_equal(out["desired_torso_rpy"], plan.torso)
+    assert np.array_equal(out["foot_contact_weights"], plan.weights)
+    # The swing foot is mid-profile and its weight mid-ramp (so the comparison covers both).
+    h, z = swing_profile(0.4)
+    assert plan.feet[6] == pytest.approx(0.05 * h) and plan.feet[8] == pytest.approx(0.015 * z)
+    assert plan.weights[1] == pytest.approx(ramp(1.0, 0.3, 0.03, 0.08))
+    assert 0.3 < plan.weights[1] < 1.0
+    assert plan.torso[2] == 0.1

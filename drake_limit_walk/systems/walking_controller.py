@@ -49,6 +49,7 @@ choice; the integrator receives the same one (paper Fig. 2: one feedback loop).
 
 import dataclasses as dc
 import math
+from typing import NamedTuple
 
 import numpy as np
 from pydrake.common.containers import namedview
@@ -224,6 +225,18 @@ class ControllerPlan:
     corners: np.ndarray = dc.field(default_factory=lambda: np.zeros((8, 3)))  # measured [m]
 
 
+class PlanTargets(NamedTuple):
+    """The IK's targets at one instant: a function of the time and the stepping state only."""
+
+    feet: np.ndarray  # [x y z roll pitch yaw] of the left and right sole frames [m, rad]
+    torso: np.ndarray  # [0, 0, heading] [rad]
+    weights: np.ndarray  # per-foot contact weight factors [-]
+
+
+def _targets_model() -> PlanTargets:
+    return PlanTargets(np.zeros(12), np.zeros(3), np.ones(2))
+
+
 def _rot(psi: float) -> np.ndarray:
     c, s = math.cos(psi), math.sin(psi)
     return np.array([[c, -s], [s, c]])
@@ -317,15 +330,26 @@ class WalkingController(LeafSystem):
         self._contact = self.DeclareVectorInputPort("sole_corner_contact", 8)
         self._state = self.DeclareDiscreteState(x0[:])
         self.DeclarePeriodicDiscreteUpdateEvent(period, offset, self._update)
-        # The plan depends on the inputs and the stepping state. Not on time as such: the contact
-        # ramps read the time at which the plan is computed, and the plan is recomputed whenever
-        # an input or the state changes (every tick), so within one tick the stages reuse it
-        # (measured: 2 evaluations per tick instead of 4, 15 % of a walking run).
+        # The IK's targets (foot poses, torso, contact weights) depend only on the time (the
+        # contact ramps) and the stepping state, so they are a cache entry of their own: the
+        # IK stage (t + STAGE_OFFSET, new stepping state) reads them without the input design,
+        # which depends on the inputs too. The plan depends on the inputs and the stepping
+        # state. Not on time as such: the contact ramps read the time at which the plan is
+        # computed, and the plan is recomputed whenever an input or the state changes (every
+        # tick), so the controller's update and the integrator at the same instant share it.
+        # Measured evaluations of the plan per tick (walk_forward): 2 instead of 4 with this
+        # sharing, and 1 fewer since the IK stage reads only the targets (physics: the update
+        # and the loggers' publish, which sees the plant state before its step; ideal robot: 1).
+        self._targets = self.DeclareCacheEntry(
+            "targets", ValueProducer(allocate=lambda: AbstractValue.Make(_targets_model()),
+                                     calc=self._calc_targets),
+            {self.time_ticket(), self.all_state_ticket()})
         self._plan = self.DeclareCacheEntry(
             "plan", ValueProducer(allocate=lambda: AbstractValue.Make(ControllerPlan()),
                                   calc=self._calc_plan),
             {self.all_input_ports_ticket(), self.all_state_ticket()})
         t = {self._plan.ticket()}
+        tt = {self._targets.ticket()}
         self.DeclareVectorOutputPort("zmp", 3, lambda c, o: o.SetFromVector(self._plan.Eval(c).zmp), t)
         self.DeclareVectorOutputPort(
             "designed_zmp", 3, lambda c, o: o.SetFromVector(self._plan.Eval(c).designed_zmp), t)
@@ -333,10 +357,12 @@ class WalkingController(LeafSystem):
         self.DeclareVectorOutputPort(
             "zmp_outside_support", 1, lambda c, o: o.SetFromVector([float(self._plan.Eval(c).outside)]), t)
         self.DeclareVectorOutputPort("support_bounds", 4, lambda c, o: o.SetFromVector(self._plan.Eval(c).bounds), t)
-        self.DeclareVectorOutputPort("desired_foot_poses", 12, lambda c, o: o.SetFromVector(self._plan.Eval(c).feet), t)
-        self.DeclareVectorOutputPort("desired_torso_rpy", 3, lambda c, o: o.SetFromVector(self._plan.Eval(c).torso), t)
+        self.DeclareVectorOutputPort("desired_foot_poses", 12,
+                                     lambda c, o: o.SetFromVector(self._targets.Eval(c).feet), tt)
+        self.DeclareVectorOutputPort("desired_torso_rpy", 3,
+                                     lambda c, o: o.SetFromVector(self._targets.Eval(c).torso), tt)
         self.DeclareVectorOutputPort(
-            "foot_contact_weights", 2, lambda c, o: o.SetFromVector(self._plan.Eval(c).weights), t)
+            "foot_contact_weights", 2, lambda c, o: o.SetFromVector(self._targets.Eval(c).weights), tt)
         self.DeclareVectorOutputPort(
             "stepping_state", 8, lambda c, o: o.SetFromVector(self.stepping_vector(
                 c.get_discrete_state(self._state).value())),
@@ -410,16 +436,55 @@ class WalkingController(LeafSystem):
             np.array(self._v.Eval(context)),
             np.array(self._corners.Eval(context)).reshape(8, 3),
             np.array(self._contact.Eval(context)) > 0.5,
+            targets=self._targets.Eval(context),
         ))
 
+    def _calc_targets(self, context: Context, value: AbstractValue) -> None:
+        value.set_value(self.targets(context.get_time(), context.get_discrete_state(self._state).value()))
+
+    def targets(self, t: float, x: np.ndarray) -> PlanTargets:
+        """The foot poses, torso and contact weights at time t from the stepping state x: the
+        landed feet, and the swing foot along its profile (phase and landing target of the
+        state, advanced once per tick by `next_state`)."""
+        cfg = self.config
+        x = SteppingState(x)
+        feet = x[_FEET].reshape(2, 4)
+        support = int(x.support)
+        swinging = x.swing > 0.5
+        poses = np.zeros((2, 6))
+        for i in range(2):
+            poses[i] = [feet[i, 0], feet[i, 1], feet[i, 2], 0.0, 0.0, feet[i, 3]]
+        if swinging:
+            j = 0 if support == -1 else 1  # the swinging foot
+            x0 = x[_SWING0]
+            target = x[_TARGET]
+            fh, fz_frac = swing_profile(x.phase)
+            xy = x0[:2] + (target[:2] - x0[:2]) * fh
+            yaw = x0[2] + (target[2] - x0[2]) * fh
+            z = cfg.step_height * fz_frac  # over the floor at z = 0
+            if cfg.landing_height != 0.0:
+                # From the lift-off height (the stored pose) to the planned landing height.
+                z0 = feet[j, 2]
+                z += z0 + (self._landing_z(x.t_switch) - z0) * fh
+            poses[j] = [xy[0], xy[1], z, 0.0, 0.0, yaw]
+        weights = np.zeros(2)
+        for i in range(2):
+            stance = not (swinging and i == (0 if support == -1 else 1))
+            target = 1.0 if stance else cfg.swing_foot_weight
+            w_from, t_switch = getattr(x, _RAMP_WEIGHT[i]), getattr(x, _RAMP_TIME[i])
+            duration = cfg.contact_ramp_duration if cfg.contact_ramp else 0.0
+            weights[i] = ramp(w_from, target, t - t_switch, duration) if t_switch > -1e9 else target
+        return PlanTargets(poses.reshape(-1), np.array([0.0, 0.0, x.heading]), weights)
+
     def plan(self, t: float, x: np.ndarray, command: np.ndarray, p: np.ndarray, v: np.ndarray,
-             corners: np.ndarray, contact: np.ndarray) -> ControllerPlan:
+             corners: np.ndarray, contact: np.ndarray,
+             targets: PlanTargets | None = None) -> ControllerPlan:
         """Everything the controller outputs at time t, and what the state update needs.
 
         Args:
             t: time [s]; x: the stepping state (`SteppingState` layout); command: walking_command;
             p, v: the actual COM state [m, m/s]; corners: 8 x 3 sole corners [m];
-            contact: 8 flags.
+            contact: 8 flags; targets: ``targets(t, x)`` when already computed (None: computed).
         """
         cfg = self.config
         x = SteppingState(x)
@@ -475,9 +540,8 @@ class WalkingController(LeafSystem):
             # Offset of this foot's inner edge from the lateral centre, positive.
             u_in = side * (feet_H_y[i] - c_H[1]) - self.sole_half_width
             phase_info[side] = com_zmp.step_phase(u, w, max(u_in, 1e-4), side)
-        # Foot targets: landed feet, and the swing foot along its profile. The swing uses the
-        # phase and the landing target of the state (advanced once per tick by next_state); the
-        # estimates here feed that update.
+        # The swing uses the phase and the landing target of the state (advanced once per tick
+        # by next_state); the estimates here feed that update.
         phase = x.phase
         landing_estimate = None
         if swinging:
@@ -486,36 +550,15 @@ class WalkingController(LeafSystem):
             landing_estimate = self._landing_target(
                 x, support, p_H, v_H, c_H, zeta, t_rem, vy if walking else 0.0,
                 yaw_rate if walking else 0.0, R, t)
-        poses = np.zeros((2, 6))
-        for i in range(2):
-            poses[i] = [feet[i, 0], feet[i, 1], feet[i, 2], 0.0, 0.0, feet[i, 3]]
-        if swinging:
-            j = 0 if support == -1 else 1  # the swinging foot
-            x0 = x[_SWING0]
-            target = x[_TARGET]
-            fh, fz_frac = swing_profile(phase)
-            xy = x0[:2] + (target[:2] - x0[:2]) * fh
-            yaw = x0[2] + (target[2] - x0[2]) * fh
-            z = cfg.step_height * fz_frac  # over the floor at z = 0
-            if cfg.landing_height != 0.0:
-                # From the lift-off height (the stored pose) to the planned landing height.
-                z0 = feet[j, 2]
-                z += z0 + (self._landing_z(x.t_switch) - z0) * fh
-            poses[j] = [xy[0], xy[1], z, 0.0, 0.0, yaw]
-        weights = np.zeros(2)
-        for i in range(2):
-            stance = not (swinging and i == (0 if support == -1 else 1))
-            target = 1.0 if stance else cfg.swing_foot_weight
-            w_from, t_switch = getattr(x, _RAMP_WEIGHT[i]), getattr(x, _RAMP_TIME[i])
-            duration = cfg.contact_ramp_duration if cfg.contact_ramp else 0.0
-            weights[i] = ramp(w_from, target, t - t_switch, duration) if t_switch > -1e9 else target
+        if targets is None:
+            targets = self.targets(t, x[:])
         # Every field given (no default factories run: this is evaluated 2-3 times a tick).
         return ControllerPlan(
             fz=fz, zeta=zeta, designed_zmp=designed, zmp=np.array([*zmp_xy, z_ground]),
             outside=outside, bounds=bounds, walking=walking, commanded=commanded, stopping=stopping,
             eta=eta, phase_info=phase_info, omega=omega, R=R, p_H=p_H, v_H=v_H, c_H=c_H,
             command=np.array([vx, vy, yaw_rate, refz]), landing_estimate=landing_estimate,
-            phase=phase, feet=poses.reshape(-1), torso=np.array([0.0, 0.0, psi]), weights=weights,
+            phase=phase, feet=targets.feet, torso=targets.torso, weights=targets.weights,
             stepping=np.array([support, float(swinging), phase, x.steps, psi, x.c_x, x.c_y,
                                float(walking)]),
             corners=corners)
