@@ -1,7 +1,7 @@
 """Benchmark: where a physics walk's simulated time goes, by simulator event and by block.
 
 cProfile (``walk_benchmark.py``) sees only Python frames; this samples the native stacks with
-py-spy (``pip install py-spy``; it needs ptrace rights, as on these VMs), so the plant's C++
+py-spy (``pip install -e ".[bench]"``; it needs ptrace rights, as on these VMs), so the plant's C++
 step and Drake's event handling are counted too. It runs one walk in a child process, keeps
 the samples under ``Simulator::AdvanceTo`` and sorts them by the simulator's event handler
 (the plant's step is an unrestricted update; the Fig. 2 blocks are discrete updates; the
@@ -93,7 +93,7 @@ def main(argv=None) -> None:
         try:
             subprocess.run(cmd, check=True, capture_output=True, text=True)
         except FileNotFoundError:
-            raise SystemExit("py-spy is not installed: pip install py-spy") from None
+            raise SystemExit('py-spy is not installed: pip install -e ".[bench]" (or pip install py-spy)') from None
         except subprocess.CalledProcessError as e:
             raise SystemExit(f"py-spy failed ({e.returncode}): {e.stderr.strip()[-500:]}") from None
         split(raw)

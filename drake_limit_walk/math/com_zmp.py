@@ -82,7 +82,7 @@ def convex_hull(points: np.ndarray) -> np.ndarray:
     if len(pts) <= 2:
         return np.array(pts).reshape(-1, 2)
     # The turn test, cross(o, a, b) = (a - o) x (b - o) <= 1e-15, is written out in both chains
-    # (this runs 2-3 times a control tick).
+    # (this runs 1-2 times a control tick).
     lower: list = []
     for p in pts:
         while len(lower) >= 2:

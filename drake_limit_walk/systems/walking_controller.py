@@ -552,7 +552,7 @@ class WalkingController(LeafSystem):
                 yaw_rate if walking else 0.0, R, t)
         if targets is None:
             targets = self.targets(t, x[:])
-        # Every field given (no default factories run: this is evaluated 2-3 times a tick).
+        # Every field given (no default factories run: this is evaluated 1-2 times a tick).
         return ControllerPlan(
             fz=fz, zeta=zeta, designed_zmp=designed, zmp=np.array([*zmp_xy, z_ground]),
             outside=outside, bounds=bounds, walking=walking, commanded=commanded, stopping=stopping,
