@@ -73,15 +73,17 @@ class ContactMonitor(LeafSystem):
         results: ContactResults = self._contact.Eval(context)
         corners = np.zeros(8)
         other = inside = 0.0
+        # (Each binding call and GeometryId hash costs ~1-2 us: the ids are read and looked up
+        # once per pair.)
         for i in range(results.num_point_pair_contacts()):
             info = results.point_pair_contact_info(i)
             pair = info.point_pair()
             fn = abs(float(np.dot(info.contact_force(), pair.nhat_BA_W)))
-            if pair.id_A in self._slot and pair.id_B in self._slot:
+            slot_a, slot_b = self._slot.get(pair.id_A), self._slot.get(pair.id_B)
+            if slot_a is not None and slot_b is not None:
                 inside += fn  # the robot touching itself, not the ground
                 continue
-            for gid in (pair.id_A, pair.id_B):
-                slot = self._slot.get(gid)
+            for slot in (slot_a, slot_b):
                 if slot is None:
                     continue
                 if slot >= 0:
