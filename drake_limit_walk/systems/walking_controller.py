@@ -44,6 +44,12 @@ soles, so the robot stops over its feet.
 The outputs are direct feedthrough of the inputs and the stepping state (discrete state, updated
 every period). Which COM is "actual" (the IK's achieved COM or the measured one) is the diagram's
 choice; the integrator receives the same one (paper Fig. 2: one feedback loop).
+
+Computation (implementation only): `design` (the input design: f_z and the ZMP, from the inputs
+and the state), `targets` (the IK's foot poses, torso and weights, from the time and the state)
+and `plan` (both, plus the stepping estimates the state update needs) are three cache entries,
+so each reader computes only what it reads: the IK stage reads the targets, the integrator and
+the loggers the design, the state update the plan.
 """
 
 
@@ -194,6 +200,31 @@ class WalkingControllerConfig:
 
 
 @dc.dataclass
+class InputDesign:
+    """The input design at one instant (paper eqs. 1-6): the vertical force and the ZMP, designed
+    on the COM-ZMP model and projected into S. What the integrator and the logs read; a function
+    of the inputs and the stepping state only (not of time)."""
+
+    fz: float = 0.0  # vertical force, clamped >= 0 [N]
+    zeta: float = 0.0  # the COM-ZMP model's natural frequency [1/s]
+    designed_H: np.ndarray = dc.field(default_factory=lambda: np.zeros(2))  # heading frame [m]
+    designed_zmp: np.ndarray = dc.field(default_factory=lambda: np.zeros(3))  # before projection
+    zmp: np.ndarray = dc.field(default_factory=lambda: np.zeros(3))  # projected into S [m]
+    outside: bool = False  # the designed ZMP was outside S
+    bounds: np.ndarray = dc.field(default_factory=lambda: np.zeros(4))  # S's x, y ranges [m]
+    walking: bool = False  # walking laws on (commanded or stopping)
+    commanded: bool = False  # a non-zero velocity command
+    stopping: bool = False  # finishing the last step after a stop command
+    eta: float = 0.0  # the lateral oscillator's morphing variable
+    R: np.ndarray = dc.field(default_factory=lambda: np.eye(2))  # heading rotation (xy)
+    p_H: np.ndarray = dc.field(default_factory=lambda: np.zeros(2))  # COM xy, heading frame
+    v_H: np.ndarray = dc.field(default_factory=lambda: np.zeros(2))  # COM velocity xy, heading
+    c_H: np.ndarray = dc.field(default_factory=lambda: np.zeros(2))  # reference point, heading
+    command: np.ndarray = dc.field(default_factory=lambda: np.zeros(4))  # as applied
+    corners: np.ndarray = dc.field(default_factory=lambda: np.zeros((8, 3)))  # measured [m]
+
+
+@dc.dataclass
 class ControllerPlan:
     """What the controller outputs at one instant, and what its state update needs."""
 
@@ -330,33 +361,43 @@ class WalkingController(LeafSystem):
         self._contact = self.DeclareVectorInputPort("sole_corner_contact", 8)
         self._state = self.DeclareDiscreteState(x0[:])
         self.DeclarePeriodicDiscreteUpdateEvent(period, offset, self._update)
-        # The IK's targets (foot poses, torso, contact weights) depend only on the time (the
-        # contact ramps) and the stepping state, so they are a cache entry of their own: the
-        # IK stage (t + STAGE_OFFSET, new stepping state) reads them without the input design,
-        # which depends on the inputs too. The plan depends on the inputs and the stepping
-        # state. Not on time as such: the contact ramps read the time at which the plan is
-        # computed, and the plan is recomputed whenever an input or the state changes (every
-        # tick), so the controller's update and the integrator at the same instant share it.
-        # Measured evaluations of the plan per tick (walk_forward): 2 instead of 4 with this
-        # sharing, and 1 fewer since the IK stage reads only the targets (physics: the update
-        # and the loggers' publish, which sees the plant state before its step; ideal robot: 1).
+        # Three cache entries, each on what it reads, so that each stage computes only what it
+        # uses (counted per tick on walk_forward: the plan was evaluated 3 times in physics
+        # before the split, for every reader):
+        # - the IK's targets (foot poses, torso, contact weights): the time (the contact ramps)
+        #   and the stepping state. Read by the IK stage (t + STAGE_OFFSET, after the state
+        #   update) and the loggers.
+        # - the input design (f_z, the ZMP in S): the inputs and the stepping state, not the
+        #   time. Read by the update and the integrator at the same instant (shared), and by
+        #   the loggers' publish, which sees the plant state before its step (physics: a
+        #   computation of its own; ideal robot: shared with the next update).
+        # - the plan (the design plus the stepping estimates: phase, landing target): read by
+        #   the state update only, once a tick.
         self._targets = self.DeclareCacheEntry(
             "targets", ValueProducer(allocate=lambda: AbstractValue.Make(_targets_model()),
                                      calc=self._calc_targets),
             {self.time_ticket(), self.all_state_ticket()})
+        self._design = self.DeclareCacheEntry(
+            "design", ValueProducer(allocate=lambda: AbstractValue.Make(InputDesign()),
+                                    calc=self._calc_design),
+            {self.all_input_ports_ticket(), self.all_state_ticket()})
         self._plan = self.DeclareCacheEntry(
             "plan", ValueProducer(allocate=lambda: AbstractValue.Make(ControllerPlan()),
                                   calc=self._calc_plan),
-            {self.all_input_ports_ticket(), self.all_state_ticket()})
-        t = {self._plan.ticket()}
+            {self._design.ticket(), self._targets.ticket(), self.time_ticket(),
+             self.all_state_ticket()})
+        t = {self._design.ticket()}
         tt = {self._targets.ticket()}
-        self.DeclareVectorOutputPort("zmp", 3, lambda c, o: o.SetFromVector(self._plan.Eval(c).zmp), t)
+        self.DeclareVectorOutputPort("zmp", 3, lambda c, o: o.SetFromVector(self._design.Eval(c).zmp), t)
         self.DeclareVectorOutputPort(
-            "designed_zmp", 3, lambda c, o: o.SetFromVector(self._plan.Eval(c).designed_zmp), t)
-        self.DeclareVectorOutputPort("vertical_force", 1, lambda c, o: o.SetFromVector([self._plan.Eval(c).fz]), t)
+            "designed_zmp", 3, lambda c, o: o.SetFromVector(self._design.Eval(c).designed_zmp), t)
+        self.DeclareVectorOutputPort("vertical_force", 1,
+                                     lambda c, o: o.SetFromVector([self._design.Eval(c).fz]), t)
         self.DeclareVectorOutputPort(
-            "zmp_outside_support", 1, lambda c, o: o.SetFromVector([float(self._plan.Eval(c).outside)]), t)
-        self.DeclareVectorOutputPort("support_bounds", 4, lambda c, o: o.SetFromVector(self._plan.Eval(c).bounds), t)
+            "zmp_outside_support", 1,
+            lambda c, o: o.SetFromVector([float(self._design.Eval(c).outside)]), t)
+        self.DeclareVectorOutputPort("support_bounds", 4,
+                                     lambda c, o: o.SetFromVector(self._design.Eval(c).bounds), t)
         self.DeclareVectorOutputPort("desired_foot_poses", 12,
                                      lambda c, o: o.SetFromVector(self._targets.Eval(c).feet), tt)
         self.DeclareVectorOutputPort("desired_torso_rpy", 3,
@@ -427,17 +468,20 @@ class WalkingController(LeafSystem):
             pts.append(np.array([fx, fy]) + _rot(yaw) @ self.sole_center)
         return 0.5 * (pts[0] + pts[1])
 
-    def _calc_plan(self, context: Context, value: AbstractValue) -> None:
-        value.set_value(self.plan(
-            context.get_time(),
+    def _calc_design(self, context: Context, value: AbstractValue) -> None:
+        value.set_value(self.design(
             context.get_discrete_state(self._state).value(),
             np.array(self._command.Eval(context)),
             np.array(self._p.Eval(context)),
             np.array(self._v.Eval(context)),
             np.array(self._corners.Eval(context)).reshape(8, 3),
             np.array(self._contact.Eval(context)) > 0.5,
-            targets=self._targets.Eval(context),
         ))
+
+    def _calc_plan(self, context: Context, value: AbstractValue) -> None:
+        value.set_value(self._plan_from(
+            context.get_time(), context.get_discrete_state(self._state).value(),
+            self._design.Eval(context), self._targets.Eval(context)))
 
     def _calc_targets(self, context: Context, value: AbstractValue) -> None:
         value.set_value(self.targets(context.get_time(), context.get_discrete_state(self._state).value()))
@@ -477,15 +521,22 @@ class WalkingController(LeafSystem):
         return PlanTargets(poses.reshape(-1), np.array([0.0, 0.0, x.heading]), weights)
 
     def plan(self, t: float, x: np.ndarray, command: np.ndarray, p: np.ndarray, v: np.ndarray,
-             corners: np.ndarray, contact: np.ndarray,
-             targets: PlanTargets | None = None) -> ControllerPlan:
-        """Everything the controller outputs at time t, and what the state update needs.
+             corners: np.ndarray, contact: np.ndarray) -> ControllerPlan:
+        """Everything the controller outputs at time t, and what the state update needs: the
+        input design, the stepping estimates and the IK's targets.
 
         Args:
             t: time [s]; x: the stepping state (`SteppingState` layout); command: walking_command;
             p, v: the actual COM state [m, m/s]; corners: 8 x 3 sole corners [m];
-            contact: 8 flags; targets: ``targets(t, x)`` when already computed (None: computed).
+            contact: 8 flags.
         """
+        return self._plan_from(t, x, self.design(x, command, p, v, corners, contact),
+                               self.targets(t, x))
+
+    def design(self, x: np.ndarray, command: np.ndarray, p: np.ndarray, v: np.ndarray,
+               corners: np.ndarray, contact: np.ndarray) -> InputDesign:
+        """The vertical force and the ZMP from the actual COM state (eqs. 1-6), the ZMP projected
+        into S, the hull of the corners in contact (arguments as `plan`'s)."""
         cfg = self.config
         x = SteppingState(x)
         vx, vy, yaw_rate, refz = command
@@ -500,8 +551,7 @@ class WalkingController(LeafSystem):
         walking = commanded or stopping
         if stopping:
             vx = vy = yaw_rate = 0.0
-        psi = x.heading
-        R = _rot(psi)
+        R = _rot(x.heading)
         p_H, v_H = R.T @ p[:2], R.T @ v[:2]
         c_H = R.T @ x[_C]
         # Ground height under the robot: the mean height of the corners in contact.
@@ -527,9 +577,24 @@ class WalkingController(LeafSystem):
         outside = math.sqrt(dx * dx + dy * dy) > 1e-9 or not contact.any()
         xs, ys = pts[:, 0].tolist(), pts[:, 1].tolist()
         bounds = np.array([min(xs), max(xs), min(ys), max(ys)])
+        # Every field given (no default factories run: this is evaluated 1-2 times a tick).
+        return InputDesign(
+            fz=fz, zeta=zeta, designed_H=designed_H, designed_zmp=designed,
+            zmp=np.array([*zmp_xy, z_ground]), outside=outside, bounds=bounds, walking=walking,
+            commanded=commanded, stopping=stopping, eta=eta, R=R, p_H=p_H, v_H=v_H, c_H=c_H,
+            command=np.array([vx, vy, yaw_rate, refz]), corners=corners)
+
+    def _plan_from(self, t: float, x: np.ndarray, d: InputDesign, targets: PlanTargets) -> ControllerPlan:
+        """The plan from the input design ``d`` and the targets at time t: adds the stepping
+        estimates (the phase of single support, the landing target) the state update needs."""
+        cfg = self.config
+        x = SteppingState(x)
+        R, c_H, v_H, zeta, walking = d.R, d.c_H, d.v_H, d.zeta, d.walking
+        _, vy, yaw_rate, _ = d.command
+        v_yd = vy if walking else 0.0
         # Stepping: the phase of single support from the lateral state (heading frame).
         omega = zeta * math.sqrt(cfg.q_y1 * cfg.q_y2)
-        u = y_zmp - c_H[1]
+        u = d.designed_H[1] - c_H[1]
         w = (1 + cfg.q_y1 * cfg.q_y2) * (v_H[1] - v_yd) / omega
         feet = x[_FEET].reshape(2, 4).copy()
         feet_H_y = [(R.T @ (feet[i, :2] + _rot(feet[i, 3]) @ self.sole_center))[1] for i in range(2)]
@@ -548,20 +613,18 @@ class WalkingController(LeafSystem):
             info = phase_info[support]
             t_rem = info[1] / omega if info is not None else 0.0
             landing_estimate = self._landing_target(
-                x, support, p_H, v_H, c_H, zeta, t_rem, vy if walking else 0.0,
+                x, support, d.p_H, v_H, c_H, zeta, t_rem, v_yd,
                 yaw_rate if walking else 0.0, R, t)
-        if targets is None:
-            targets = self.targets(t, x[:])
-        # Every field given (no default factories run: this is evaluated 1-2 times a tick).
+        # Every field given (no default factories run).
         return ControllerPlan(
-            fz=fz, zeta=zeta, designed_zmp=designed, zmp=np.array([*zmp_xy, z_ground]),
-            outside=outside, bounds=bounds, walking=walking, commanded=commanded, stopping=stopping,
-            eta=eta, phase_info=phase_info, omega=omega, R=R, p_H=p_H, v_H=v_H, c_H=c_H,
-            command=np.array([vx, vy, yaw_rate, refz]), landing_estimate=landing_estimate,
+            fz=d.fz, zeta=zeta, designed_zmp=d.designed_zmp, zmp=d.zmp,
+            outside=d.outside, bounds=d.bounds, walking=walking, commanded=d.commanded,
+            stopping=d.stopping, eta=d.eta, phase_info=phase_info, omega=omega, R=R, p_H=d.p_H,
+            v_H=v_H, c_H=c_H, command=d.command, landing_estimate=landing_estimate,
             phase=phase, feet=targets.feet, torso=targets.torso, weights=targets.weights,
-            stepping=np.array([support, float(swinging), phase, x.steps, psi, x.c_x, x.c_y,
+            stepping=np.array([support, float(swinging), phase, x.steps, x.heading, x.c_x, x.c_y,
                                float(walking)]),
-            corners=corners)
+            corners=d.corners)
 
     def stance_width(self, vy: float, zeta: float) -> float:
         """Lateral distance between the sole centres the stepping aims at, for a sideward speed
