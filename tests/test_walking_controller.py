@@ -130,3 +130,30 @@ def test_the_iks_targets_need_only_the_time_and_the_stepping_state():
     assert plan.weights[1] == pytest.approx(ramp(1.0, 0.3, 0.03, 0.08))
     assert 0.3 < plan.weights[1] < 1.0
     assert plan.torso[2] == 0.1
+
+
+def test_each_port_computes_only_what_it_reads():
+    """The input design's ports (what the integrator and the loggers read) leave the stepping
+    estimates uncomputed, the targets' ports (what the IK stage reads) leave the design
+    uncomputed; the state update computes the plan, which reuses the design already computed at
+    the same instant (the cache entries' state, read from the context)."""
+    feet = np.array([[0.0, 0.042, 0.0, 0.0, 0.0, 0.0], [0.0, -0.042, 0.0, 0.0, 0.0, 0.0]])
+    dut = WalkingController(MakeMightyPlant(), mass=5.5, period=0.005,
+                            initial_foot_poses=feet.reshape(-1))
+    context = dut.CreateDefaultContext()
+    corners = np.zeros((8, 3))
+    corners[:4, :2] = dut._corner_offsets[0][:, :2] + feet[0, :2]
+    corners[4:, :2] = dut._corner_offsets[1][:, :2] + feet[1, :2]
+    for name, value in (("walking_command", [0.1, 0.0, 0.0, 0.29]),
+                        ("actual_com_position", [0.0, 0.0, 0.29]), ("actual_com_velocity", np.zeros(3)),
+                        ("sole_corner_positions", corners.reshape(-1)), ("sole_corner_contact", np.ones(8))):
+        dut.GetInputPort(name).FixValue(context, value)
+    design, targets, plan = dut._design, dut._targets, dut._plan
+    dut.GetOutputPort("desired_foot_poses").Eval(context)
+    assert not targets.is_out_of_date(context)
+    assert design.is_out_of_date(context) and plan.is_out_of_date(context)
+    zmp = dut.GetOutputPort("zmp").Eval(context)
+    assert not design.is_out_of_date(context) and plan.is_out_of_date(context)
+    # The update's plan is built on that design (the very same ZMP array, not a recomputation).
+    assert plan.Eval(context).zmp is design.Eval(context).zmp
+    assert np.array_equal(plan.Eval(context).zmp, zmp)
