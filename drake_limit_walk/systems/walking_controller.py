@@ -225,27 +225,13 @@ class InputDesign:
 
 
 @dc.dataclass
-class ControllerPlan:
-    """What the controller outputs at one instant, and what its state update needs."""
+class ControllerPlan(InputDesign):
+    """What the controller outputs at one instant, and what its state update needs: the input
+    design's fields, the stepping estimates and the IK's targets."""
 
-    fz: float = 0.0  # vertical force, clamped >= 0 [N]
-    zeta: float = 0.0  # the COM-ZMP model's natural frequency [1/s]
-    designed_zmp: np.ndarray = dc.field(default_factory=lambda: np.zeros(3))  # before projection
-    zmp: np.ndarray = dc.field(default_factory=lambda: np.zeros(3))  # projected into S [m]
-    outside: bool = False  # the designed ZMP was outside S
-    bounds: np.ndarray = dc.field(default_factory=lambda: np.zeros(4))  # S's x, y ranges [m]
-    walking: bool = False  # walking laws on (commanded or stopping)
-    commanded: bool = False  # a non-zero velocity command
-    stopping: bool = False  # finishing the last step after a stop command
-    eta: float = 0.0  # the lateral oscillator's morphing variable
     # Per support side (+1 left, -1 right): (phase estimate, remaining phase) or None.
     phase_info: dict = dc.field(default_factory=dict)
     omega: float = 0.0  # the lateral oscillation frequency [1/s]
-    R: np.ndarray = dc.field(default_factory=lambda: np.eye(2))  # heading rotation (xy)
-    p_H: np.ndarray = dc.field(default_factory=lambda: np.zeros(2))  # COM xy, heading frame
-    v_H: np.ndarray = dc.field(default_factory=lambda: np.zeros(2))  # COM velocity xy, heading
-    c_H: np.ndarray = dc.field(default_factory=lambda: np.zeros(2))  # reference point, heading
-    command: np.ndarray = dc.field(default_factory=lambda: np.zeros(4))  # as applied
     # The swing foot's landing estimate (x, y, yaw), world; None when no foot swings.
     landing_estimate: np.ndarray | None = None
     phase: float = 0.0  # the swing phase in use
@@ -253,7 +239,6 @@ class ControllerPlan:
     torso: np.ndarray = dc.field(default_factory=lambda: np.zeros(3))  # torso rpy target
     weights: np.ndarray = dc.field(default_factory=lambda: np.ones(2))  # foot contact weights
     stepping: np.ndarray = dc.field(default_factory=lambda: np.zeros(8))  # see stepping_state
-    corners: np.ndarray = dc.field(default_factory=lambda: np.zeros((8, 3)))  # measured [m]
 
 
 class PlanTargets(NamedTuple):
@@ -615,16 +600,12 @@ class WalkingController(LeafSystem):
             landing_estimate = self._landing_target(
                 x, support, d.p_H, v_H, c_H, zeta, t_rem, v_yd,
                 yaw_rate if walking else 0.0, R, t)
-        # Every field given (no default factories run).
+        # Every field given (no default factories run): the design's, then the stepping's.
         return ControllerPlan(
-            fz=d.fz, zeta=zeta, designed_zmp=d.designed_zmp, zmp=d.zmp,
-            outside=d.outside, bounds=d.bounds, walking=walking, commanded=d.commanded,
-            stopping=d.stopping, eta=d.eta, phase_info=phase_info, omega=omega, R=R, p_H=d.p_H,
-            v_H=v_H, c_H=c_H, command=d.command, landing_estimate=landing_estimate,
+            **vars(d), phase_info=phase_info, omega=omega, landing_estimate=landing_estimate,
             phase=phase, feet=targets.feet, torso=targets.torso, weights=targets.weights,
             stepping=np.array([support, float(swinging), phase, x.steps, x.heading, x.c_x, x.c_y,
-                               float(walking)]),
-            corners=d.corners)
+                               float(walking)]))
 
     def stance_width(self, vy: float, zeta: float) -> float:
         """Lateral distance between the sole centres the stepping aims at, for a sideward speed
