@@ -96,14 +96,25 @@ def test_zmp_kept_in_support(walk):
     assert L["zmp_outside_support"][:, 0].mean() < 0.05
 
 
+FEET = np.array([[0.0, 0.042, 0.0, 0.0, 0.0, 0.0], [0.0, -0.042, 0.0, 0.0, 0.0, 0.0]])
+
+
+def _controller_and_corners():
+    """A controller standing on FEET, and the 8 sole corners of that stance (on the floor)."""
+    dut = WalkingController(MakeMightyPlant(), mass=5.5, period=0.005,
+                            initial_foot_poses=FEET.reshape(-1))
+    corners = np.zeros((8, 3))
+    for i in range(2):
+        corners[4 * i : 4 * i + 4, :2] = dut._corner_offsets[i][:, :2] + FEET[i, :2]
+    return dut, corners
+
+
 def test_the_iks_targets_need_only_the_time_and_the_stepping_state():
     """The foot poses, torso and contact weights (what the IK stage reads) come from the time
     and the stepping state alone: they evaluate with no input connected (the input design, which
     needs the inputs, is not computed), and equal the full plan's to the bit, mid-swing with a
     contact ramp running and a turned heading."""
-    feet = np.array([[0.0, 0.042, 0.0, 0.0, 0.0, 0.0], [0.0, -0.042, 0.0, 0.0, 0.0, 0.0]])
-    dut = WalkingController(MakeMightyPlant(), mass=5.5, period=0.005,
-                            initial_foot_poses=feet.reshape(-1))
+    dut, corners = _controller_and_corners()
     context = dut.CreateDefaultContext()
     x = SteppingState(context.get_discrete_state_vector().CopyToVector())
     # The right foot swings (left supports), 40 % through, lifted off 30 ms ago.
@@ -118,8 +129,6 @@ def test_the_iks_targets_need_only_the_time_and_the_stepping_state():
     with pytest.raises(RuntimeError, match="not connected|fix"):
         dut.GetOutputPort("zmp").Eval(context)  # the input design needs the inputs
     command, p = np.array([0.05, 0.0, 0.0, 0.29]), np.array([0.0, 0.0, 0.29])
-    corners = np.zeros((8, 3))
-    corners[:4, :2] = dut._corner_offsets[0][:, :2] + feet[0, :2]
     plan = dut.plan(1.0, x[:], command, p, np.zeros(3), corners, np.r_[np.ones(4), np.zeros(4)] > 0.5)
     assert np.array_equal(out["desired_foot_poses"], plan.feet)
     assert np.array_equal(out["desired_torso_rpy"], plan.torso)
@@ -137,13 +146,8 @@ def test_each_port_computes_only_what_it_reads():
     estimates uncomputed, the targets' ports (what the IK stage reads) leave the design
     uncomputed; the state update computes the plan, which reuses the design already computed at
     the same instant (the cache entries' state, read from the context)."""
-    feet = np.array([[0.0, 0.042, 0.0, 0.0, 0.0, 0.0], [0.0, -0.042, 0.0, 0.0, 0.0, 0.0]])
-    dut = WalkingController(MakeMightyPlant(), mass=5.5, period=0.005,
-                            initial_foot_poses=feet.reshape(-1))
+    dut, corners = _controller_and_corners()
     context = dut.CreateDefaultContext()
-    corners = np.zeros((8, 3))
-    corners[:4, :2] = dut._corner_offsets[0][:, :2] + feet[0, :2]
-    corners[4:, :2] = dut._corner_offsets[1][:, :2] + feet[1, :2]
     for name, value in (("walking_command", [0.1, 0.0, 0.0, 0.29]),
                         ("actual_com_position", [0.0, 0.0, 0.29]), ("actual_com_velocity", np.zeros(3)),
                         ("sole_corner_positions", corners.reshape(-1)), ("sole_corner_contact", np.ones(8))):

@@ -238,7 +238,6 @@ class ControllerPlan(InputDesign):
     feet: np.ndarray = dc.field(default_factory=lambda: np.zeros(12))  # foot pose targets
     torso: np.ndarray = dc.field(default_factory=lambda: np.zeros(3))  # torso rpy target
     weights: np.ndarray = dc.field(default_factory=lambda: np.ones(2))  # foot contact weights
-    stepping: np.ndarray = dc.field(default_factory=lambda: np.zeros(8))  # see stepping_state
 
 
 class PlanTargets(NamedTuple):
@@ -581,7 +580,7 @@ class WalkingController(LeafSystem):
         omega = zeta * math.sqrt(cfg.q_y1 * cfg.q_y2)
         u = d.designed_H[1] - c_H[1]
         w = (1 + cfg.q_y1 * cfg.q_y2) * (v_H[1] - v_yd) / omega
-        feet = x[_FEET].reshape(2, 4).copy()
+        feet = x[_FEET].reshape(2, 4)
         feet_H_y = [(R.T @ (feet[i, :2] + _rot(feet[i, 3]) @ self.sole_center))[1] for i in range(2)]
         support = int(x.support)
         swinging = x.swing > 0.5
@@ -603,9 +602,7 @@ class WalkingController(LeafSystem):
         # Every field given (no default factories run): the design's, then the stepping's.
         return ControllerPlan(
             **vars(d), phase_info=phase_info, omega=omega, landing_estimate=landing_estimate,
-            phase=phase, feet=targets.feet, torso=targets.torso, weights=targets.weights,
-            stepping=np.array([support, float(swinging), phase, x.steps, x.heading, x.c_x, x.c_y,
-                               float(walking)]))
+            phase=phase, feet=targets.feet, torso=targets.torso, weights=targets.weights)
 
     def stance_width(self, vy: float, zeta: float) -> float:
         """Lateral distance between the sole centres the stepping aims at, for a sideward speed
