@@ -66,6 +66,7 @@ CONTROL_LOGS = {
     "desired_com": ("reference_com_integrator", "desired_com_position"),
     "mitigated_com": ("velocity_mitigation", "mitigated_com_position"),
     "mitigation_active": ("velocity_mitigation", "mitigation_active"),
+    "mitigation_target_lead": ("velocity_mitigation", "target_lead"),
     "achieved_com": ("prioritized_ik", "achieved_com_position"),
     "ik_positions": ("prioritized_ik", "ik_positions"),
     "zmp": ("walking_controller", "zmp"),

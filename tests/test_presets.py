@@ -4,7 +4,7 @@ scenario's own fields, and the paper setting's claims on the kinematic robot, wi
 import numpy as np
 import pytest
 
-from drake_limit_walk.experiments.presets import PRESETS
+from drake_limit_walk.experiments.presets import PRESETS, TECHNIQUE_3_READINGS
 from drake_limit_walk.experiments.runner import run_scenario
 from drake_limit_walk.experiments.scenario import ScenarioError, load_scenario, load_scenario_text
 
@@ -14,6 +14,7 @@ def test_the_paper_preset_is_the_paper_method_alone():
     w = s.walking
     assert s.preset == "paper"
     assert (w.robot, w.actual_com, w.integrator.mode, w.mitigation.mode) == ("ideal", "ik", "bounded", "gap")
+    assert w.mitigation.previous == "raw"  # eq. 10's dp[k-1]: the desired position, as written
     assert w.task_weights.gap_scaling is False  # technique 3 was not used in the paper's walks
     assert w.ik.com_horizontal_multiplier is False  # ours
     assert (w.ik.priority, w.ik.foot_task) == ("multiplier", "corners")
@@ -34,13 +35,29 @@ def test_a_preset_comes_first_in_a_file_and_in_place_on_the_command_line():
     assert s.walking.robot == "ideal"  # applied where it appears: after, so it wins
     s = load_scenario("walk_forward", ["preset=paper", "walking.robot=physics"])
     assert s.walking.robot == "physics"
-    assert set(PRESETS) == {"paper", "proposed", "conventional"}
+    assert set(PRESETS) == {"paper", "proposed", "conventional", *(f"technique3_{r}" for r in TECHNIQUE_3_READINGS)}
+
+
+def test_technique_3_in_each_reading_on_top_of_a_method_preset():
+    """The introduction's reading (the COM's weight by the gap) and the conclusion's (the
+    contact points' weights: a swinging foot below full weight, ramps at the switches), or
+    neither; each composes with a method preset, applied where it appears."""
+    def t3(*overrides):
+        w = load_scenario("walk_forward", list(overrides)).walking
+        return w.task_weights.gap_scaling, w.controller.swing_foot_weight, w.controller.contact_ramp
+    assert t3("preset=paper") == (False, 1.0, False) == t3("preset=paper", "preset=technique3_none")
+    assert t3("preset=paper", "preset=technique3_com_weight") == (True, 1.0, False)
+    assert t3("preset=paper", "preset=technique3_contact_weights") == (False, 0.3, True)
+    assert t3("preset=proposed") == (True, 0.3, True)  # the package's default: both (ours)
+    assert t3("preset=proposed", "preset=technique3_none") == (False, 1.0, False)
 
 
 @pytest.mark.parametrize("load", [lambda: load_scenario("walk_forward", ["preset=fast"]),
                                   lambda: load_scenario_text("preset: fast\n")])
 def test_an_unknown_preset_names_the_allowed_ones(load):
-    with pytest.raises(ScenarioError, match=r"'fast' is not one of \['conventional', 'paper', 'proposed'\]"):
+    with pytest.raises(ScenarioError, match=r"'fast' is not one of \['conventional', 'paper', 'proposed', "
+                                            r"'technique3_com_weight', 'technique3_contact_weights', "
+                                            r"'technique3_none'\]"):
         load()
 
 

@@ -95,3 +95,42 @@ def test_the_lead_mode_in_the_block_bounds_the_target_to_eps_of_the_actual_com()
     out = dut.GetOutputPort("mitigated_com_position").Eval(context)
     np.testing.assert_allclose(out, [0.002, 0.0, 0.30], atol=1e-12)
     assert dut.GetOutputPort("mitigation_active").Eval(context)[0] == 1.0
+
+
+def _run_block_behind_a_winding_up_integrator(previous: str, wind_up: list[float]) -> list[float]:
+    """The block ticked against a COM stuck at its limit p = 0 while the naive integrator's dp
+    runs away (dp[k] = W[k] along z): the lead |dp*[k] - p[k-1]| the IK gets each tick, read
+    from the ``target_lead`` port after each update."""
+    dut = VelocityMitigation(VelocityMitigationConfig("gap", epsilon=EPS, previous=previous), period=0.005)
+    context = dut.CreateDefaultContext()
+    context.SetDiscreteState(0, [0.0, 0.0, wind_up[0]])  # dp[-1] (the initialization event's)
+    dut.GetInputPort("actual_com_position").FixValue(context, np.zeros(3))
+    leads = []
+    for w in wind_up[1:]:
+        dut.GetInputPort("desired_com_position").FixValue(context, [0.0, 0.0, w])
+        context.SetDiscreteState(dut.EvalUniquePeriodicDiscreteUpdate(context))
+        leads.append(float(dut.GetOutputPort("target_lead").Eval(context)[0]))
+    return leads
+
+
+def test_the_two_readings_of_eq_10_behind_a_winding_up_integrator():
+    """docs/mitigation.md's worked example, number by number: the actual COM stuck at p = 0 (its
+    limit), the naive integrator's desired COM winding up 100, 110, 120, 130 mm (W[k], 10 mm a
+    tick), eps_e 2 mm.
+    - raw (dp[k-1] = the integrator's output, the symbol eq. 10 writes): eq. 12 gives
+      dp*[k] = p + (dp[k] - dp[k-1]) + eps = 10 + 2 = 12 mm every tick: eps plus one increment.
+    - mitigated (dp[k-1] = dp*[k-1]): L[k] = W[k] - L[k-1] + eps, from L[-1] = W[-1] = 100 mm:
+      110 - 100 + 2 = 12, 120 - 12 + 2 = 110, 130 - 110 + 2 = 22 mm: it swings about W/2 and
+      follows the wind-up. (1e-12 m: float rounding only.)"""
+    wind_up = [0.100, 0.110, 0.120, 0.130]
+    np.testing.assert_allclose(_run_block_behind_a_winding_up_integrator("raw", wind_up),
+                               [0.012, 0.012, 0.012], atol=1e-12)
+    np.testing.assert_allclose(_run_block_behind_a_winding_up_integrator("mitigated", wind_up),
+                               [0.012, 0.110, 0.022], atol=1e-12)
+
+
+def test_the_default_reading_is_the_symbol_eq_10_writes():
+    """Eq. 10 writes dp[k-1], the desired position (eq. 7), not eq. 12's dp*: `raw`."""
+    assert VelocityMitigationConfig().previous == "raw"
+    with pytest.raises(ValueError, match=r"mitigation.previous='last' is not one of \('mitigated', 'raw'\)"):
+        VelocityMitigation(VelocityMitigationConfig("gap", previous="last"), period=0.005)

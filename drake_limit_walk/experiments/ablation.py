@@ -1,9 +1,11 @@
 """What each technique buys: the ablation table, its picture and the per-technique effects.
 
 The `ablation` sweep (``drake_limit_walk/sweeps/ablation.yaml``) runs every combination of the
-four techniques — integrator {naive, bounded}, mitigation {none, gap, lead, recompute}, feet
-{attitude, corners}, weight manipulation {off, on} — on six scenarios, in the paper setting
-(kinematic robot) and in physics. From its sweep table this module writes (`write_ablation`):
+paper's three techniques and its section-4 feet task — integrator {naive, bounded}, mitigation
+{none, gap, recompute}, feet {attitude, corners}, weight manipulation {none, com_weight,
+contact_weights} (the two readings of technique 3, `presets.TECHNIQUE_3_READINGS`) — on six
+scenarios, in the paper setting (kinematic robot) and in physics. From its sweep table this
+module writes (`write_ablation`):
 
 - ``ablation.csv`` / ``ablation.md``: one row per cell with its outcome and the numbers the
   outcome rests on (fall time, tracking of the scenario's main command axis, largest COM gap,
@@ -90,8 +92,8 @@ def ablation_cells(table, axes: list[str] | None = None):
         row = {k: _nan_to_none(v) for k, v in row.items()}
         axis, ratio = _main_axis(row)
         cell = {a: row[a] for a in axes}
-        if "weights" in cell:
-            cell["weights"] = "on" if cell["weights"] in (True, "true", "True", "on") else "off"
+        if "weights" in cell and isinstance(cell["weights"], bool):  # (an older table: gap_scaling)
+            cell["weights"] = "com_weight" if cell["weights"] else "none"
         cell["outcome"] = outcome(row)
         cell.update({k: row.get(k) for k in CELL_METRICS})
         cell["tracking_axis"], cell["tracking_ratio"] = axis, ratio
@@ -197,7 +199,7 @@ def effects_markdown(effects: list[dict]) -> str:
 
 def _combo_label(combo) -> str:
     integrator, mitigation, feet, weights = combo
-    return f"{integrator} {mitigation}\n{feet[:4]} w:{weights}"
+    return f"{integrator} {mitigation}\n{feet[:4]} w:{str(weights).split('_')[0]}"
 
 
 def draw_grid(cells, path: str | Path) -> Path:

@@ -63,6 +63,8 @@ METRIC_KEYS = (
     "ik_solves_per_tick_mean",
     "ik_time_per_tick_median_ms",
     "mitigation_active_fraction",
+    "mitigation_lead_median_m",
+    "mitigation_lead_max_m",
     "command_clipped_fraction",
     "command_clipped_axes",
     "command_ramping_fraction",
@@ -270,6 +272,8 @@ def push_metrics(logs: dict[str, np.ndarray], tilt: np.ndarray, fell: bool) -> d
 def controller_metrics(logs: dict[str, np.ndarray]) -> dict[str, object]:
     """Keys that only the walking loop has (integrator gap, IK cost, ZMP saturation, steps)."""
     gap = logs["desired_com"] - logs["actual_com"]
+    # The lead of the target the IK got at tick k over p[k-1] (logged on the row after tick k).
+    lead = logs["mitigation_target_lead"][:, 0] if "mitigation_target_lead" in logs else np.zeros(0)
     return {
         "max_com_gap_m": float(np.linalg.norm(gap, axis=1).max()),
         "max_com_gap_z_m": float(np.abs(gap[:, 2]).max()),
@@ -280,6 +284,9 @@ def controller_metrics(logs: dict[str, np.ndarray]) -> dict[str, object]:
         "ik_time_per_tick_median_ms": float(np.median(logs["ik_wall_time"][1:, 0]) * 1e3),
         # Eq. 11 triggered (modes gap and lead; 0 for none and recompute).
         "mitigation_active_fraction": float(logs["mitigation_active"][1:, 0].mean()),
+        # The IK's COM target's lead over the actual COM it was mitigated against, ||dp*[k] - p[k-1]||.
+        "mitigation_lead_median_m": float(np.median(lead[1:])) if len(lead) > 1 else None,
+        "mitigation_lead_max_m": float(lead[1:].max()) if len(lead) > 1 else None,
         **command_limit_metrics(logs),
     }
 

@@ -12,6 +12,17 @@ the command line (``--set preset=paper``) and as a sweep's ``method`` axis.
   robot with the package's defaults (which include our additions: COM x-y multipliers, a swing
   foot at weight 0.3 with ramps, the torso stabilizer in physics, the command limiter).
 - **conventional**: naive integrator, no mitigation, no weight manipulation.
+- **technique3_none**, **technique3_com_weight**, **technique3_contact_weights**: the paper's
+  technique 3 in each of the two readings its text allows, or neither, set on top of any of the
+  above (``--set preset=paper --set preset=technique3_contact_weights``). The introduction
+  describes it as "manipulation of low-priority weights to decrease continuously the error
+  between desired and actual value of COM": ``com_weight``, the COM's weight scaled down by the
+  gap (the law is ours, `TaskWeightScheduler`). The conclusion lists it as "weight manipulation
+  of contact points": ``contact_weights``, a swinging foot's corners below full weight (so out
+  of the high-priority set) and raised-cosine ramps at lift-off and touchdown (the weight 0.3 and
+  the 0.08 s ramps are ours, `WalkingController`). ``none`` has both off, with every corner at
+  full weight, as in the paper's walks ("all corners were given high-priority", §5; "the walking
+  controller with techniques 1) and 2) applied", §6): the ``paper`` preset's choice.
 
 A preset in a scenario file is applied first and the file's own fields on top of it; on the
 command line it is applied where it appears among the ``--set`` overrides.
@@ -23,6 +34,7 @@ PRESETS: dict[str, list[str]] = {
         "walking.actual_com=ik",
         "walking.integrator.mode=bounded",
         "walking.mitigation.mode=gap",
+        "walking.mitigation.previous=raw",
         "walking.task_weights.gap_scaling=false",
         "walking.ik.priority=multiplier",
         "walking.ik.foot_task=corners",
@@ -38,4 +50,12 @@ PRESETS: dict[str, list[str]] = {
                  "walking.task_weights.gap_scaling=true"],
     "conventional": ["walking.integrator.mode=naive", "walking.mitigation.mode=none",
                      "walking.task_weights.gap_scaling=false"],
+    "technique3_none": ["walking.task_weights.gap_scaling=false", "walking.controller.swing_foot_weight=1.0",
+                        "walking.controller.contact_ramp=false"],
+    "technique3_com_weight": ["walking.task_weights.gap_scaling=true", "walking.controller.swing_foot_weight=1.0",
+                              "walking.controller.contact_ramp=false"],
+    "technique3_contact_weights": ["walking.task_weights.gap_scaling=false",
+                                   "walking.controller.swing_foot_weight=0.3", "walking.controller.contact_ramp=true"],
 }
+# The two readings of technique 3 (and neither), as the ablation's ``weights`` axis names them.
+TECHNIQUE_3_READINGS = ("none", "com_weight", "contact_weights")
