@@ -51,6 +51,18 @@ def test_the_claims_table_has_every_claim_in_every_setting(both):
     assert rows[("fig3_bounded_stays", "paper")]["holds"] == (paper["fig3_bounded_max_gap_m"] <= 0.002)
     md = (out / "claims.md").read_text()
     assert "paper setting, kinematic robot" in md and "physics, proposed" in md
+    # A walk's claim carries its tracking per axis (heading frame) and, in physics, the measured
+    # centre of pressure; the kinematic robot has no contact forces, so no CoP.
+    for setting in ("physics", "paper"):
+        walk = rows[("sideward_walks", setting)]
+        assert walk["main_axis"] == "sideward" and set(walk["tracking"]) == {"forward", "sideward", "yaw"}
+        assert walk["holds"] == (not walk["fell"] and 0.7 <= walk["tracking"]["sideward"] <= 1.3)
+    cop = rows[("fig6_8_cop_in_support", "physics")]
+    assert 0.0 <= cop["cop_inside_fraction"] <= 1.0 and cop["cop_margin_median_m"] > 0.0
+    assert rows[("fig6_8_cop_in_support", "paper")]["cop_inside_fraction"] is None
+    assert not rows[("fig6_8_cop_in_support", "paper")]["holds"]
+    assert "max_height_error" in rows[("fig9_crouched_walks", "physics")]["note"]
+    assert rows[("fig3_bounded_not_still", "paper")]["measured"].startswith("COM travel")
 
 
 def test_fig3_naive_gap_grows_bounded_stays_within_2_mm(figures):

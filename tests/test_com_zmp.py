@@ -107,3 +107,14 @@ def test_vertical_force_height_error_saturation():
     # Within 1 cm of refz, or with max_error 0: bit for bit the law.
     assert com_zmp.vertical_force(m, 0.292, 0.01, 0.30, max_error=0.01) == com_zmp.vertical_force(m, 0.292, 0.01, 0.30)
     assert com_zmp.vertical_force(m, 0.228, 0.0, 0.20, max_error=0.0) == as_is
+
+
+def test_polygon_margin_is_the_signed_distance_to_the_edge():
+    """A 0.10 x 0.06 m rectangle (a sole): its centre is 0.03 m from the nearest (long) edge; a
+    point 1 cm outside a side is -0.01; on an edge 0; a segment has no inside."""
+    sole = com_zmp.convex_hull(np.array([[0.0, 0.0], [0.1, 0.0], [0.1, 0.06], [0.0, 0.06]]))
+    assert com_zmp.polygon_margin(np.array([0.05, 0.03]), sole) == pytest.approx(0.03, abs=1e-15)
+    assert com_zmp.polygon_margin(np.array([0.09, 0.03]), sole) == pytest.approx(0.01, abs=1e-15)
+    assert com_zmp.polygon_margin(np.array([0.11, 0.03]), sole) == pytest.approx(-0.01, abs=1e-15)
+    assert com_zmp.polygon_margin(np.array([0.1, 0.03]), sole) == pytest.approx(0.0, abs=1e-15)
+    assert com_zmp.polygon_margin(np.array([0.05, 0.0]), sole[:2]) <= 0.0

@@ -61,3 +61,27 @@ def test_whole_strides_take_the_sway_out_of_the_mean_velocity():
     # Fewer than three touchdowns in the window (standing): the whole window.
     assert stride_window(np.zeros((len(t), 8)), k0, len(t)) == (k0, len(t) - 1)
     assert stride_window(None, k0, len(t)) == (k0, len(t) - 1)
+
+
+def test_the_centre_of_pressure_from_the_corner_forces_and_its_margin():
+    """Two soles 0.10 x 0.06 m, left at y = +0.042, right at -0.042 (mighty's 0.084 m apart).
+    Equal load on the four left corners: the CoP is the left sole's centre, 0.03 m inside (the
+    right foot unloaded, so the polygon is the left sole alone). Only the two front corners of
+    the left sole loaded: the CoP sits on the toe edge, margin 0 (a sole pivoting). Both feet
+    flat with equal loads: the CoP midway between them, in the hull of both soles (x 0..0.1,
+    y -0.072..0.072), 0.05 m from its toe and heel edges. No load: NaN. (1e-15: rounding.)"""
+    from drake_limit_walk.experiments.metrics import centre_of_pressure
+
+    def sole(yc):  # fl, fr, bl, br
+        return [[0.1, yc + 0.03, 0], [0.1, yc - 0.03, 0], [0.0, yc + 0.03, 0], [0.0, yc - 0.03, 0]]
+    corners = np.array([sole(0.042) + sole(-0.042)] * 4)
+    forces = np.array([[10, 10, 10, 10, 0, 0, 0, 0], [20, 20, 0, 0, 0, 0, 0, 0],
+                       [5, 5, 5, 5, 5, 5, 5, 5], [0] * 8], float)
+    cop, margin = centre_of_pressure(corners, forces)
+    np.testing.assert_allclose(cop[0], [0.05, 0.042], atol=1e-15)
+    assert margin[0] == pytest.approx(0.03, abs=1e-15)
+    np.testing.assert_allclose(cop[1], [0.1, 0.042], atol=1e-15)
+    assert margin[1] == pytest.approx(0.0, abs=1e-15)
+    np.testing.assert_allclose(cop[2], [0.05, 0.0], atol=1e-15)
+    assert margin[2] == pytest.approx(0.05, abs=1e-15)
+    assert np.isnan(cop[3]).all() and np.isnan(margin[3])

@@ -69,36 +69,80 @@ def _run(name: str, short: bool, progress: bool, setting: str = "physics") -> Ru
     return run_scenario(scenario, progress=progress)
 
 
-# (key, what the paper says, holds?(claims), the number shown)
+# A walk "holds" only if it follows its command: the main axis's achieved / commanded (heading
+# frame, whole strides) within this band (ours; the ablation's "off command" band).
+WALK_TRACKING_BAND = (0.7, 1.3)
+# "Stands still" (Fig. 3(b)'s sub-claim): the COM's horizontal travel after the first second
+# below this [m] (ours: the servo's own sag is a fraction of a millimetre).
+STAND_STILL_TRAVEL = 0.005
+# The measured centre of pressure counts as inside the support polygon on at least this fraction
+# of the ticks for "the ZMP inside S" to hold in physics (ours: the designed ZMP's 5 %).
+COP_INSIDE_MIN = 0.95
+
+
+def _ratio(c: dict, run: str, axis: str) -> float | None:
+    return c[f"{axis}_tracking_ratio"].get(run)
+
+
+def _tracks(c: dict, run: str, axis: str, band=WALK_TRACKING_BAND) -> bool:
+    r = _ratio(c, run, axis)
+    return not c["fell"][run] and r is not None and band[0] <= r <= band[1]
+
+
+def _walk_text(c: dict, run: str, axis: str) -> str:
+    r = _ratio(c, run, axis)
+    return f"fell {c['fell'][run]}, {axis} {'–' if r is None else format(r, '.2f')} of the command"
+
+
+# (key, what the paper says, the walk it rests on and its main axis (None: not a walk),
+#  holds?(claims), the number shown, a note on what the setting adds to the paper's method)
 CLAIMS = [
-    ("fig3_naive_winds_up", "Fig. 3(a, c): without bounding, the desired COM diverges from the actual one",
-     lambda c: _last(c["fig3_naive_gap_m"]) > 0.02, lambda c: f"gap {_last(c['fig3_naive_gap_m']):.3f} m at the end"),
-    ("fig3_bounded_stays", "Fig. 3(b, d): with bounding, the desired COM stays at the actual one (gap <= 2 mm)",
-     lambda c: c["fig3_bounded_max_gap_m"] <= 0.002, lambda c: f"max gap {c['fig3_bounded_max_gap_m'] * 1e3:.2f} mm"),
+    ("fig3_naive_winds_up", "Fig. 3(a, c): without bounding, the desired COM diverges from the actual one", None,
+     lambda c: _last(c["fig3_naive_gap_m"]) > 0.02, lambda c: f"gap {_last(c['fig3_naive_gap_m']):.3f} m at the end",
+     None),
+    ("fig3_bounded_stays", "Fig. 3(b, d): with bounding, the desired COM stays at the actual one (gap <= 2 mm)", None,
+     lambda c: c["fig3_bounded_max_gap_m"] <= 0.002, lambda c: f"max gap {c['fig3_bounded_max_gap_m'] * 1e3:.2f} mm",
+     None),
+    ("fig3_bounded_not_still", "Fig. 3(b): with bounding, \"the robot still could not successfully stand still\" "
+     f"(COM travels > {STAND_STILL_TRAVEL * 1e3:.0f} mm horizontally after 1 s, or falls)", None,
+     lambda c: c["fig3_bounded_fell"] or c["fig3_bounded_xy_travel_m"] > STAND_STILL_TRAVEL,
+     lambda c: f"COM travel {c['fig3_bounded_xy_travel_m'] * 1e3:.2f} mm after 1 s, fell {c['fig3_bounded_fell']}",
+     None),
     ("fig5_attitude_fails", "Figs. 5(a)-8(a): with the feet attitude constrained, the walk fails",
-     lambda c: c["fig5_fell"]["attitude"] or c["fig6_8_zmp_outside_support_fraction"]["attitude"] > 0.05,
-     lambda c: f"fell {c['fig5_fell']['attitude']}, ZMP outside S "
-               f"{c['fig6_8_zmp_outside_support_fraction']['attitude']:.1%}"),
-    ("fig5_corners_walk", "Figs. 5(b)-8(b): with the corner points, it walks with the ZMP inside S",
-     lambda c: not c["fig5_fell"]["corners"] and c["fig6_8_zmp_outside_support_fraction"]["corners"] <= 0.05,
-     lambda c: f"fell {c['fig5_fell']['corners']}, ZMP outside S "
-               f"{c['fig6_8_zmp_outside_support_fraction']['corners']:.1%}"),
+     ("walk_forward_attitude", "forward"),
+     lambda c: not _tracks(c, "walk_forward_attitude", "forward"),
+     lambda c: _walk_text(c, "walk_forward_attitude", "forward"), None),
+    ("fig5_corners_walk", "Figs. 5(b)-8(b): with the corner points, it walks "
+     f"(forward {WALK_TRACKING_BAND[0]}-{WALK_TRACKING_BAND[1]} of the command)", ("walk_forward", "forward"),
+     lambda c: _tracks(c, "walk_forward", "forward"), lambda c: _walk_text(c, "walk_forward", "forward"), None),
+    ("fig6_8_designed_zmp_in_s", "Figs. 6-8(b): the designed ZMP inside S (clipped into S on <= 5 % of ticks)",
+     ("walk_forward", "forward"), lambda c: c["zmp_outside_support_fraction"]["walk_forward"] <= 0.05,
+     lambda c: f"designed ZMP clipped on {c['zmp_outside_support_fraction']['walk_forward']:.1%} of ticks", None),
+    ("fig6_8_cop_in_support", "Figs. 6-8(b): the robot's own centre of pressure inside its support polygon "
+     f"(>= 1 mm from its edge on >= {COP_INSIDE_MIN:.0%} of ticks; physics only)", ("walk_forward", "forward"),
+     lambda c: c["cop_inside_fraction"]["walk_forward"] is not None
+     and c["cop_inside_fraction"]["walk_forward"] >= COP_INSIDE_MIN,
+     lambda c: ("no contact forces on the kinematic robot" if c["cop_inside_fraction"]["walk_forward"] is None else
+                f"CoP inside on {c['cop_inside_fraction']['walk_forward']:.1%} of ticks, margin median "
+                f"{c['cop_margin_median_m']['walk_forward'] * 1e3:.1f} mm"), None),
     ("stretched_knees", "walk at refz 0.30 with stretched knees (stance knee <= 3 deg on >= half the stance ticks)",
-     lambda c: (c["stretched_knee_fraction"]["walk_forward"] or 0) >= 0.5,
-     lambda c: f"{(c['stretched_knee_fraction']['walk_forward'] or 0):.0%} of stance ticks"),
-    ("fig9_crouched_walks", "Fig. 9: the crouched walk (refz 0.20) walks (0.1 m/s +-20 %, ZMP in S >= 95 %)",
-     lambda c: not c["fell"]["walk_crouched"] and abs(c["mean_forward_velocity_mps"]["walk_crouched"] - 0.1) <= 0.02
+     ("walk_forward", "forward"), lambda c: (c["stretched_knee_fraction"]["walk_forward"] or 0) >= 0.5,
+     lambda c: f"{(c['stretched_knee_fraction']['walk_forward'] or 0):.0%} of stance ticks", None),
+    ("fig9_crouched_walks", "Fig. 9: the crouched walk (refz 0.20) walks (forward 0.8-1.2 of the command, "
+     "designed ZMP clipped on <= 5 % of ticks)", ("walk_crouched", "forward"),
+     lambda c: _tracks(c, "walk_crouched", "forward", (0.8, 1.2))
      and c["zmp_outside_support_fraction"]["walk_crouched"] <= 0.05,
-     lambda c: f"{c['mean_forward_velocity_mps']['walk_crouched']:.3f} m/s, ZMP outside S "
-               f"{c['zmp_outside_support_fraction']['walk_crouched']:.1%}"),
-    ("backward_walks", "backward walk, similar results (no fall, vx -0.1 +-30 %)",
-     lambda c: not c["fell"]["walk_backward"] and abs(c["mean_velocity_x_mps"]["walk_backward"] + 0.1) <= 0.03,
-     lambda c: f"vx {c['mean_velocity_x_mps']['walk_backward']:.3f} m/s"),
-    ("sideward_walks", "sideward walk, similar results (no fall)",
-     lambda c: not c["fell"]["walk_sideward"], lambda c: f"fell {c['fell']['walk_sideward']}"),
-    ("turn_walks", "turning walk, similar results (no fall, 0.2 rad/s +-30 %)",
-     lambda c: not c["fell"]["walk_turn"] and abs(c["mean_yaw_rate_radps"]["walk_turn"] - 0.2) <= 0.06,
-     lambda c: f"{c['mean_yaw_rate_radps']['walk_turn']:.3f} rad/s"),
+     lambda c: f"{_walk_text(c, 'walk_crouched', 'forward')}, designed ZMP clipped "
+               f"{c['zmp_outside_support_fraction']['walk_crouched']:.1%}",
+     {"physics": "with two of our additions: the COM's x-y rows at their own priority level "
+                 "(ik.com_horizontal_multiplier) and the height error saturated at 1 cm "
+                 "(controller.max_height_error); docs/paper_setting.md, docs/sweeps.md"}),
+    ("backward_walks", "backward walk, similar results", ("walk_backward", "forward"),
+     lambda c: _tracks(c, "walk_backward", "forward"), lambda c: _walk_text(c, "walk_backward", "forward"), None),
+    ("sideward_walks", "sideward walk, similar results", ("walk_sideward", "sideward"),
+     lambda c: _tracks(c, "walk_sideward", "sideward"), lambda c: _walk_text(c, "walk_sideward", "sideward"), None),
+    ("turn_walks", "turning walk, similar results", ("walk_turn", "yaw"),
+     lambda c: _tracks(c, "walk_turn", "yaw"), lambda c: _walk_text(c, "walk_turn", "yaw"), None),
 ]
 
 
@@ -107,18 +151,48 @@ def _last(d: dict) -> float:
 
 
 def claim_table(per_setting: dict[str, dict]) -> list[dict]:
-    """One row per claim and setting: holds (bool) and the measured number (text)."""
-    return [{"claim": key, "paper": text, "setting": setting, "holds": bool(holds(c)), "measured": number(c)}
-            for key, text, holds, number in CLAIMS for setting, c in per_setting.items()]
+    """One row per claim and setting: holds (bool), the measured number (text), and for a walk
+    its tracking ratios per axis (heading frame) and, in physics, the measured centre of
+    pressure's inside fraction and margin; ``note``: what the setting adds that the claim rests on."""
+    rows = []
+    for key, text, walk, holds, number, notes in CLAIMS:
+        for setting, c in per_setting.items():
+            row = {"claim": key, "paper": text, "setting": setting, "holds": bool(holds(c)), "measured": number(c),
+                   "note": (notes or {}).get(setting)}
+            if walk is not None:
+                run, axis = walk
+                row.update(walk=run, main_axis=axis, fell=c["fell"][run],
+                           tracking={a: c[f"{a}_tracking_ratio"][run] for a in ("forward", "sideward", "yaw")},
+                           cop_inside_fraction=c["cop_inside_fraction"][run],
+                           cop_margin_median_m=c["cop_margin_median_m"][run])
+            rows.append(row)
+    return rows
+
+
+def claims_rows_markdown(table: list[dict]) -> str:
+    """The claims as a Markdown table: claim, setting, holds, the number, the walk's tracking
+    (forward / sideward / yaw ratios) and the note."""
+    def ratio(v):
+        return "–" if v is None else f"{v:.2f}"
+    lines = ["| claim | setting | holds | measured | tracking (fwd / side / yaw) | note |", "|---|---|---|---|---|---|"]
+    for row in table:
+        tracking = row.get("tracking")
+        track = "–" if tracking is None else " / ".join(ratio(tracking[a]) for a in ("forward", "sideward", "yaw"))
+        lines.append(f"| {row['paper']} | {SETTING_TITLES[row['setting']]} | "
+                     f"{'yes' if row['holds'] else '**no**'} | {row['measured']} | {track} | {row['note'] or ''} |")
+    return "\n".join(lines) + "\n"
 
 
 def claims_markdown(table: list[dict], short: bool) -> str:
-    lines = ["# The paper's claims, measured in each setting" + (" (short runs)" if short else ""), "",
-             "| claim | setting | holds | measured |", "|---|---|---|---|"]
-    for row in table:
-        lines.append(f"| {row['paper']} | {SETTING_TITLES[row['setting']]} | "
-                     f"{'yes' if row['holds'] else '**no**'} | {row['measured']} |")
-    return "\n".join(lines) + "\n"
+    return ("# The paper's claims, measured in each setting" + (" (short runs)" if short else "") + "\n\n"
+            + claims_rows_markdown(table))
+
+
+def _xy_travel_after(r: RunResult, t0: float) -> float:
+    """The largest horizontal distance of the measured COM from where it was at t0 [m]."""
+    t, com = r.logs["t"], r.logs["com_position"]
+    k0 = min(int(np.searchsorted(t, t0)), len(t) - 1)
+    return float(np.linalg.norm(com[k0:, :2] - com[k0, :2], axis=1).max())
 
 
 def _gap(r: RunResult) -> np.ndarray:
@@ -217,6 +291,8 @@ def _claims(runs: dict[str, RunResult], short: bool) -> dict:
                              for x in (0.5, 1.0, float(t_naive[-1]))},
         "fig3_bounded_max_gap_m": float(_gap(bounded).max()),
         "fig3_bounded_max_gap_z_m": bounded.metrics["max_com_gap_z_m"],
+        "fig3_bounded_fell": bounded.metrics["fell"],
+        "fig3_bounded_xy_travel_m": _xy_travel_after(bounded, 1.0),
         "fig5_fell": {"attitude": att.metrics["fell"], "corners": cor.metrics["fell"]},
         "fig6_8_zmp_outside_support_fraction": {
             "attitude": att.metrics["zmp_outside_support_fraction"],
@@ -228,7 +304,9 @@ def _claims(runs: dict[str, RunResult], short: bool) -> dict:
         **{key: {n: runs[n].metrics[key] for n in runs}
            for key in ("mean_velocity_x_mps", "mean_velocity_y_mps", "mean_yaw_rate_radps",
                        "mean_forward_velocity_mps", "stretched_knee_fraction",
-                       "zmp_outside_support_fraction", "fell")},
+                       "zmp_outside_support_fraction", "fell", "forward_tracking_ratio",
+                       "sideward_tracking_ratio", "yaw_tracking_ratio", "cop_inside_fraction",
+                       "cop_margin_median_m")},
         "short": short,
     }
 

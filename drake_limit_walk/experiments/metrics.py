@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
 
+from drake_limit_walk.math.com_zmp import convex_hull, polygon_margin
 from drake_limit_walk.robot.plant import ROOT_BODY, SIDES
 from drake_limit_walk.systems.command_limiter import AXES as LIMITED_AXES
 from drake_limit_walk.systems.command_limiter import CLIPPED, RAMPING
@@ -20,6 +21,9 @@ from drake_limit_walk.systems.contact_monitor import corner_order
 FALL_TILT = np.deg2rad(30.0)
 # Normal force above which a geometry counts as touching the ground [N].
 CONTACT_FORCE_THRESHOLD = 1e-3
+# A centre of pressure at least this far inside the support polygon counts as inside, not on an
+# edge (a sole pivoting on an edge puts it within the corner spheres' contact spread) [m].
+COP_EDGE_MARGIN = 1e-3
 # Knee angle at or below which a knee counts as stretched [rad].
 STRETCHED_KNEE = np.deg2rad(3.0)
 
@@ -59,6 +63,9 @@ METRIC_KEYS = (
     "max_com_gap_z_m",
     "max_foot_task_error_m",
     "zmp_outside_support_fraction",
+    "cop_inside_fraction",
+    "cop_margin_median_m",
+    "cop_margin_min_m",
     "steps_taken",
     "ik_solves_per_tick_mean",
     "ik_time_per_tick_median_ms",
@@ -90,8 +97,8 @@ METRIC_KEYS = (
 
 
 def derived_series(plant: MultibodyPlant, logs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-    """Kinematic series from the logged state: corner heights [m], torso tilt/yaw [rad], knees
-    [rad], and the largest actuated-joint speed at each sample [rad/s] (the ideal robot's state
+    """Kinematic series from the logged state: corner positions and heights [m], torso tilt/yaw
+    [rad], knees [rad], and the largest actuated-joint speed at each sample [rad/s] (the ideal robot's state
     velocity is its finite difference of IK solutions)."""
     context = plant.CreateDefaultContext()
     nq = plant.num_positions()
@@ -100,21 +107,49 @@ def derived_series(plant: MultibodyPlant, logs: dict[str, np.ndarray]) -> dict[s
     knees = [plant.GetJointByName(f"{s}_knee_flexion_joint") for s in SIDES]
     actuated = [plant.get_joint_actuator(a).joint().velocity_start() for a in plant.GetJointActuatorIndices()]
     n = len(logs["t"])
-    corner_z = np.zeros((n, 8))
+    corner_p = np.zeros((n, 8, 3))
     tilt = np.zeros(n)
     yaw = np.zeros(n)
     knee = np.zeros((n, 2))
     for k in range(n):
         plant.SetPositions(context, logs["state"][k, :nq])
         for i, frame in enumerate(corners):
-            corner_z[k, i] = frame.CalcPoseInWorld(context).translation()[2]
+            corner_p[k, i] = frame.CalcPoseInWorld(context).translation()
         R = plant.EvalBodyPoseInWorld(context, body).rotation().matrix()
         tilt[k] = np.arccos(np.clip(R[2, 2], -1.0, 1.0))
         yaw[k] = np.arctan2(R[1, 0], R[0, 0])
         knee[k] = [j.get_angle(context) for j in knees]
     joint_speed = np.abs(logs["state"][:, nq + np.array(actuated, dtype=int)]).max(axis=1)
-    return {"corner_heights": corner_z, "torso_tilt": tilt, "torso_yaw": yaw, "knee_angles": knee,
-            "joint_speed_max": joint_speed}
+    out = {"corner_heights": corner_p[:, :, 2], "torso_tilt": tilt, "torso_yaw": yaw, "knee_angles": knee,
+           "joint_speed_max": joint_speed}
+    if "corner_forces" in logs:
+        out["cop"], out["cop_margin"] = centre_of_pressure(corner_p, logs["corner_forces"])
+    return out
+
+
+def centre_of_pressure(corners: np.ndarray, forces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The measured centre of pressure and its margin in the support polygon, per sample.
+
+    corners: (n, 8, 3) sole-corner positions [m]; forces: (n, 8) their normal forces [N] (the
+    corner spheres are the soles' only contact geometry, so the CoP is the force-weighted mean of
+    the corners, in x-y). The support polygon is the convex hull of all four corners of every
+    foot carrying load (> CONTACT_FORCE_THRESHOLD on any corner); the margin is the CoP's signed
+    distance to its edge [m] (> 0 inside, ~0 when the load sits on an edge or corner: the sole
+    pivoting). NaN where nothing carries load. Returns ((n, 2) CoP, (n,) margin).
+    """
+    n = len(forces)
+    cop = np.full((n, 2), np.nan)
+    margin = np.full(n, np.nan)
+    for k in range(n):
+        f = np.clip(forces[k], 0.0, None)
+        total = f.sum()
+        loaded = [i for i in range(2) if (f[4 * i:4 * i + 4] > CONTACT_FORCE_THRESHOLD).any()]
+        if total <= CONTACT_FORCE_THRESHOLD or not loaded:
+            continue
+        cop[k] = f @ corners[k, :, :2] / total
+        hull = convex_hull(np.concatenate([corners[k, 4 * i:4 * i + 4, :2] for i in loaded]))
+        margin[k] = polygon_margin(cop[k], hull)
+    return cop, margin
 
 
 def corner_contact_flags(logs: dict[str, np.ndarray]) -> np.ndarray:
@@ -380,6 +415,13 @@ def compute_metrics(
             if wall_time_s > 0 else None
         ),
     )
+    if "cop_margin" in series:
+        # Until the fall (after it, the robot lies on other geometry).
+        margin = series["cop_margin"][1:(fall_index if fall_index is not None else len(t))]
+        margin = margin[np.isfinite(margin)]
+        if margin.size:
+            m.update(cop_inside_fraction=float(np.mean(margin >= COP_EDGE_MARGIN)),
+                     cop_margin_median_m=float(np.median(margin)), cop_margin_min_m=float(margin.min()))
     if "push_force" in logs:
         m.update(push_metrics(logs, tilt, bool(m["fell"])))
     if "command" in logs:

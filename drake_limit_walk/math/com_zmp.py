@@ -125,6 +125,19 @@ def inside_polygon(point: np.ndarray, hull: np.ndarray, tol: float = 1e-12) -> b
     return True
 
 
+def polygon_margin(point: np.ndarray, hull: np.ndarray) -> float:
+    """Signed distance of a 2-D point to the edge of a (counter-clockwise) convex polygon [m]:
+    > 0 inside, < 0 outside; a polygon of fewer than 3 vertices has no inside (<= 0)."""
+    point = np.asarray(point, float)
+    if len(hull) < 3:
+        return -float(np.linalg.norm(project_to_polygon(point, hull) - point)) if len(hull) else -math.inf
+    if not inside_polygon(point, hull, tol=0.0):
+        return -float(np.linalg.norm(project_to_polygon(point, hull) - point))
+    edges = np.roll(hull, -1, axis=0) - hull
+    normals = np.stack([-edges[:, 1], edges[:, 0]], axis=1) / np.linalg.norm(edges, axis=1)[:, None]
+    return float(np.min(np.einsum("ij,ij->i", point - hull, normals)))
+
+
 def project_to_polygon(point: np.ndarray, hull: np.ndarray) -> np.ndarray:
     """Euclidean projection of a 2-D point onto a convex polygon (a point or segment too)."""
     point = np.asarray(point, float)
