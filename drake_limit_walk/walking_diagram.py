@@ -109,9 +109,10 @@ def _AddControlBlocks(builder: DiagramBuilder, scenario: Scenario, kin_plant: Mu
         for message in reach_messages(w.schedule, w.command_limits):
             _LOG.warning(message)
     add("walking_controller", WalkingController(
-        kin_plant, w.controller, mass=mass, period=dt, initial_foot_poses=feet0, offset=0.0))
+        kin_plant, w.controller, mass=mass, period=dt, initial_foot_poses=feet0, offset=0.0,
+        gravity=w.gravity))
     add("reference_com_integrator", ReferenceComIntegrator(
-        w.integrator, mass=mass, period=dt, initial_com=com0, offset=0.0))
+        w.integrator, mass=mass, period=dt, initial_com=com0, offset=0.0, gravity=w.gravity))
     add("velocity_mitigation", VelocityMitigation(
         w.mitigation, period=dt, offset=STAGE_OFFSET, initial_com=com0))
     add("task_weights", TaskWeightScheduler(w.task_weights, base_weights=w.ik.default_weights()))

@@ -61,6 +61,9 @@ class WalkingConfig:
 
     # Control period of the controller, integrator, mitigation and IK [s].
     period: float = 0.005
+    # g of the COM-ZMP model (eq. 3) in the controller's vertical law and the integrator
+    # [m/s^2] (the paper: 9.8; ours 9.81, Drake's; the plant's own gravity is Drake's 9.81).
+    gravity: float = 9.81
     # Which COM is the "actual" one for the integrator, mitigation and weights: "ik" (the IK's
     # achieved COM: the kinematic saturation of eq. 7) | "measured" (the simulated robot's).
     actual_com: str = "ik"
@@ -88,6 +91,8 @@ class WalkingConfig:
     def validate(self) -> None:
         if not np.isfinite(self.period) or not 0.001 <= self.period <= 0.02:
             raise ScenarioError(f"walking.period={self.period!r} must be in [0.001, 0.02] s")
+        if not np.isfinite(self.gravity) or not 9.0 <= self.gravity <= 10.5:
+            raise ScenarioError(f"walking.gravity={self.gravity!r} must be in [9.0, 10.5] m/s^2")
         for name, value, allowed in (
             ("actual_com", self.actual_com, ACTUAL_COM_MODES),
             ("robot", self.robot, ROBOT_MODES),

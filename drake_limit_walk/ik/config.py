@@ -115,14 +115,14 @@ class IkConfig:
             raise ValueError(f"ik.kinematics={self.kinematics!r} is not one of {KINEMATICS_BACKENDS}")
         if not isinstance(self.max_iterations, int) or self.max_iterations < 1:
             raise ValueError(f"ik.max_iterations={self.max_iterations!r} must be an integer >= 1")
-        for name in ("energy_tolerance", "step_tolerance", "posture_weight",
+        for name in ("energy_tolerance", "step_tolerance", "posture_weight", "torso_weight",
                      "attitude_weight_scale", "max_joint_speed", "energy_stall_fraction"):
             v = getattr(self, name)
             if not np.isfinite(v) or v < 0:
                 raise ValueError(f"ik.{name}={v!r} must be a finite number >= 0")
         for name in ("com_vertical_weight_ratio", "multiplier_gain", "multiplier_limit",
                      "com_multiplier_limit", "foot_tolerance", "damping", "foot_weight",
-                     "com_weight", "torso_weight", "max_step"):
+                     "com_weight", "max_step"):
             v = getattr(self, name)
             if not np.isfinite(v) or v <= 0:
                 raise ValueError(f"ik.{name}={v!r} must be a positive number")

@@ -142,6 +142,12 @@ class WalkingControllerConfig:
     # min_foot_separation away without the clip below when gain >= 1 + the leading/trailing step
     # time difference over T (measured 0.46 / 0.64 s at vy 0.05: gain >= 1.33).
     sideward_width_gain: float = 1.5
+    # Sideward landing lead [ours]: the swing lands vy T / 2 ahead of where c will be (see
+    # `_landing_target`); False: at c + vy t_rem only.
+    sideward_landing_lead: bool = True
+    # Yaw-aware separation [ours]: the landing keeps min_foot_separation plus half the sole's
+    # length x |sin(yaw difference)| from the support sole; False: min_foot_separation only.
+    yaw_aware_separation: bool = True
     # Longest step from the support foot, along the heading [m] (a sanity cap).
     max_step_length: float = 0.10
     # Foot-task weight factor of a swinging foot (stance = 1) [-].
@@ -185,12 +191,13 @@ class WalkingControllerConfig:
                 continue
             if not np.isfinite(v):
                 raise ValueError(f"controller.{f.name}={v!r} must be finite")
-        for name in ("q_x2", "q_y1", "q_y2", "q_z1", "q_z2", "foot_distance", "min_foot_separation", "max_step_length",
+        for name in ("q_x2", "q_y1", "q_y2", "q_z1", "q_z2", "foot_distance", "max_step_length",
                      "contact_height", "contact_ramp_duration", "max_target_speed",
                      "max_target_yaw_speed"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"controller.{name}={getattr(self, name)!r} must be positive")
         for name in ("q_x1_stand", "q_x1_walk", "k_r", "step_height", "start_kick", "sideward_width_gain",
+                     "min_foot_separation",
                      "max_height_error", "reanchor_time",
                      "min_swing_time", "min_double_support_time"):
             if getattr(self, name) < 0:
@@ -306,13 +313,16 @@ class WalkingController(LeafSystem):
     """
 
     def __init__(self, plant: MultibodyPlant, config: WalkingControllerConfig | None = None, *,
-                 mass: float, period: float, initial_foot_poses: np.ndarray, offset: float = 0.0):
+                 mass: float, period: float, initial_foot_poses: np.ndarray, offset: float = 0.0,
+                 gravity: float = com_zmp.GRAVITY):
         super().__init__()
         self.config = config or WalkingControllerConfig()
         self.config.validate()
         if not period > 0:
             raise ValueError(f"controller period={period!r} must be positive")
-        self.mass, self.period = mass, period
+        if not (math.isfinite(gravity) and gravity > 0):
+            raise ValueError(f"gravity={gravity!r} must be a positive number [m/s^2]")
+        self.mass, self.period, self.gravity = mass, period, gravity
         # The landing target's largest change per tick: x, y [m] and yaw [rad].
         self._target_step = np.array([self.config.max_target_speed, self.config.max_target_speed,
                                       self.config.max_target_yaw_speed]) * period
@@ -540,7 +550,7 @@ class WalkingController(LeafSystem):
         c_H = R.T @ x[_C]
         # Ground height under the robot: the mean height of the corners in contact.
         z_ground = _mean_height(corners, contact)
-        fz = com_zmp.vertical_force(self.mass, p[2], v[2], refz, cfg.q_z1, cfg.q_z2,
+        fz = com_zmp.vertical_force(self.mass, p[2], v[2], refz, cfg.q_z1, cfg.q_z2, g=self.gravity,
                                     max_error=cfg.max_height_error)
         zeta = math.sqrt(max(com_zmp.zeta_squared(self.mass, fz, p[2], z_ground), 1e-2))
         q_x1 = cfg.q_x1_walk if walking else cfg.q_x1_stand
@@ -639,13 +649,14 @@ class WalkingController(LeafSystem):
         # for both feet (a width from each step's own T made the feet's mean offset from c
         # differ and lost 14 %: trailing steps ~0.64 s, leading ~0.46 s at vy 0.05). With vy = 0
         # this is c + vy t_rem - support foot_distance / 2 to the bit.
-        step_time = (t - x.t_touchdown) + t_rem if x.t_touchdown > -1.0 else 0.0
+        step_time = (t - x.t_touchdown) + t_rem if x.t_touchdown > -1.0 and cfg.sideward_landing_lead else 0.0
         y_star = c_H[1] + vy * (t_rem + step_time / 2) - support * self.stance_width(vy, zeta) / 2
         yaw = x.heading + yaw_rate * t_rem
         # A sole turned by d_yaw against the support sole swings its heel or toe in by
         # half-length x |sin d_yaw| (ours; measured without it: the soles 1-2 mm through each
         # other at 0.3 rad/s on the kinematic robot, where the feet differ by up to 0.24 rad).
-        separation = cfg.min_foot_separation + self.sole_half_length * abs(math.sin(yaw - sup[3]))
+        separation = cfg.min_foot_separation + (self.sole_half_length * abs(math.sin(yaw - sup[3]))
+                                                if cfg.yaw_aware_separation else 0.0)
         if -support * (y_star - sup_H[1]) < separation:
             y_star = sup_H[1] - support * separation
         centre_W = R @ np.array([x_star, y_star])
