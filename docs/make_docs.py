@@ -1,6 +1,6 @@
 """Regenerates the measured tables of docs/ from docs/data, each with one "measured at" line.
 
-    python docs/make_docs.py import NAME SWEEP_DIR [--revision REV]   # a sweep -> docs/data/NAME.csv
+    python docs/make_docs.py import NAME DIR [--revision REV]   # a sweep's (or figures') results -> docs/data
     python docs/make_docs.py                         # every table below, spliced into its page
 
 `import` copies the sweep's table (``sweep.csv``) to ``docs/data/NAME.csv`` and writes
@@ -12,10 +12,21 @@ text between ``<!-- table:NAME -->`` and ``<!-- /table:NAME -->`` in its page; n
 the page is touched, and a page whose markers are missing is an error. Each page's prose cites
 the numbers of these tables.
 
-Registered tables (`TABLES`): ``mitigation_readings`` (docs/mitigation.md: eq. 10's two readings,
-from ``drake-limit-walk sweep mitigation_readings``); ``ablation_runs`` (docs/ablation.md: outcome
-counts per setting and technique, from ``drake-limit-walk ablate``; also rewrites
-docs/data/ablation.md, ablation_effects.md and images/ablation.png).
+Registered tables (`TABLES`), each from the sweep of the same name (``NAME_runs``: the sweep's
+table; the page's per-cell tables in docs/data are rewritten from it too):
+
+- ``claims`` (docs/claims.md, from ``drake-limit-walk figures``' claims.json, full length only):
+  each claim per setting, with the walk's tracking per axis; ``claims_summary``, the same in the
+  README (one row a claim);
+- ``mitigation_readings`` (docs/mitigation.md): eq. 10's two readings;
+- ``paper_setting_runs``, ``paper_preset_audit_runs`` (docs/paper_setting.md): the built-in walks
+  in the paper preset, and the preset with each remaining addition of ours switched off;
+- ``ablation_runs`` (docs/ablation.md, ``drake-limit-walk ablate``): outcome counts per setting
+  and technique; rewrites data/ablation.md, ablation.csv, ablation_effects.md, images/ablation.png;
+- ``abrupt_heights_runs``, ``abrupt_floors_runs`` (docs/abrupt_changes.md): the outcome per
+  mitigation form, behind each integrator; rewrites data/abrupt_*.md and their cells in data/abrupt_*.csv;
+- ``feet_stress_runs`` (docs/feet_stress.md): the outcome and worst landing tilt per feet task;
+  rewrites data/feet_stress.md (its sweep run with ``--keep-runs`` for the touchdown logs).
 """
 
 from __future__ import annotations
@@ -42,11 +53,13 @@ def _fmt(value, spec: str, scale: float = 1.0) -> str:
     return format(scale * value, spec)
 
 
-def measured_at(name: str) -> str:
-    """The one "measured at" line of a table, from its meta file."""
-    meta = json.loads((DATA / f"{name}.meta.json").read_text(encoding="utf-8"))
+def measured_at(name: str, page: str) -> str:
+    """The one "measured at" line of a table, from its meta file (the data linked from ``page``)."""
+    data = _data_file(name)
+    meta = json.loads((DATA / f"{data.stem}.meta.json").read_text(encoding="utf-8"))
+    link = ("docs/data/" if page.startswith("../") else "data/") + data.name
     return (f"Measured at {meta['revision']} on {meta['date']} (Python {meta['python']}, drake {meta['drake']}; "
-            f"data: [data/{name}.csv](data/{name}.csv)).")
+            f"data: [{link}]({link})).")
 
 
 def mitigation_readings_table(table: pd.DataFrame) -> str:
@@ -93,10 +106,158 @@ def ablation_table(table: pd.DataFrame) -> str:
     return "\n".join(lines).rstrip()
 
 
-# name -> (page, renderer)
+TOUCHDOWN = ("touchdown_foot_tilt_max_deg", "touchdown_highest_corner_max_m", "touchdown_corners_in_contact_min",
+             "touchdown_support_area_min_m2", "touchdown_zmp_clamped_max", "touchdown_forward_speed_min_mps")
+
+
+def touchdown_markdown(table: pd.DataFrame, axes: list[str]) -> str:
+    """The worst touchdown of each run (`experiments/touchdowns.py`)."""
+    head = [*axes, "fell at [s]", "worst tilt [deg]", "highest corner [mm]", "fewest corners", "smallest S [cm²]",
+            "ZMP clamped (max)", "slowest forward [m/s]"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for r in table.to_dict("records"):
+        lines.append("| " + " | ".join([
+            *(str(r[a]) for a in axes), _fmt(r["fall_time_s"], ".2f"), _fmt(r[TOUCHDOWN[0]], ".2f"),
+            _fmt(r[TOUCHDOWN[1]], ".1f", 1e3), _fmt(r[TOUCHDOWN[2]], ".0f"), _fmt(r[TOUCHDOWN[3]], ".1f", 1e4),
+            _fmt(r[TOUCHDOWN[4]], ".2f"), _fmt(r[TOUCHDOWN[5]], ".3f")]) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def _outcome_text(r: dict) -> str:
+    if r["outcome"] == "fell":
+        return f"fell {r['fall_time_s']:.2f} s"
+    if r["outcome"] == "off command":
+        return f"{r['tracking_ratio']:.2f}× command"
+    if r["outcome"] == "wound up":
+        return f"wound up ({r['max_com_gap_m']:.2f} m)"
+    ratio = r.get("tracking_ratio")
+    return "ok" if ratio is None or ratio != ratio else f"ok ({ratio:.2f}×)"
+
+
+def outcome_grid(cells: pd.DataFrame, rows: list[str], column: str) -> str:
+    """Cells as a grid: one line per combination of ``rows``, one column per value of ``column``."""
+    values = list(dict.fromkeys(cells[column]))
+    lines = ["| " + " | ".join([*rows, *map(str, values)]) + " |", "|" + "---|" * (len(rows) + len(values))]
+    for key, group in cells.groupby(rows, sort=False):
+        key = key if isinstance(key, tuple) else (key,)
+        by = {r[column]: r for r in group.to_dict("records")}
+        lines.append("| " + " | ".join([*map(str, key), *(_outcome_text(by[v]) if v in by else "–" for v in values)])
+                     + " |")
+    return "\n".join(lines)
+
+
+def _abrupt(name: str, axes: list[str], rows: list[str]):
+    def render(table: pd.DataFrame) -> str:
+        from drake_limit_walk.experiments.ablation import ablation_cells, cells_markdown
+
+        cells = ablation_cells(table, axes)
+        cells.to_csv(DATA / f"{name}.csv", index=False)
+        (DATA / f"{name}.md").write_text(cells_markdown(cells) + "\nTouchdowns:\n\n" + touchdown_markdown(table, axes),
+                                         encoding="utf-8")
+        out = []
+        for integrator in ("bounded", "naive"):
+            sub = cells[cells["integrator"] == integrator]
+            out += [f"Behind the {integrator} integrator:", "", outcome_grid(sub, rows, "mitigation"), ""]
+        return "\n".join(out).rstrip()
+    return render
+
+
+def feet_stress_table(table: pd.DataFrame) -> str:
+    from drake_limit_walk.experiments.ablation import ablation_cells, cells_markdown
+
+    axes = ["case", "setting", "feet"]
+    cells = ablation_cells(table, axes)
+    (DATA / "feet_stress.md").write_text(touchdown_markdown(table, axes) + "\n" + cells_markdown(cells),
+                                         encoding="utf-8")
+    grid = outcome_grid(cells, ["case", "setting"], "feet")
+    tilt = ["| case | setting | " + " | ".join(dict.fromkeys(table["feet"])) + " |",
+            "|---|---|" + "---|" * len(dict.fromkeys(table["feet"]))]
+    for (case, setting), group in table.groupby(["case", "setting"], sort=False):
+        by = {r["feet"]: r for r in group.to_dict("records")}
+        tilt.append(f"| {case} | {setting} | " + " | ".join(_fmt(by[f][TOUCHDOWN[0]], ".1f") + "°" if f in by else "–"
+                                                           for f in dict.fromkeys(table["feet"])) + " |")
+    return grid + "\n\nWorst landing tilt:\n\n" + "\n".join(tilt)
+
+
+def _main_ratio(r: dict) -> tuple[str | None, float | None]:
+    from drake_limit_walk.experiments.ablation import _main_axis
+
+    return _main_axis({k: (None if v != v else v) for k, v in r.items()})
+
+
+def paper_preset_audit_table(table: pd.DataFrame) -> str:
+    """Variant (an addition of ours switched off) x scenario: the main axis's tracking, a fall,
+    and the legs' closest approach where it drops below 2 mm."""
+    scenarios = list(dict.fromkeys(table["scenario"]))
+    lines = ["| switched off | " + " | ".join(scenarios) + " |", "|---|" + "---|" * len(scenarios)]
+    for variant, group in table.groupby("variant", sort=False):
+        by = {r["scenario"]: r for r in group.to_dict("records")}
+        cells = []
+        for name in scenarios:
+            r = by[name]
+            axis, ratio = _main_ratio(r)
+            text = "stands" if axis is None else f"{axis} {_fmt(ratio, '.2f')}"
+            if r["fell"]:
+                text += f", **fell** {r['fall_time_s']:.2f} s (tilt {r['torso_tilt_max_deg']:.0f}°)"
+            if r["max_com_gap_m"] > 0.01:
+                text += f", gap {r['max_com_gap_m'] * 1e3:.0f} mm"
+            if r["min_leg_distance_m"] < 0.002:
+                text += f", legs {r['min_leg_distance_m'] * 1e3:.1f} mm"
+            cells.append(text)
+        lines.append(f"| {'nothing (the preset)' if variant == 'preset' else variant} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def paper_setting_table(table: pd.DataFrame) -> str:
+    head = ["scenario", "fell", "tracking (main axis)", "mean forward [m/s]", "COM height [m]",
+            "designed ZMP clipped", "max gap [mm]", "stretched knees"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for r in table.to_dict("records"):
+        axis, ratio = _main_ratio(r)
+        lines.append("| " + " | ".join([
+            r["scenario"], f"{r['fall_time_s']:.2f} s" if r["fell"] else "no",
+            "–" if axis is None else f"{axis} {_fmt(ratio, '.2f')}", _fmt(r["mean_forward_velocity_mps"], ".4f"),
+            f"{r['com_height_min_m']:.3f} .. {r['com_height_max_m']:.3f}",
+            _fmt(r["zmp_outside_support_fraction"], ".1%"),
+            _fmt(r["max_com_gap_m"], ".2f", 1e3), _fmt(r["stretched_knee_fraction"], ".2f")]) + " |")
+    return "\n".join(lines)
+
+
+def claims_table(claims: dict) -> str:
+    from drake_limit_walk.experiments.figures import claims_rows_markdown
+
+    return claims_rows_markdown(claims["claims"]).rstrip()
+
+
+def claims_summary(claims: dict) -> str:
+    """The README's table: one row a claim, one column a setting (holds, and its number)."""
+    rows: dict[str, dict] = {}
+    for r in claims["claims"]:
+        rows.setdefault(r["paper"], {})[r["setting"]] = r
+    lines = ["| the paper's claim | physics, proposed | paper setting (kinematic robot) |", "|---|---|---|"]
+    for text, by in rows.items():
+        def cell(r):
+            if r is None:
+                return "–"
+            return f"{'holds' if r['holds'] else '**does not hold**'}: {r['measured']}"
+        lines.append(f"| {text} | {cell(by.get('physics'))} | {cell(by.get('paper'))} |")
+    return "\n".join(lines)
+
+
+# name -> (page, renderer); ``claims`` comes from ``drake-limit-walk figures`` (its claims.json)
 TABLES = {
+    "claims": ("claims.md", claims_table),
+    "claims_summary": ("../README.md", claims_summary),
+    "paper_setting_runs": ("paper_setting.md", paper_setting_table),
+    "paper_preset_audit_runs": ("paper_setting.md", paper_preset_audit_table),
     "mitigation_readings": ("mitigation.md", mitigation_readings_table),
     "ablation_runs": ("ablation.md", ablation_table),
+    "abrupt_heights_runs": ("abrupt_changes.md", _abrupt(
+        "abrupt_heights", ["scenario", "low_refz", "setting", "integrator", "mitigation"],
+        ["scenario", "low_refz", "setting"])),
+    "abrupt_floors_runs": ("abrupt_changes.md", _abrupt(
+        "abrupt_floors", ["landing_height", "setting", "integrator", "mitigation"], ["landing_height", "setting"])),
+    "feet_stress_runs": ("feet_stress.md", feet_stress_table),
 }
 
 
@@ -112,24 +273,47 @@ def splice(page: Path, name: str, text: str) -> None:
     tmp.replace(page)
 
 
+def _data_file(name: str) -> Path:
+    if name.startswith("claims"):
+        return DATA / "claims.json"
+    return DATA / f"{name}.csv"
+
+
+def _load(name: str):
+    path = _data_file(name)
+    return json.loads(path.read_text(encoding="utf-8")) if path.suffix == ".json" else pd.read_csv(path)
+
+
 def import_sweep(name: str, folder: Path, revision: str | None = None) -> None:
-    table = pd.read_csv(folder / "sweep.csv")
+    if name.startswith("claims"):
+        claims = json.loads((folder / "claims.json").read_text(encoding="utf-8"))
+        if claims.get("short"):
+            raise SystemExit(f"{folder}/claims.json is from --short runs; the docs take full-length ones")
+        stamp = (folder / "claims.json").stat().st_mtime
+        table = None
+    else:
+        table = pd.read_csv(folder / "sweep.csv")
+        stamp = float(table["started_at"].max())
     if revision is None:
         revision = subprocess.run(["git", "describe", "--always", "--dirty=+changes"], cwd=DOCS, text=True,
                                   capture_output=True, check=True).stdout.strip()
-    last = dt.datetime.fromtimestamp(float(table["started_at"].max()), dt.timezone.utc).date().isoformat()
+    last = dt.datetime.fromtimestamp(stamp, dt.timezone.utc).date().isoformat()
     meta = {"revision": revision, "date": last, "python": platform.python_version(),
-            "drake": importlib.metadata.version("drake"), "source": f"sweep {folder.name}", "runs": len(table)}
-    table.to_csv(DATA / f"{name}.csv", index=False)
+            "drake": importlib.metadata.version("drake"), "source": str(folder.name)}
+    if table is None:
+        (DATA / "claims.json").write_text(json.dumps(claims, indent=1) + "\n", encoding="utf-8")
+    else:
+        meta["runs"] = len(table)
+        table.to_csv(DATA / f"{name}.csv", index=False)
     (DATA / f"{name}.meta.json").write_text(json.dumps(meta, indent=1) + "\n", encoding="utf-8")
-    print(f"docs/data/{name}.csv: {len(table)} runs, measured at {revision}")
+    print(f"{_data_file(name)}: measured at {revision}")
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command")
     imp = sub.add_parser("import", help="copy a finished sweep's table into docs/data")
-    imp.add_argument("name", choices=sorted(TABLES))
+    imp.add_argument("name", choices=sorted(TABLES))  # (the folder: that sweep's --out)
     imp.add_argument("folder", type=Path)
     imp.add_argument("--revision", default=None,
                      help="the revision the runs were made at (default: the checkout's now)")
@@ -138,11 +322,11 @@ def main(argv: list[str] | None = None) -> int:
         import_sweep(args.name, args.folder, args.revision)
         return 0
     for name, (page, render) in TABLES.items():
-        if not (DATA / f"{name}.meta.json").is_file():
-            print(f"{name}: no docs/data/{name}.csv and .meta.json yet (import a sweep); skipped", file=sys.stderr)
+        if not (DATA / f"{_data_file(name).stem}.meta.json").is_file():
+            print(f"{name}: no {_data_file(name).name} and .meta.json in docs/data yet (import one); skipped",
+                  file=sys.stderr)
             continue
-        table = pd.read_csv(DATA / f"{name}.csv")
-        splice(DOCS / page, name, measured_at(name) + "\n\n" + render(table))
+        splice(DOCS / page, name, measured_at(name, page) + "\n\n" + render(_load(name)))
         print(f"{page}: table {name} regenerated")
     return 0
 

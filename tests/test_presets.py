@@ -22,6 +22,14 @@ def test_the_paper_preset_is_the_paper_method_alone():
     assert w.stabilizer.enabled is False  # ours
     assert w.controller.reanchor_time == 0.0 and w.controller.max_height_error == 0.0  # ours
     assert w.command_limits.enabled is False  # ours
+    assert w.gravity == 9.8  # the paper's g (section 2)
+    # Ours, switched off: the walks do without them (docs/paper_setting.md, paper_preset_audit).
+    assert w.controller.yaw_aware_separation is False
+    assert w.controller.max_target_yaw_speed >= 1000 and w.ik.multiplier_limit >= 1000  # no limit in effect
+    # Ours, kept with what broke without them measured (the same table).
+    assert w.ik.torso_weight > 0 and w.controller.sideward_landing_lead and w.controller.sideward_width_gain > 0
+    assert w.controller.min_foot_separation > 0 and w.ik.warm_start_multipliers
+    assert (w.ik.max_iterations, w.ik.predict_convergence) == (20, True)
     # The package defaults carry the additions the paper setting removes.
     d = load_scenario("walk_forward").walking
     assert d.ik.com_horizontal_multiplier and d.controller.swing_foot_weight < 1 and d.stabilizer.enabled
@@ -80,7 +88,7 @@ def test_paper_setting_stand_at_the_limit_bounded_vs_naive():
     t = logs["t"]
     late = t >= 1.0
     z_lim = logs["actual_com"][late, 2].mean()
-    a_lim = 9.81 / 0.30 * (0.30 - z_lim)
+    a_lim = 9.8 / 0.30 * (0.30 - z_lim)  # (the preset's g)
     lead = (logs["desired_com"] - logs["actual_com"])[late, 2]
     assert lead.mean() == pytest.approx(a_lim * 0.005**2, rel=0.02)
     xy = logs["com_position"][late, :2]
@@ -106,8 +114,8 @@ def test_paper_setting_walks_forward_with_stretched_knees_and_the_conventional_m
 
 
 def test_the_crouched_walks_com_height_oscillation_follows_the_swing_height():
-    """Fig. 9(c), kinematic robot, COM x-y multipliers on (without them the crouched walk runs
-    away, docs/paper_setting.md): swing corners at high priority, the COM height oscillates
+    """Fig. 9(c), kinematic robot, COM x-y multipliers on (without them the crouched walk does not
+    follow its command, docs/paper_setting.md): swing corners at high priority, the COM height oscillates
     with the gait by 10-25 mm peak to peak over the last 6 s (measured 16.1 mm at the 15 mm
     swing height); a 5 mm swing height cuts it below 70 % of that (measured 8.8 mm): the swing
     foot drives it."""
@@ -123,17 +131,17 @@ def test_the_crouched_walks_com_height_oscillation_follows_the_swing_height():
     assert peak_to_peak("walking.controller.step_height=0.005") < 0.7 * high
 
 
-def test_the_paper_presets_crouched_walk_runs_away_and_no_two_level_change_stops_it():
+def test_the_paper_presets_crouched_walk_does_not_follow_the_command():
     """A claim that does not hold in the paper setting (docs/paper_setting.md), measured, not tuned
-    away: with the paper's two priority levels the crouched walk runs away (0.2096 m/s for a
-    0.1 m/s command, ZMP outside S on 70 % of ticks, COM down to 0.195 m, below the lowest
-    standing 0.204 m). Changes inside the two-level scheme measured in the doc (weighted IK 0.219,
-    lead mitigation 0.200, swing weight 0.3 0.226 m/s) do not stop it; the COM's horizontal rows
-    at their own level (ours) do: Fig. 9(c)'s test walks it at 0.1 +- 20 %. Bounds: > 1.5x the
-    command and > 30 % saturated (measured 2.1x and 70 %) separate a runaway from a walk."""
+    away: with the paper's two priority levels the crouched walk does not walk at its command.
+    Measured at 10 s: 0.51 of the 0.1 m/s command with the designed ZMP clipped into S on 53 % of
+    ticks and the COM down to 0.191 m, below the lowest standing 0.204 m (the walk is that
+    sensitive: with g 9.81 instead of the paper's 9.8 it ran 1.74x the command). The COM's
+    horizontal rows at their own level (ours) walk it: Fig. 9(c)'s test, 0.1 +- 20 %. Bounds:
+    outside 0.8-1.2 of the command and > 30 % clipped separate this from a walk."""
     m = _paper("walk_crouched")
     assert not m["fell"]
-    assert m["mean_forward_velocity_mps"] > 0.15 and m["zmp_outside_support_fraction"] > 0.3
+    assert not 0.8 <= m["forward_tracking_ratio"] <= 1.2 and m["zmp_outside_support_fraction"] > 0.3
     assert m["com_height_min_m"] < 0.204
 
 
@@ -141,7 +149,7 @@ def test_the_crouched_walk_on_the_kinematic_robot_follows_the_command():
     """The issue's report, `run walk_crouched --set walking.robot=ideal` (the package's defaults
     on the kinematic robot): 0.1 m/s within 20 % (measured 0.0907; the first release gave 0.162)
     and the ZMP outside S under 5 % of ticks (measured 0.8 %; first release 34 %). The paper
-    preset's two priority levels still run away (0.21 m/s, 70 %): docs/paper_setting.md."""
+    preset's two priority levels still do not (0.51x, 53 % clipped): docs/paper_setting.md."""
     m = run_scenario(load_scenario("walk_crouched", ["walking.robot=ideal", "record.replay=false"]),
                      progress=False).metrics
     assert not m["fell"]

@@ -7,7 +7,10 @@ the command line (``--set preset=paper``) and as a sweep's ``method`` axis.
   foot's too, no contact ramps), the two-level priority of [7] (feet > COM, multiplier LM: the
   closest to RoKi's "forced" cells), bounded integrator + gap mitigation (techniques 1 and 2),
   no weight manipulation, no COM x-y multipliers, no stabilizer, no command limiter (the schedule
-  feeds the controller as is), the vertical law without our height-error saturation.
+  feeds the controller as is), the vertical law without our height-error saturation, the
+  paper's g = 9.8, and of our remaining additions only those the walks need (the
+  `paper_preset_audit` sweep measured each switched off; docs/paper_setting.md lists what is
+  kept and why).
 - **proposed**: bounded integrator + gap mitigation + gap-scaled COM weight, on the scenario's
   robot with the package's defaults (which include our additions: COM x-y multipliers, a swing
   foot at weight 0.3 with ramps, the torso stabilizer in physics, the command limiter).
@@ -45,6 +48,12 @@ PRESETS: dict[str, list[str]] = {
         "walking.command_limits.enabled=false",
         "walking.controller.max_height_error=0",
         "walking.controller.reanchor_time=0",
+        # The paper's g (§2: "g = 9.8m/s2").
+        "walking.gravity=9.8",
+        # Ours, off where the walks do without them (docs/paper_setting.md, the audit sweep).
+        "walking.controller.yaw_aware_separation=false",
+        "walking.controller.max_target_yaw_speed=1000",
+        "walking.ik.multiplier_limit=1000",
     ],
     "proposed": ["walking.integrator.mode=bounded", "walking.mitigation.mode=gap",
                  "walking.task_weights.gap_scaling=true"],
