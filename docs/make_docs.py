@@ -1,7 +1,8 @@
 """Regenerates the measured tables of docs/ from docs/data, each with one "measured at" line.
 
-    python docs/make_docs.py import NAME DIR [--revision REV]   # a sweep's (or figures') results -> docs/data
+    python docs/make_docs.py import NAME DIR [DIR ...] [--revision REV]   # results -> docs/data
     python docs/make_docs.py                         # every table below, spliced into its page
+    python docs/make_docs.py --check                 # exit 1 if a page differs from docs/data (a test)
 
 `import` copies the sweep's table (``sweep.csv``) to ``docs/data/NAME.csv`` and writes
 ``docs/data/NAME.meta.json``: the revision the runs were made at (``--revision``, else the
@@ -45,6 +46,8 @@ import pandas as pd
 
 DOCS = Path(__file__).resolve().parent
 DATA = DOCS / "data"
+# False in --check: the renderers then write nothing beside the pages (data/*.md, pictures).
+WRITE_FILES = True
 
 
 def _fmt(value, spec: str, scale: float = 1.0) -> str:
@@ -86,13 +89,14 @@ def ablation_table(table: pd.DataFrame) -> str:
     the full cell table, the pair effects and the picture."""
     from drake_limit_walk.experiments.ablation import OUTCOMES, ablation_cells, write_ablation
 
-    out = DATA / ".ablation"
-    write_ablation(table, out)
-    (out / "ablation.csv").replace(DATA / "ablation.csv")
-    (out / "ablation.md").replace(DATA / "ablation.md")
-    (out / "effects.md").replace(DATA / "ablation_effects.md")
-    (out / "ablation.png").replace(DOCS / "images" / "ablation.png")
-    out.rmdir()
+    if WRITE_FILES:
+        out = DATA / ".ablation"
+        write_ablation(table, out)
+        (out / "ablation.csv").replace(DATA / "ablation.csv")
+        (out / "ablation.md").replace(DATA / "ablation.md")
+        (out / "effects.md").replace(DATA / "ablation_effects.md")
+        (out / "ablation.png").replace(DOCS / "images" / "ablation.png")
+        out.rmdir()
     cells = ablation_cells(table)
     lines = []
     for axis in ("integrator", "mitigation", "feet", "weights"):
@@ -151,9 +155,10 @@ def _abrupt(name: str, axes: list[str], rows: list[str]):
         from drake_limit_walk.experiments.ablation import ablation_cells, cells_markdown
 
         cells = ablation_cells(table, axes)
-        cells.to_csv(DATA / f"{name}.csv", index=False)
-        (DATA / f"{name}.md").write_text(cells_markdown(cells) + "\nTouchdowns:\n\n" + touchdown_markdown(table, axes),
-                                         encoding="utf-8")
+        if WRITE_FILES:
+            cells.to_csv(DATA / f"{name}.csv", index=False)
+            (DATA / f"{name}.md").write_text(
+                cells_markdown(cells) + "\nTouchdowns:\n\n" + touchdown_markdown(table, axes), encoding="utf-8")
         out = []
         for integrator in ("bounded", "naive"):
             sub = cells[cells["integrator"] == integrator]
@@ -167,8 +172,9 @@ def feet_stress_table(table: pd.DataFrame) -> str:
 
     axes = ["case", "setting", "feet"]
     cells = ablation_cells(table, axes)
-    (DATA / "feet_stress.md").write_text(touchdown_markdown(table, axes) + "\n" + cells_markdown(cells),
-                                         encoding="utf-8")
+    if WRITE_FILES:
+        (DATA / "feet_stress.md").write_text(touchdown_markdown(table, axes) + "\n" + cells_markdown(cells),
+                                             encoding="utf-8")
     grid = outcome_grid(cells, ["case", "setting"], "feet")
     tilt = ["| case | setting | " + " | ".join(dict.fromkeys(table["feet"])) + " |",
             "|---|---|" + "---|" * len(dict.fromkeys(table["feet"]))]
@@ -261,16 +267,20 @@ TABLES = {
 }
 
 
-def splice(page: Path, name: str, text: str) -> None:
-    """Replace the marked block of ``name`` in ``page`` with ``text`` (written whole)."""
+def splice(page: Path, name: str, text: str, check: bool = False) -> bool:
+    """Replace the marked block of ``name`` in ``page`` with ``text`` (written whole); with
+    ``check``, write nothing. Returns whether the page changed."""
     source = page.read_text(encoding="utf-8")
     pattern = re.compile(rf"(<!-- table:{name} -->\n).*?(<!-- /table:{name} -->)", re.S)
     if not pattern.search(source):
         raise SystemExit(f"{page}: no '<!-- table:{name} -->' ... '<!-- /table:{name} -->' markers")
     updated = pattern.sub(lambda m: m.group(1) + text + "\n" + m.group(2), source)
+    if check or updated == source:
+        return updated != source
     tmp = page.with_suffix(".md.tmp")
     tmp.write_text(updated, encoding="utf-8")
     tmp.replace(page)
+    return True
 
 
 def _data_file(name: str) -> Path:
@@ -284,7 +294,8 @@ def _load(name: str):
     return json.loads(path.read_text(encoding="utf-8")) if path.suffix == ".json" else pd.read_csv(path)
 
 
-def import_sweep(name: str, folder: Path, revision: str | None = None) -> None:
+def import_sweep(name: str, folders: list[Path], revision: str | None = None) -> None:
+    folder = folders[0]
     if name.startswith("claims"):
         claims = json.loads((folder / "claims.json").read_text(encoding="utf-8"))
         if claims.get("short"):
@@ -292,14 +303,15 @@ def import_sweep(name: str, folder: Path, revision: str | None = None) -> None:
         stamp = (folder / "claims.json").stat().st_mtime
         table = None
     else:
-        table = pd.read_csv(folder / "sweep.csv")
+        # Several folders: one table (e.g. the ablation's physics and paper cells run apart).
+        table = pd.concat([pd.read_csv(f / "sweep.csv") for f in folders], ignore_index=True)
         stamp = float(table["started_at"].max())
     if revision is None:
         revision = subprocess.run(["git", "describe", "--always", "--dirty=+changes"], cwd=DOCS, text=True,
                                   capture_output=True, check=True).stdout.strip()
     last = dt.datetime.fromtimestamp(stamp, dt.timezone.utc).date().isoformat()
     meta = {"revision": revision, "date": last, "python": platform.python_version(),
-            "drake": importlib.metadata.version("drake"), "source": str(folder.name)}
+            "drake": importlib.metadata.version("drake"), "source": ", ".join(f.name for f in folders)}
     if table is None:
         (DATA / "claims.json").write_text(json.dumps(claims, indent=1) + "\n", encoding="utf-8")
     else:
@@ -310,24 +322,34 @@ def import_sweep(name: str, folder: Path, revision: str | None = None) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
+    global WRITE_FILES
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--check", action="store_true",
+                        help="write nothing; exit 1 when a page's table differs from what docs/data gives")
     sub = parser.add_subparsers(dest="command")
     imp = sub.add_parser("import", help="copy a finished sweep's table into docs/data")
     imp.add_argument("name", choices=sorted(TABLES))  # (the folder: that sweep's --out)
-    imp.add_argument("folder", type=Path)
+    imp.add_argument("folders", type=Path, nargs="+")
     imp.add_argument("--revision", default=None,
                      help="the revision the runs were made at (default: the checkout's now)")
     args = parser.parse_args(argv)
     if args.command == "import":
-        import_sweep(args.name, args.folder, args.revision)
+        import_sweep(args.name, args.folders, args.revision)
         return 0
+    WRITE_FILES = not args.check
+    stale, done = [], []
     for name, (page, render) in TABLES.items():
         if not (DATA / f"{_data_file(name).stem}.meta.json").is_file():
             print(f"{name}: no {_data_file(name).name} and .meta.json in docs/data yet (import one); skipped",
                   file=sys.stderr)
             continue
-        splice(DOCS / page, name, measured_at(name, page) + "\n\n" + render(_load(name)))
-        print(f"{page}: table {name} regenerated")
+        if splice(DOCS / page, name, measured_at(name, page) + "\n\n" + render(_load(name)), check=args.check):
+            stale.append(f"{page} ({name})")
+        done.append(name)
+    if args.check and stale:
+        print("out of date with docs/data: " + ", ".join(stale), file=sys.stderr)
+        return 1
+    print(("up to date: " if args.check else "regenerated: ") + ", ".join(done))
     return 0
 
 

@@ -1,0 +1,53 @@
+"""The measured tables of docs/ are what docs/data gives (docs/make_docs.py), each with one
+"measured at" line; the splice replaces only the marked block."""
+
+import importlib.util
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _make_docs():
+    spec = importlib.util.spec_from_file_location("make_docs", ROOT / "docs" / "make_docs.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_every_generated_table_matches_docs_data():
+    """`make_docs.py --check` renders every registered table from docs/data and compares it with
+    the page: a page edited by hand, or data imported without regenerating, fails here."""
+    result = subprocess.run([sys.executable, str(ROOT / "docs" / "make_docs.py"), "--check"],
+                            capture_output=True, text=True, cwd=ROOT)
+    assert result.returncode == 0, result.stderr
+
+
+def test_each_marked_table_has_one_measured_at_line():
+    pages = [*sorted((ROOT / "docs").glob("*.md")), ROOT / "README.md"]
+    blocks = 0
+    for page in pages:
+        text = page.read_text(encoding="utf-8")
+        for name, body in re.findall(r"<!-- table:(\w+) -->\n(.*?)<!-- /table:\1 -->", text, re.S):
+            blocks += 1
+            if body.strip():  # (a table whose data is not imported yet is empty)
+                assert body.count("Measured at ") == 1, (page.name, name)
+                assert body.startswith("Measured at "), (page.name, name)
+    assert blocks >= 8  # claims (2), the paper setting (2), mitigation, ablation, abrupt (2), feet
+
+
+def test_the_splice_replaces_only_the_marked_block(tmp_path):
+    make_docs = _make_docs()
+    page = tmp_path / "page.md"
+    page.write_text("intro\n<!-- table:x -->\nold\n<!-- /table:x -->\nafter\n", encoding="utf-8")
+    assert make_docs.splice(page, "x", "new | table", check=True)  # would change, writes nothing
+    assert "old" in page.read_text(encoding="utf-8")
+    assert make_docs.splice(page, "x", "new | table")
+    assert page.read_text(encoding="utf-8") == "intro\n<!-- table:x -->\nnew | table\n<!-- /table:x -->\nafter\n"
+    assert not make_docs.splice(page, "x", "new | table")  # already so
+    with pytest.raises(SystemExit, match="no '<!-- table:y -->'"):
+        make_docs.splice(page, "y", "z")
