@@ -245,7 +245,8 @@ def claims_summary(claims: dict) -> str:
         def cell(r):
             if r is None:
                 return "–"
-            return f"{'holds' if r['holds'] else '**does not hold**'}: {r['measured']}"
+            verdict = "n/a" if r["holds"] is None else ("holds" if r["holds"] else "**does not hold**")
+            return f"{verdict}: {r['measured']}"
         lines.append(f"| {text} | {cell(by.get('physics'))} | {cell(by.get('paper'))} |")
     return "\n".join(lines)
 

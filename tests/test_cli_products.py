@@ -60,7 +60,7 @@ def test_the_claims_table_has_every_claim_in_every_setting(both):
     cop = rows[("fig6_8_cop_in_support", "physics")]
     assert 0.0 <= cop["cop_inside_fraction"] <= 1.0 and cop["cop_margin_median_m"] > 0.0
     assert rows[("fig6_8_cop_in_support", "paper")]["cop_inside_fraction"] is None
-    assert not rows[("fig6_8_cop_in_support", "paper")]["holds"]
+    assert rows[("fig6_8_cop_in_support", "paper")]["holds"] is None  # not measurable there
     assert "max_height_error" in rows[("fig9_crouched_walks", "physics")]["note"]
     assert rows[("fig3_bounded_not_still", "paper")]["measured"].startswith("COM travel")
 

@@ -120,8 +120,8 @@ CLAIMS = [
      lambda c: f"designed ZMP clipped on {c['zmp_outside_support_fraction']['walk_forward']:.1%} of ticks", None),
     ("fig6_8_cop_in_support", "Figs. 6-8(b): the robot's own centre of pressure inside its support polygon "
      f"(>= 1 mm from its edge on >= {COP_INSIDE_MIN:.0%} of ticks; physics only)", ("walk_forward", "forward"),
-     lambda c: c["cop_inside_fraction"]["walk_forward"] is not None
-     and c["cop_inside_fraction"]["walk_forward"] >= COP_INSIDE_MIN,
+     lambda c: None if c["cop_inside_fraction"]["walk_forward"] is None  # (no contact forces: n/a)
+     else c["cop_inside_fraction"]["walk_forward"] >= COP_INSIDE_MIN,
      lambda c: ("no contact forces on the kinematic robot" if c["cop_inside_fraction"]["walk_forward"] is None else
                 f"CoP inside on {c['cop_inside_fraction']['walk_forward']:.1%} of ticks, margin median "
                 f"{c['cop_margin_median_m']['walk_forward'] * 1e3:.1f} mm"), None),
@@ -151,13 +151,16 @@ def _last(d: dict) -> float:
 
 
 def claim_table(per_setting: dict[str, dict]) -> list[dict]:
-    """One row per claim and setting: holds (bool), the measured number (text), and for a walk
+    """One row per claim and setting: holds (bool; None where the setting cannot measure it), the
+    measured number (text), and for a walk
     its tracking ratios per axis (heading frame) and, in physics, the measured centre of
     pressure's inside fraction and margin; ``note``: what the setting adds that the claim rests on."""
     rows = []
     for key, text, walk, holds, number, notes in CLAIMS:
         for setting, c in per_setting.items():
-            row = {"claim": key, "paper": text, "setting": setting, "holds": bool(holds(c)), "measured": number(c),
+            held = holds(c)
+            row = {"claim": key, "paper": text, "setting": setting, "holds": None if held is None else bool(held),
+                   "measured": number(c),
                    "note": (notes or {}).get(setting)}
             if walk is not None:
                 run, axis = walk
@@ -178,8 +181,9 @@ def claims_rows_markdown(table: list[dict]) -> str:
     for row in table:
         tracking = row.get("tracking")
         track = "–" if tracking is None else " / ".join(ratio(tracking[a]) for a in ("forward", "sideward", "yaw"))
+        holds = "n/a" if row["holds"] is None else ("yes" if row["holds"] else "**no**")
         lines.append(f"| {row['paper']} | {SETTING_TITLES[row['setting']]} | "
-                     f"{'yes' if row['holds'] else '**no**'} | {row['measured']} | {track} | {row['note'] or ''} |")
+                     f"{holds} | {row['measured']} | {track} | {row['note'] or ''} |")
     return "\n".join(lines) + "\n"
 
 
