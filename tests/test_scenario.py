@@ -55,7 +55,8 @@ def test_set_merges_into_the_loaded_scenario():
     ("walking.task_weights.gap_epsilon=0", r"walking.task_weights.gap_epsilon=0.0 must be a positive number"),
     ("walking..period=1", r"the key is empty or has an empty part"),
     ("robot.self_collision=all", r"robot.self_collision='all' is not one of \('none', 'legs'\)"),
-    ("walking.controller.min_foot_separation=0", r"controller.min_foot_separation=0.0 must be positive"),
+    ("walking.controller.min_foot_separation=-0.01", r"controller.min_foot_separation=-0.01 must be >= 0"),
+    ("walking.gravity=0", r"walking.gravity=0.0 must be in \[9.0, 10.5\] m/s\^2"),
 ])
 def test_bad_overrides_say_what_is_wrong(override, message):
     with pytest.raises(ScenarioError, match=message):
