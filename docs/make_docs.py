@@ -19,6 +19,8 @@ table; the page's per-cell tables in docs/data are rewritten from it too):
 - ``claims`` (docs/claims.md, from ``drake-limit-walk figures``' claims.json, full length only):
   each claim per setting, with the walk's tracking per axis; ``claims_summary``, the same in the
   README (one row a claim);
+- ``compare`` (the README, from ``drake-limit-walk compare``' comparison.json) and ``envelope``
+  (the README, from ``drake-limit-walk sweep envelope``);
 - ``mitigation_readings`` (docs/mitigation.md): eq. 10's two readings;
 - ``paper_setting_runs``, ``paper_preset_audit_runs`` (docs/paper_setting.md): the built-in walks
   in the paper preset, and the preset with each remaining addition of ours switched off;
@@ -229,6 +231,37 @@ def paper_setting_table(table: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
+def envelope_table(table: pd.DataFrame) -> str:
+    """refz x vx per method: achieved / commanded forward velocity, ``ok`` standing, ``F<t>`` fell
+    at t [s] (the README's envelope)."""
+    vxs = sorted(table["vx"].unique())
+    lines = ["| refz \\ vx | " + " | ".join(f"{v:.2f}" for v in vxs) + " |", "|---|" + "---|" * len(vxs)]
+    for method in dict.fromkeys(table["method"]):
+        lines.append(f"| **{method}** |" + " |" * len(vxs))
+        sub = table[table["method"] == method]
+        for refz in sorted(sub["refz"].unique()):
+            by = {r["vx"]: r for r in sub[sub["refz"] == refz].to_dict("records")}
+            cells = []
+            for v in vxs:
+                r = by.get(v)
+                if r is None:
+                    cells.append("–")
+                elif r["fell"]:
+                    cells.append(f"F{r['fall_time_s']:.1f}")
+                elif abs(v) < 1e-9:
+                    cells.append("ok")
+                else:
+                    cells.append(_fmt(r["forward_tracking_ratio"], ".2f"))
+            lines.append(f"| {refz:.2f} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def compare_table(rows: list) -> str:
+    from drake_limit_walk.experiments.compare import comparison_markdown
+
+    return comparison_markdown(rows).rstrip()
+
+
 def claims_table(claims: dict) -> str:
     from drake_limit_walk.experiments.figures import claims_rows_markdown
 
@@ -255,6 +288,8 @@ def claims_summary(claims: dict) -> str:
 TABLES = {
     "claims": ("claims.md", claims_table),
     "claims_summary": ("../README.md", claims_summary),
+    "compare": ("../README.md", compare_table),
+    "envelope": ("../README.md", envelope_table),
     "paper_setting_runs": ("paper_setting.md", paper_setting_table),
     "paper_preset_audit_runs": ("paper_setting.md", paper_preset_audit_table),
     "mitigation_readings": ("mitigation.md", mitigation_readings_table),
@@ -287,6 +322,8 @@ def splice(page: Path, name: str, text: str, check: bool = False) -> bool:
 def _data_file(name: str) -> Path:
     if name.startswith("claims"):
         return DATA / "claims.json"
+    if name == "compare":
+        return DATA / "compare.json"
     return DATA / f"{name}.csv"
 
 
@@ -297,11 +334,12 @@ def _load(name: str):
 
 def import_sweep(name: str, folders: list[Path], revision: str | None = None) -> None:
     folder = folders[0]
-    if name.startswith("claims"):
-        claims = json.loads((folder / "claims.json").read_text(encoding="utf-8"))
-        if claims.get("short"):
-            raise SystemExit(f"{folder}/claims.json is from --short runs; the docs take full-length ones")
-        stamp = (folder / "claims.json").stat().st_mtime
+    if name.startswith("claims") or name == "compare":
+        source = folder / ("comparison.json" if name == "compare" else "claims.json")
+        claims = json.loads(source.read_text(encoding="utf-8"))
+        if isinstance(claims, dict) and claims.get("short"):
+            raise SystemExit(f"{source} is from --short runs; the docs take full-length ones")
+        stamp = source.stat().st_mtime
         table = None
     else:
         # Several folders: one table (e.g. the ablation's physics and paper cells run apart).
@@ -314,7 +352,7 @@ def import_sweep(name: str, folders: list[Path], revision: str | None = None) ->
     meta = {"revision": revision, "date": last, "python": platform.python_version(),
             "drake": importlib.metadata.version("drake"), "source": ", ".join(f.name for f in folders)}
     if table is None:
-        (DATA / "claims.json").write_text(json.dumps(claims, indent=1) + "\n", encoding="utf-8")
+        _data_file(name).write_text(json.dumps(claims, indent=1) + "\n", encoding="utf-8")
     else:
         meta["runs"] = len(table)
         table.to_csv(DATA / f"{name}.csv", index=False)
