@@ -19,8 +19,8 @@ table; the page's per-cell tables in docs/data are rewritten from it too):
 - ``claims`` (docs/claims.md, from ``drake-limit-walk figures``' claims.json, full length only):
   each claim per setting, with the walk's tracking per axis; ``claims_summary``, the same in the
   README (one row a claim);
-- ``compare`` (the README, from ``drake-limit-walk compare``' comparison.json) and ``envelope``
-  (the README, from ``drake-limit-walk sweep envelope``);
+- ``compare`` (docs/results.md, from ``drake-limit-walk compare``' comparison.json) and
+  ``envelope`` (docs/results.md, from ``drake-limit-walk sweep envelope``);
 - ``mitigation_readings`` (docs/mitigation.md): eq. 10's two readings;
 - ``paper_setting_runs``, ``paper_preset_audit_runs`` (docs/paper_setting.md): the built-in walks
   in the paper preset, and the preset with each remaining addition of ours switched off;
@@ -62,7 +62,10 @@ def measured_at(name: str, page: str) -> str:
     """The one "measured at" line of a table, from its meta file (the data linked from ``page``)."""
     data = _data_file(name)
     meta = json.loads((DATA / f"{data.stem}.meta.json").read_text(encoding="utf-8"))
-    link = ("docs/data/" if page.startswith("../") else "data/") + data.name
+    if page == "../README.md":  # (the front door names no revisions: the page it summarises does)
+        return (f"Measured on {meta['date']} (Python {meta['python']}, drake {meta['drake']}; the revision and "
+                f"the data: [docs/claims.md](docs/claims.md)).")
+    link = f"data/{data.name}"
     return (f"Measured at {meta['revision']} on {meta['date']} (Python {meta['python']}, drake {meta['drake']}; "
             f"data: [{link}]({link})).")
 
@@ -288,8 +291,8 @@ def claims_summary(claims: dict) -> str:
 TABLES = {
     "claims": ("claims.md", claims_table),
     "claims_summary": ("../README.md", claims_summary),
-    "compare": ("../README.md", compare_table),
-    "envelope": ("../README.md", envelope_table),
+    "compare": ("results.md", compare_table),
+    "envelope": ("results.md", envelope_table),
     "paper_setting_runs": ("paper_setting.md", paper_setting_table),
     "paper_preset_audit_runs": ("paper_setting.md", paper_preset_audit_table),
     "mitigation_readings": ("mitigation.md", mitigation_readings_table),

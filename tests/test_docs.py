@@ -28,16 +28,18 @@ def test_every_generated_table_matches_docs_data():
 
 
 def test_each_marked_table_has_one_measured_at_line():
+    """Every marked block is filled and opens with its one "Measured ..." line (the README's names
+    the date only; docs/ pages the revision too)."""
     pages = [*sorted((ROOT / "docs").glob("*.md")), ROOT / "README.md"]
     blocks = 0
     for page in pages:
         text = page.read_text(encoding="utf-8")
         for name, body in re.findall(r"<!-- table:(\w+) -->\n(.*?)<!-- /table:\1 -->", text, re.S):
             blocks += 1
-            if body.strip():  # (a table whose data is not imported yet is empty)
-                assert body.count("Measured at ") == 1, (page.name, name)
-                assert body.startswith("Measured at "), (page.name, name)
-    assert blocks >= 8  # claims (2), the paper setting (2), mitigation, ablation, abrupt (2), feet
+            assert body.strip(), (page.name, name, "empty: import its data and run make_docs.py")
+            assert body.count("Measured ") == 1 and body.startswith("Measured "), (page.name, name)
+            assert re.match(r"Measured (at .+? )?on \d{4}-\d\d-\d\d ", body), (page.name, name)
+    assert blocks >= 11  # claims (2), compare, envelope, the paper setting (2), mitigation, ablation, abrupt (2), feet
 
 
 def test_the_splice_replaces_only_the_marked_block(tmp_path):
