@@ -191,9 +191,9 @@ def feet_stress_table(table: pd.DataFrame) -> str:
 
 
 def _main_ratio(r: dict) -> tuple[str | None, float | None]:
-    from drake_limit_walk.experiments.ablation import _main_axis
+    from drake_limit_walk.experiments.ablation import main_axis
 
-    return _main_axis({k: (None if v != v else v) for k, v in r.items()})
+    return main_axis({k: (None if v != v else v) for k, v in r.items()})
 
 
 def paper_preset_audit_table(table: pd.DataFrame) -> str:

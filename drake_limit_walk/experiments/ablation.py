@@ -47,7 +47,7 @@ CELL_METRICS = ("fall_time_s", "tracking_axis", "tracking_ratio", "max_com_gap_m
                 "peak_joint_speed_radps", "servo_saturation_fraction")
 
 
-def _main_axis(row) -> tuple[str | None, float | None]:
+def main_axis(row) -> tuple[str | None, float | None]:
     """The scenario's main command axis (yaw if turning, else the larger of forward/sideward)
     and its achieved/commanded ratio; (None, None) for a stand."""
     yaw, vx, vy = (row.get(f"commanded_{k}") for k in
@@ -74,7 +74,7 @@ def outcome(row) -> str:
     gap = _nan_to_none(row.get("max_com_gap_m"))
     if gap is not None and gap > WIND_UP_GAP:
         return "wound up"
-    ratio = _nan_to_none(_main_axis(row)[1])
+    ratio = _nan_to_none(main_axis(row)[1])
     if ratio is not None and not TRACKING_BAND[0] <= ratio <= TRACKING_BAND[1]:
         return "off command"
     return "ok"
@@ -90,7 +90,7 @@ def ablation_cells(table, axes: list[str] | None = None):
     rows = []
     for row in table.to_dict("records"):
         row = {k: _nan_to_none(v) for k, v in row.items()}
-        axis, ratio = _main_axis(row)
+        axis, ratio = main_axis(row)
         cell = {a: row[a] for a in axes}
         if "weights" in cell and isinstance(cell["weights"], bool):  # (an older table: gap_scaling)
             cell["weights"] = "com_weight" if cell["weights"] else "none"
