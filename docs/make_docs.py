@@ -3,6 +3,7 @@
     python docs/make_docs.py import NAME DIR [DIR ...] [--revision REV]   # results -> docs/data
     python docs/make_docs.py                         # every table below, spliced into its page
     python docs/make_docs.py --check                 # exit 1 if a page differs from docs/data (a test)
+    python docs/make_docs.py keep NAME PAGE FILE --revision REV --source CMD   # a printed table -> docs/data/kept
 
 `import` copies the sweep's table (``sweep.csv``) to ``docs/data/NAME.csv`` and writes
 ``docs/data/NAME.meta.json``: the revision the runs were made at (``--revision``, else the
@@ -13,12 +14,19 @@ text between ``<!-- table:NAME -->`` and ``<!-- /table:NAME -->`` in its page; n
 the page is touched, and a page whose markers are missing is an error. Each page's prose cites
 the numbers of these tables.
 
+`keep` stores a table a benchmark or an analysis run printed (the first markdown table of FILE,
+``-`` for standard input) as ``docs/data/kept/NAME.csv`` with its revision, date, command and
+pages; it is rendered as stored, in every page its meta lists (run `keep` once per page). The
+speed tables of docs/speed.md and the one-off analysis runs of history and paper_setting are kept
+tables.
+
 Registered tables (`TABLES`), each from the sweep of the same name (``NAME_runs``: the sweep's
 table; the page's per-cell tables in docs/data are rewritten from it too):
 
 - ``claims`` (docs/claims.md, from ``drake-limit-walk figures``' claims.json, full length only):
   each claim per setting, with the walk's tracking per axis; ``claims_summary``, the same in the
   README (one row a claim);
+- ``builtins_runs`` (docs/results.md, sweep ``builtins``): every built-in scenario at its defaults;
 - ``compare`` (docs/results.md, from ``drake-limit-walk compare``' comparison.json) and
   ``envelope`` (docs/results.md, from ``drake-limit-walk sweep envelope``);
 - ``mitigation_readings`` (docs/mitigation.md): eq. 10's two readings;
@@ -30,16 +38,23 @@ table; the page's per-cell tables in docs/data are rewritten from it too):
   mitigation form, behind each integrator; rewrites data/abrupt_*.md and their cells in data/abrupt_*.csv;
 - ``feet_stress_runs`` (docs/feet_stress.md): the outcome and worst landing tilt per feet task;
   rewrites data/feet_stress.md (its sweep run with ``--keep-runs`` for the touchdown logs).
+- ``pushes``, ``pushes_limit`` (docs/sweeps.md): the largest recovered push per phase, method and
+  direction; ``directions``, ``directions_turn``, ``crouched`` (docs/sweeps.md) and their earlier
+  runs (docs/history.md): the command grids. Their import copies the sweep's maps to
+  images/sweeps/NAME_*.png.
 """
 
 from __future__ import annotations
 
 import argparse
+import csv
 import datetime as dt
 import importlib.metadata
 import json
+import os
 import platform
 import re
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -58,14 +73,19 @@ def _fmt(value, spec: str, scale: float = 1.0) -> str:
     return format(scale * value, spec)
 
 
+def _meta(name: str) -> Path:
+    data = _data_file(name)
+    return data.parent / f"{data.stem}.meta.json"
+
+
 def measured_at(name: str, page: str) -> str:
     """The one "measured at" line of a table, from its meta file (the data linked from ``page``)."""
     data = _data_file(name)
-    meta = json.loads((DATA / f"{data.stem}.meta.json").read_text(encoding="utf-8"))
+    meta = json.loads(_meta(name).read_text(encoding="utf-8"))
     if page == "../README.md":  # (the front door names no revisions: the page it summarises does)
         return (f"Measured on {meta['date']} (Python {meta['python']}, drake {meta['drake']}; the revision and "
                 f"the data: [docs/claims.md](docs/claims.md)).")
-    link = f"data/{data.name}"
+    link = Path(os.path.relpath(data, DOCS)).as_posix()
     return (f"Measured at {meta['revision']} on {meta['date']} (Python {meta['python']}, drake {meta['drake']}; "
             f"data: [{link}]({link})).")
 
@@ -234,6 +254,28 @@ def paper_setting_table(table: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
+def builtins_table(table: pd.DataFrame) -> str:
+    """Every built-in scenario at its defaults: what it asks (its YAML's description), the outcome
+    and the numbers a reader checks first."""
+    import yaml  # (PyYAML: a dependency of the package's scenario loader)
+
+    scenarios = DOCS.parent / "drake_limit_walk" / "scenarios"
+    head = ["scenario", "what it asks", "fell", "tracking (main axis)", "mean forward [m/s]",
+            "COM height mean (min..max) [m]", "stretched knees", "max gap [mm]", "designed ZMP clipped",
+            "CoP inside support"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for r in table.to_dict("records"):
+        what = yaml.safe_load((scenarios / f"{r['scenario']}.yaml").read_text(encoding="utf-8")).get("description", "")
+        axis, ratio = _main_ratio(r)
+        lines.append("| " + " | ".join([
+            f"`{r['scenario']}`", what, f"{r['fall_time_s']:.2f} s" if r["fell"] else "no",
+            "–" if axis is None else f"{axis} {_fmt(ratio, '.2f')}", _fmt(r["mean_forward_velocity_mps"], ".3f"),
+            "{} ({}..{})".format(*(_fmt(r[f"com_height_{k}_m"], ".3f") for k in ("mean", "min", "max"))),
+            _fmt(r["stretched_knee_fraction"], ".2f"), _fmt(r["max_com_gap_m"], ".2f", 1e3),
+            _fmt(r["zmp_outside_support_fraction"], ".1%"), _fmt(r["cop_inside_fraction"], ".1%")]) + " |")
+    return "\n".join(lines)
+
+
 def envelope_table(table: pd.DataFrame) -> str:
     """refz x vx per method: achieved / commanded forward velocity, ``ok`` standing, ``F<t>`` fell
     at t [s] (the README's envelope)."""
@@ -265,6 +307,95 @@ def compare_table(rows: list) -> str:
     return comparison_markdown(rows).rstrip()
 
 
+VX, VY, YAW, REFZ = ("walking.schedule[0].vx", "walking.schedule[0].vy", "walking.schedule[0].yaw_rate", "refz")
+TRACKING_TOLERANCE = 0.15  # the tracking issue's 15 %
+
+
+def _ratio(value) -> str:
+    if value is None or value != value:
+        return "-"
+    return f"{value:.2f}" + ("*" if abs(value - 1.0) > TRACKING_TOLERANCE else "")
+
+
+def _direction_cell(row: dict, second: str) -> str:
+    if row["status"] != "ok":
+        return row["status"]
+    clipped = " c" if isinstance(row.get("command_clipped_axes"), str) else ""
+    if row["fell"]:
+        return f"F{row['fall_time_s']:.1f}{clipped}"
+    return f"{_ratio(row['forward_tracking_ratio'])}/{_ratio(row[second])}{clipped}"
+
+
+def _by_refz(table: pd.DataFrame):
+    return table.groupby(REFZ, sort=False) if REFZ in table else [(None, table)]
+
+
+def direction_counts(table: pd.DataFrame, second: str) -> str:
+    """Walked / fell / within 15 % on both axes, per refz."""
+    lines = []
+    for refz, sub in _by_refz(table):
+        moving = sub[(sub[VX] != 0) | (sub.get(VY, 0) != 0) | (sub.get(YAW, 0) != 0)]
+        walked = moving[moving["status"].eq("ok") & ~moving["fell"].astype(bool)]
+        good = sum(all(v is None or v != v or abs(v - 1.0) <= TRACKING_TOLERANCE
+                       for v in (r["forward_tracking_ratio"], r[second])) for r in walked.to_dict("records"))
+        where = f"refz {refz:.2f}: " if refz is not None else ""
+        lines.append(f"{where}{len(walked)} of {len(moving)} moving commands walk, {good} within 15 % on both axes, "
+                     f"{len(moving) - len(walked)} fall")
+    return "; ".join(lines)
+
+
+def direction_grid(y_axis: str, second: str, label: str):
+    """A command grid (docs/sweeps.md, "Following the command"): the counts, then per refz a table
+    of rows ``y_axis``, columns vx; cells forward / second axis achieved ÷ asked, ``*`` outside
+    15 %, `` c`` clipped by the command limiter, ``F<t>`` fell at t [s]."""
+    def render(table: pd.DataFrame) -> str:
+        out = [direction_counts(table, second), ""]
+        for refz, sub in _by_refz(table):
+            xs, ys = sorted(sub[VX].unique()), sorted(sub[y_axis].unique())
+            if refz is not None:
+                out.append(f"refz {refz:.2f} m:\n")
+            out.append(f"| {label} \\ vx | " + " | ".join(f"{x:g}" for x in xs) + " |")
+            out.append("|---|" + "---|" * len(xs))
+            for y in ys:
+                cells = [_direction_cell(sub[(sub[VX] == x) & (sub[y_axis] == y)].iloc[0].to_dict(), second)
+                         for x in xs]
+                out.append(f"| {y:g} | " + " | ".join(cells) + " |")
+            out.append("")
+        return "\n".join(out).rstrip("\n")
+    return render
+
+
+PUSH_START, PUSH_DIRECTION, PUSH_MAGNITUDE = (f"disturbances[0].{k}" for k in ("start", "direction_deg", "magnitude"))
+
+
+def pushes_table(table: pd.DataFrame) -> str:
+    """Largest recovered push [N] per start x method x direction: the largest magnitude below which
+    every magnitude of the grid was recovered too (``push_recovered``); ``–`` none."""
+    directions = sorted(table[PUSH_DIRECTION].unique())
+    names = {0: "forward", 90: "left", 180: "backward", 270: "right"}
+    head = ["start", "method"] + [f"{d:g}° ({names.get(int(d), '')})" for d in directions]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    methods = sorted(table["method"].unique(), key=lambda m: (m != "proposed", m))
+    for start in sorted(table[PUSH_START].unique()):
+        for i, method in enumerate(methods):
+            cells = []
+            for d in directions:
+                runs = table[(table[PUSH_START] == start) & (table["method"] == method)
+                             & (table[PUSH_DIRECTION] == d)].sort_values(PUSH_MAGNITUDE)
+                largest = None
+                for r in runs.to_dict("records"):
+                    if not (r["status"] == "ok" and r["push_recovered"] == 1):
+                        break
+                    largest = r[PUSH_MAGNITUDE]
+                cells.append("–" if largest is None else f"{largest:g}")
+            lines.append(f"| {f'{start:.1f} s' if i == 0 else ''} | {method} | " + " | ".join(cells) + " |")
+    recovered = table.groupby("method")["push_recovered"].apply(lambda c: int(c.eq(1).sum()))
+    lines.append("")
+    lines.append("Recovered: " + ", ".join(f"{m} {recovered[m]} of {int((table['method'] == m).sum())}"
+                                           for m in methods) + ".")
+    return "\n".join(lines)
+
+
 def claims_table(claims: dict) -> str:
     from drake_limit_walk.experiments.figures import claims_rows_markdown
 
@@ -293,6 +424,7 @@ TABLES = {
     "claims_summary": ("../README.md", claims_summary),
     "compare": ("results.md", compare_table),
     "envelope": ("results.md", envelope_table),
+    "builtins_runs": ("results.md", builtins_table),
     "paper_setting_runs": ("paper_setting.md", paper_setting_table),
     "paper_preset_audit_runs": ("paper_setting.md", paper_preset_audit_table),
     "mitigation_readings": ("mitigation.md", mitigation_readings_table),
@@ -303,6 +435,18 @@ TABLES = {
     "abrupt_floors_runs": ("abrupt_changes.md", _abrupt(
         "abrupt_floors", ["landing_height", "setting", "integrator", "mitigation"], ["landing_height", "setting"])),
     "feet_stress_runs": ("feet_stress.md", feet_stress_table),
+    "pushes": ("sweeps.md", pushes_table),
+    "pushes_limit": ("sweeps.md", pushes_table),
+    "directions": ("sweeps.md", direction_grid(VY, "sideward_tracking_ratio", "vy")),
+    "directions_turn": ("sweeps.md", direction_grid(YAW, "yaw_tracking_ratio", "yaw rate")),
+    "crouched": ("sweeps.md", direction_grid(YAW, "yaw_tracking_ratio", "yaw rate")),
+    "directions_no_reanchor": ("history.md", direction_grid(VY, "sideward_tracking_ratio", "vy")),
+    "directions_turn_no_reanchor": ("history.md", direction_grid(YAW, "yaw_tracking_ratio", "yaw rate")),
+    "crouched_no_reanchor": ("history.md", direction_grid(YAW, "yaw_tracking_ratio", "yaw rate")),
+    "directions_before": ("history.md", direction_grid(VY, "sideward_tracking_ratio", "vy")),
+    "crouched_before": ("history.md", direction_grid(YAW, "yaw_tracking_ratio", "yaw rate")),
+    "directions_first_release": ("history.md", direction_grid(VY, "sideward_tracking_ratio", "vy")),
+    "directions_first_release_turn": ("history.md", direction_grid(YAW, "yaw_tracking_ratio", "yaw rate")),
 }
 
 
@@ -322,7 +466,57 @@ def splice(page: Path, name: str, text: str, check: bool = False) -> bool:
     return True
 
 
+KEPT = DATA / "kept"
+
+
+def kept_tables() -> dict:
+    """The kept tables: a benchmark's or an analysis run's printed table, stored as it was run
+    (``docs/data/kept/NAME.csv``, every cell a string; ``NAME.meta.json`` names its revision, its
+    command and the pages that show it). Rendered as stored."""
+    out = {}
+    for meta in sorted(KEPT.glob("*.meta.json")):
+        name = meta.name[: -len(".meta.json")]
+        for page in json.loads(meta.read_text(encoding="utf-8"))["pages"]:
+            out[(name, page)] = (page, kept_table)
+    return out
+
+
+def kept_table(rows: list) -> str:
+    head, *body = rows
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    lines += ["| " + " | ".join(r) + " |" for r in body]
+    return "\n".join(lines)
+
+
+def parse_markdown_table(lines: list[str]) -> list[list[str]]:
+    """The cells of a markdown table's lines (the separator row dropped)."""
+    rows = []
+    for line in lines:
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if not all(re.fullmatch(r":?-+:?", c) for c in cells):
+            rows.append(cells)
+    if not rows or any(len(r) != len(rows[0]) for r in rows):
+        raise SystemExit("not a markdown table with rows of one width: " + (lines[0] if lines else "(empty)"))
+    return rows
+
+
+def keep_table(name: str, page: str, lines: list[str], revision: str, date: str, source: str) -> None:
+    """Store a printed table as the kept table ``name`` shown in ``page`` (more pages: run again)."""
+    rows = parse_markdown_table(lines)
+    KEPT.mkdir(exist_ok=True)
+    meta_path = KEPT / f"{name}.meta.json"
+    pages = json.loads(meta_path.read_text(encoding="utf-8"))["pages"] if meta_path.is_file() else []
+    meta = {"revision": revision, "date": date, "python": platform.python_version(),
+            "drake": importlib.metadata.version("drake"), "source": source,
+            "pages": sorted(set(pages) | {page})}
+    with open(KEPT / f"{name}.csv", "w", newline="", encoding="utf-8") as f:
+        csv.writer(f).writerows(rows)
+    meta_path.write_text(json.dumps(meta, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
+
+
 def _data_file(name: str) -> Path:
+    if (KEPT / f"{name}.csv").is_file():
+        return KEPT / f"{name}.csv"
     if name.startswith("claims"):
         return DATA / "claims.json"
     if name == "compare":
@@ -332,6 +526,9 @@ def _data_file(name: str) -> Path:
 
 def _load(name: str):
     path = _data_file(name)
+    if path.parent == KEPT:
+        with open(path, newline="", encoding="utf-8") as f:
+            return list(csv.reader(f))
     return json.loads(path.read_text(encoding="utf-8")) if path.suffix == ".json" else pd.read_csv(path)
 
 
@@ -359,6 +556,10 @@ def import_sweep(name: str, folders: list[Path], revision: str | None = None) ->
     else:
         meta["runs"] = len(table)
         table.to_csv(DATA / f"{name}.csv", index=False)
+        if TABLES[name][0] in ("sweeps.md", "history.md"):  # the sweep engine's maps beside its table
+            for png in sorted((folder / "maps").glob("*.png")):
+                if png.stem in ("fell", "recovered") or png.stem.endswith("tracking_ratio"):
+                    shutil.copy(png, DOCS / "images" / "sweeps" / f"{name}_{png.name}")
     (DATA / f"{name}.meta.json").write_text(json.dumps(meta, indent=1) + "\n", encoding="utf-8")
     print(f"{_data_file(name)}: measured at {revision}")
 
@@ -374,14 +575,31 @@ def main(argv: list[str] | None = None) -> int:
     imp.add_argument("folders", type=Path, nargs="+")
     imp.add_argument("--revision", default=None,
                      help="the revision the runs were made at (default: the checkout's now)")
+    keep = sub.add_parser("keep", help="store a printed table (a benchmark's) as a kept table of a page")
+    keep.add_argument("name")
+    keep.add_argument("page", help="the page under docs/ that shows it, e.g. speed.md")
+    keep.add_argument("table", type=Path, help="a file whose first markdown table is kept (- : standard input)")
+    keep.add_argument("--revision", required=True, help="the revision the table was measured at")
+    keep.add_argument("--date", default=dt.date.today().isoformat())
+    keep.add_argument("--source", required=True, help="the command that printed it")
     args = parser.parse_args(argv)
     if args.command == "import":
         import_sweep(args.name, args.folders, args.revision)
         return 0
+    if args.command == "keep":
+        text = sys.stdin.read() if str(args.table) == "-" else args.table.read_text(encoding="utf-8")
+        lines = [line for line in text.splitlines() if line.startswith("|")]
+        if not (DOCS / args.page).is_file() or args.name in TABLES:
+            raise SystemExit(f"keep: {args.page!r} is not a page under docs/, or {args.name!r} is a generated table")
+        keep_table(args.name, args.page, lines, args.revision, args.date, args.source)
+        print(f"kept {args.name}; put <!-- table:{args.name} --> <!-- /table:{args.name} --> in docs/{args.page}")
+        return 0
     WRITE_FILES = not args.check
     stale, done = [], []
-    for name, (page, render) in TABLES.items():
-        if not (DATA / f"{_data_file(name).stem}.meta.json").is_file():
+    for name, (page, render) in [*TABLES.items(), *kept_tables().items()]:
+        if isinstance(name, tuple):
+            name = name[0]
+        if not _meta(name).is_file():
             print(f"{name}: no {_data_file(name).name} and .meta.json in docs/data yet (import one); skipped",
                   file=sys.stderr)
             continue

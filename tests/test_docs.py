@@ -39,7 +39,7 @@ def test_each_marked_table_has_one_measured_at_line():
             assert body.strip(), (page.name, name, "empty: import its data and run make_docs.py")
             assert body.count("Measured ") == 1 and body.startswith("Measured "), (page.name, name)
             assert re.match(r"Measured (at .+? )?on \d{4}-\d\d-\d\d ", body), (page.name, name)
-    assert blocks >= 11  # claims (2), compare, envelope, the paper setting (2), mitigation, ablation, abrupt (2), feet
+    assert blocks >= 40  # the sweeps and runs of docs/data, and the kept tables of docs/data/kept
 
 
 def test_the_splice_replaces_only_the_marked_block(tmp_path):
@@ -53,3 +53,20 @@ def test_the_splice_replaces_only_the_marked_block(tmp_path):
     assert not make_docs.splice(page, "x", "new | table")  # already so
     with pytest.raises(SystemExit, match="no '<!-- table:y -->'"):
         make_docs.splice(page, "y", "z")
+
+
+def test_a_kept_table_renders_as_it_was_printed(tmp_path, monkeypatch):
+    """`make_docs.py keep` stores a benchmark's printed table cell by cell (docs/data/kept) with
+    its revision; rendering gives the same rows back, separators normalised."""
+    make_docs = _make_docs()
+    monkeypatch.setattr(make_docs, "KEPT", tmp_path)
+    printed = ["| run | wall time [s] |", "|---:|:---|", "| walk_forward | 13.27 (13.26..14.24) |"]
+    make_docs.keep_table("bench", "speed.md", printed, "abc1234", "2026-12-18", "python benchmarks/x.py")
+    make_docs.keep_table("bench", "results.md", printed, "abc1234", "2026-12-18", "python benchmarks/x.py")
+    assert make_docs._load("bench") == [["run", "wall time [s]"], ["walk_forward", "13.27 (13.26..14.24)"]]
+    assert make_docs.kept_table(make_docs._load("bench")).splitlines() == [
+        "| run | wall time [s] |", "|---|---|", "| walk_forward | 13.27 (13.26..14.24) |"]
+    assert sorted(page for _, page in make_docs.kept_tables()) == ["results.md", "speed.md"]
+    assert make_docs.measured_at("bench", "speed.md").startswith("Measured at abc1234 on 2026-12-18 ")
+    with pytest.raises(SystemExit, match="rows of one width"):
+        make_docs.parse_markdown_table(["| a | b |", "|---|---|", "| 1 |"])
