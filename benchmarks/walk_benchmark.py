@@ -29,6 +29,7 @@ BLOCKS = {
     "ik/": "IK (ik/, prioritized_ik)",
     "systems/prioritized_ik": "IK (ik/, prioritized_ik)",
     "systems/walking_controller": "controller (walking_controller, com_zmp)",
+    "walking/": "controller (walking_controller, com_zmp)",
     "math/com_zmp": "controller (walking_controller, com_zmp)",
     "systems/joint_servo": "servo (joint_servo)",
     "systems/torso_stabilizer": "stabilizer + estimators",

@@ -12,11 +12,8 @@ import numpy as np
 import pytest
 
 from drake_limit_walk.robot.plant import MakeMightyPlant
-from drake_limit_walk.systems.walking_controller import (
-    SteppingState,
-    WalkingController,
-    WalkingControllerConfig,
-)
+from drake_limit_walk.systems.walking_controller import WalkingController
+from drake_limit_walk.walking import SteppingState, WalkingControllerConfig
 
 PERIOD = 0.005
 FEET = np.array([[0.0, 0.042, 0.0, 0.0, 0.0, 0.0], [0.0, -0.042, 0.0, 0.0, 0.0, 0.0]])
@@ -37,7 +34,7 @@ def corners_of(dut, poses):
     out = []
     for i, (x, y, yaw) in enumerate(poses):
         c, s = math.cos(yaw), math.sin(yaw)
-        for o in dut._corner_offsets[i]:
+        for o in dut.soles.corner_offsets[i]:
             out.append([x + c * o[0] - s * o[1], y + s * o[0] + c * o[1], 0.0])
     return np.array(out)
 

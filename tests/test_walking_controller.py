@@ -10,12 +10,8 @@ import pytest
 from drake_limit_walk.experiments.runner import run_scenario
 from drake_limit_walk.experiments.scenario import load_scenario
 from drake_limit_walk.robot.plant import MakeMightyPlant
-from drake_limit_walk.systems.walking_controller import (
-    SteppingState,
-    WalkingController,
-    ramp,
-    swing_profile,
-)
+from drake_limit_walk.systems.walking_controller import WalkingController
+from drake_limit_walk.walking import SteppingState, ramp, swing_profile
 
 
 @pytest.fixture(scope="module")
@@ -105,7 +101,7 @@ def _controller_and_corners():
                             initial_foot_poses=FEET.reshape(-1))
     corners = np.zeros((8, 3))
     for i in range(2):
-        corners[4 * i : 4 * i + 4, :2] = dut._corner_offsets[i][:, :2] + FEET[i, :2]
+        corners[4 * i : 4 * i + 4, :2] = dut.soles.corner_offsets[i][:, :2] + FEET[i, :2]
     return dut, corners
 
 

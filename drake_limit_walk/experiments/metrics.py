@@ -16,6 +16,7 @@ from drake_limit_walk.robot.plant import ROOT_BODY, SIDES
 from drake_limit_walk.systems.command_limiter import AXES as LIMITED_AXES
 from drake_limit_walk.systems.command_limiter import CLIPPED, RAMPING
 from drake_limit_walk.systems.contact_monitor import corner_order
+from drake_limit_walk.walking.state import SteppingOutput
 
 # Torso tilt beyond which a run counts as fallen [rad].
 FALL_TILT = np.deg2rad(30.0)
@@ -215,7 +216,7 @@ def stride_window(stepping: np.ndarray | None, k0: int, n: int) -> tuple[int, in
     """
     if stepping is None or n - k0 < 2:
         return k0, n - 1
-    steps = stepping[:, 3]
+    steps = stepping[:, SteppingOutput.steps]
     touchdowns = k0 + np.nonzero(np.diff(steps[k0:]) > 0)[0] + 1
     if len(touchdowns) < 3:
         return k0, n - 1
@@ -294,10 +295,10 @@ def push_metrics(logs: dict[str, np.ndarray], tilt: np.ndarray, fell: bool) -> d
         "push_start_s": float(t[k_start]),
         "push_peak_force_n": float(force.max()),
         "push_impulse_ns": float(np.sum(force * dt)),
-        "push_phase": float(steps[k_start, 2]) if steps is not None else None,
+        "push_phase": float(steps[k_start, SteppingOutput.phase]) if steps is not None else None,
         "push_max_tilt_deg": float(np.rad2deg(tilt[k_start:].max())),
         "push_recovery_time_s": float(t[k_rec] - t[k_start]) if recovered else None,
-        "push_recovery_steps": (int(steps[k_rec, 3] - steps[k_start, 3])
+        "push_recovery_steps": (int(steps[k_rec, SteppingOutput.steps] - steps[k_start, SteppingOutput.steps])
                                 if recovered and steps is not None else None),
         # Survived: no fall and settled (a run that ends while still tipping is not a success).
         "push_recovered": bool(recovered),
@@ -314,7 +315,7 @@ def controller_metrics(logs: dict[str, np.ndarray]) -> dict[str, object]:
         "max_com_gap_z_m": float(np.abs(gap[:, 2]).max()),
         "max_foot_task_error_m": float(logs["ik_residuals"][:, :2].max()),
         "zmp_outside_support_fraction": float(logs["zmp_outside_support"][1:, 0].mean()),
-        "steps_taken": int(logs["stepping_state"][-1, 3]),
+        "steps_taken": int(logs["stepping_state"][-1, SteppingOutput.steps]),
         "ik_solves_per_tick_mean": float(logs["ik_solves"][1:, 0].mean()),
         "ik_time_per_tick_median_ms": float(np.median(logs["ik_wall_time"][1:, 0]) * 1e3),
         # Eq. 11 triggered (modes gap and lead; 0 for none and recompute).

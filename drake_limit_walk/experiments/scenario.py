@@ -30,7 +30,7 @@ from drake_limit_walk.systems.reference_com_integrator import ReferenceComIntegr
 from drake_limit_walk.systems.task_weight_scheduler import TaskWeightSchedulerConfig
 from drake_limit_walk.systems.torso_stabilizer import TorsoStabilizerConfig
 from drake_limit_walk.systems.velocity_mitigation import VelocityMitigationConfig
-from drake_limit_walk.systems.walking_controller import WalkingControllerConfig
+from drake_limit_walk.walking.config import WalkingControllerConfig
 
 SCENARIO_DIR = Path(__file__).resolve().parents[1] / "scenarios"
 

@@ -24,6 +24,7 @@ from drake_limit_walk.experiments.metrics import corner_contact_flags
 from drake_limit_walk.math.com_zmp import convex_hull, polygon_area
 from drake_limit_walk.robot.plant import SIDES, sole_frame_name
 from drake_limit_walk.systems.contact_monitor import corner_order
+from drake_limit_walk.walking.state import SteppingOutput
 
 # After touchdown: the window of the foot's landing [s] and of the stance that follows [s].
 SETTLE_WINDOW = 0.1
@@ -36,7 +37,7 @@ def touchdown_log(plant: MultibodyPlant, logs: dict[str, np.ndarray]) -> list[di
     """One row per touchdown (`TOUCHDOWN_COLUMNS`; ``foot``: "left" | "right")."""
     t = logs["t"]
     steps = logs["stepping_state"]
-    k_td = np.flatnonzero(np.diff(steps[:, 3]) > 0.5) + 1
+    k_td = np.flatnonzero(np.diff(steps[:, SteppingOutput.steps]) > 0.5) + 1
     if k_td.size == 0:
         return []
     context = plant.CreateDefaultContext()
@@ -44,10 +45,10 @@ def touchdown_log(plant: MultibodyPlant, logs: dict[str, np.ndarray]) -> list[di
     corners = [plant.GetFrameByName(n) for n in corner_order()]
     soles = [plant.GetFrameByName(sole_frame_name(side)) for side in SIDES]
     contact = corner_contact_flags(logs)
-    com, yaw = logs["com_position"], logs["stepping_state"][:, 4]
+    com, yaw = logs["com_position"], logs["stepping_state"][:, SteppingOutput.heading]
     rows = []
     for k in k_td:
-        support = steps[k - 1, 0]
+        support = steps[k - 1, SteppingOutput.support]
         j = 0 if support == -1 else 1  # the foot that was swinging (the controller's rule)
         i = min(int(np.searchsorted(t, t[k] + SETTLE_WINDOW - 1e-9)), len(t) - 1)
         stance = np.flatnonzero((t >= t[k]) & (t <= t[k] + STANCE_WINDOW))

@@ -4,7 +4,7 @@
 |---|---|
 | command (vx, vy, yaw rate, refz) | `command_schedule` |
 | reach and rate limits on the command (ours) | `command_limiter` |
-| input design + stepping (eqs. 1-6) | `walking_controller` |
+| input design + stepping (eqs. 1-6) | `walking_controller` (laws: `drake_limit_walk.walking`) |
 | reference COM integrator (eqs. 8-9) | `reference_com_integrator` |
 | velocity mitigation (eqs. 10-12) | `velocity_mitigation` |
 | weight manipulation | `task_weight_scheduler` |

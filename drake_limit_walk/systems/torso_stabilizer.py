@@ -41,6 +41,7 @@ from pydrake.systems.framework import Context, LeafSystem
 
 from drake_limit_walk.math.rotation import rotation_error
 from drake_limit_walk.robot.plant import ROOT_BODY, SIDES
+from drake_limit_walk.walking.state import SteppingOutput
 
 
 @dc.dataclass
@@ -149,7 +150,7 @@ class TorsoStabilizer(LeafSystem):
             # A whole-body rotation theta about +y moves the COM by +h theta in x; about +x by -h theta in y.
             e = np.array([-dp[1] / h, dp[0] / h, 0.0])
             w = np.array([-dv[1] / h, dv[0] / h, 0.0])
-        support, swinging = int(stepping[0]), stepping[1] > 0.5
+        support, swinging = int(stepping[SteppingOutput.support]), stepping[SteppingOutput.swing] > 0.5
         pitch = cfg.k_pitch * e[1] + cfg.d_pitch * w[1]
         roll = cfg.k_roll * e[0] + cfg.d_roll * w[0]
         m = cfg.max_correction

@@ -1,0 +1,108 @@
+"""`WalkingControllerConfig`: the gains and stepping parameters of the walking controller (no Drake)."""
+
+import dataclasses as dc
+
+import numpy as np
+
+
+@dc.dataclass
+class WalkingControllerConfig:
+    """Gains and stepping parameters of the walking controller (scenario key ``walking.controller``;
+    defaults for a 0.3 m COM robot). Units in each comment; [ours] marks what the paper does not
+    have (docs/paper_setting.md lists them)."""
+
+    # Sagittal gains: q_x1 standing, q_x1 walking (0: velocity regulation only), q_x2 [-].
+    q_x1_stand: float = 1.0
+    q_x1_walk: float = 0.0
+    q_x2: float = 1.0
+    # Lateral gains q_y1, q_y2 and the morphing sharpness k_r [-].
+    q_y1: float = 1.0
+    q_y2: float = 1.0
+    k_r: float = 1.0
+    # Vertical gains q_z1, q_z2 [-].
+    q_z1: float = 1.0
+    q_z2: float = 1.0
+    # Saturation of the vertical law's height error [m] (ours; 0: off, the law as is; the paper
+    # preset sets 0). Below reach (refz 0.20, the legs hold the COM at 0.226-0.230 m) the law
+    # kept asking f_z = 0.82-0.88 mg, so the model's zeta^2 = f_z / (m z) was 12-18 % low and the
+    # horizontal ZMP saturated: backward 0.1 m/s and turning while walking fell (crouched sweep:
+    # 6 of 24 commands walked). Saturated at 1 cm (f_z >= 0.95 mg at refz 0.20) all 24 walk,
+    # the COM still at its lowest (0.222 m). Within 1 cm of refz (e.g. 0.292 m under 0.30) the
+    # law is unchanged.
+    max_height_error: float = 0.01
+    # Lateral distance between the sole centres while walking [m] (the model's 0.084).
+    foot_distance: float = 0.084
+    # Swing apex height of all four corners [m].
+    step_height: float = 0.015
+    # Smallest lateral distance between the sole centres at landing, heading frame [m] (ours):
+    # 0.080 = the soles' 0.076 m collision width (corner spheres at +-0.036 m, radius 2 mm) plus
+    # 4 mm. Without it a sideward walk lands the trailing foot vy x (step time) closer than
+    # foot_distance, through the other foot (measured: 15 mm interpenetration at vy 0.05).
+    min_foot_separation: float = 0.080
+    # Sideward stance [ours]: while vy != 0 the soles land min_foot_separation + gain |vy| T
+    # apart around c (T = pi / omega, the nominal step time) [-]. The trailing foot lands
+    # min_foot_separation away without the clip below when gain >= 1 + the leading/trailing step
+    # time difference over T (measured 0.46 / 0.64 s at vy 0.05: gain >= 1.33).
+    sideward_width_gain: float = 1.5
+    # Sideward landing lead [ours]: the swing lands vy T / 2 ahead of where c will be (see
+    # `_landing_target`); False: at c + vy t_rem only.
+    sideward_landing_lead: bool = True
+    # Yaw-aware separation [ours]: the landing keeps min_foot_separation plus half the sole's
+    # length x |sin(yaw difference)| from the support sole; False: min_foot_separation only.
+    yaw_aware_separation: bool = True
+    # Longest step from the support foot, along the heading [m] (a sanity cap).
+    max_step_length: float = 0.10
+    # Foot-task weight factor of a swinging foot (stance = 1) [-].
+    swing_foot_weight: float = 0.3
+    # Raised-cosine ramp of the foot weights at lift-off and touchdown (False: switch at once).
+    contact_ramp: bool = True
+    # Ramp duration [s].
+    contact_ramp_duration: float = 0.08
+    # Lateral ZMP offset of the first walking tick, starting the oscillation [m].
+    start_kick: float = 2e-3
+    # Shortest swing and shortest double support [s] (debounce). The swing phase never runs
+    # faster than 1 / min_swing_time, and only forward.
+    min_swing_time: float = 0.15
+    min_double_support_time: float = 0.02
+    # Corner height below which a corner is in contact [m] (for S).
+    contact_height: float = 1e-3
+    # Fastest change of the landing target during a swing [m/s] (the capture point moves with
+    # the COM state; this keeps the swing foot's path smooth).
+    max_target_speed: float = 0.5
+    # Fastest change of the landing target's yaw during a swing [rad/s] (ours). The yaw had the
+    # 0.5 limit of max_target_speed before; at 0.3 rad/s the feet then landed 0.3 rad behind the
+    # heading, the lag grew with each step and the IK jumped to a crouched posture at 2.5 s
+    # (kinematic robot, measured).
+    max_target_yaw_speed: float = 2.0
+    # A foot target that jumps (ours, for the abrupt-change scenarios): swings that lift off at
+    # or after landing_height_time [s] land at z = landing_height [m] instead of 0. On the flat
+    # floor of the physics robot, -h is a floor h higher than planned (the foot meets it early
+    # and the target stays h below it), +h a floor h lower (the foot stops h above it).
+    landing_height: float = 0.0
+    landing_height_time: float = 0.0
+    # Re-anchoring to the measured feet [ours; 0: off, the paper preset]: at every touchdown the
+    # rigid motion that takes the support foot's stored pose (where the IK holds it) to its
+    # measured one (from the sole corners) is applied to the stored feet, the swing, c and the
+    # heading, as a first-order approach with this time constant [s] (module docstring).
+    reanchor_time: float = 0.5
+
+    def validate(self) -> None:
+        for f in dc.fields(self):
+            v = getattr(self, f.name)
+            if isinstance(v, bool):
+                continue
+            if not np.isfinite(v):
+                raise ValueError(f"controller.{f.name}={v!r} must be finite")
+        for name in ("q_x2", "q_y1", "q_y2", "q_z1", "q_z2", "foot_distance", "max_step_length",
+                     "contact_height", "contact_ramp_duration", "max_target_speed",
+                     "max_target_yaw_speed"):
+            if not getattr(self, name) > 0:
+                raise ValueError(f"controller.{name}={getattr(self, name)!r} must be positive")
+        for name in ("q_x1_stand", "q_x1_walk", "k_r", "step_height", "start_kick", "sideward_width_gain",
+                     "min_foot_separation",
+                     "max_height_error", "reanchor_time",
+                     "min_swing_time", "min_double_support_time"):
+            if getattr(self, name) < 0:
+                raise ValueError(f"controller.{name}={getattr(self, name)!r} must be >= 0")
+        if not 0 <= self.swing_foot_weight <= 1:
+            raise ValueError(f"controller.swing_foot_weight={self.swing_foot_weight!r} must be in [0, 1]")

@@ -1,0 +1,312 @@
+"""Trajectory-free stepping: the stepping state machine, the swing and the landing target.
+
+Desired velocity and referential height in, steps out: no footstep plan, no COM trajectory. The
+stepping follows the lateral oscillation of the input design: a foot lifts when the ZMP crosses
+the other foot's inner edge moving outward (`math.com_zmp.step_phase`), swings while the phase
+runs 0 -> 1, and lands at the capture point predicted for touchdown, x* = x + x' t_rem + x' / zeta
+(`Stepping.landing_target`). All four corners of the swing foot move together (the sole stays
+flat), up to ``step_height``.
+
+Frames: commands are in the heading frame H (world rotated by the heading psi, which integrates
+the yaw-rate command). The lateral centre (the reference point c) is re-centred between the two
+soles at every touchdown; while walking it moves with the commanded velocity.
+
+Sideward walking [ours]: the lateral centre drifts at v_y and the oscillator regulates y' - v_y;
+the swing lands v_y T / 2 ahead (``sideward_landing_lead``) in a stance widened with |v_y|
+(``sideward_width_gain``). Turning [ours]: the swing foot lands with the yaw the heading will have
+at touchdown, its rate limited by ``max_target_yaw_speed``; the torso follows the heading.
+Re-anchoring [ours]: `reanchoring`.
+
+Stopping: when the command returns to zero the sagittal law regulates to c and the oscillator
+becomes a regulator; a swing in progress finishes, then c is the middle of the soles, so the
+robot stops over its feet.
+
+`Stepping.targets` gives the IK's targets at time t from the state (a function of t and the
+state only); `Stepping.plan_from` adds to an `InputDesign` the stepping estimates the update
+needs; `Stepping.next_state` is the update, once a tick.
+"""
+
+from __future__ import annotations
+
+import dataclasses as dc
+import math
+from typing import NamedTuple
+
+import numpy as np
+
+from drake_limit_walk.math import com_zmp
+from drake_limit_walk.walking import reanchoring
+from drake_limit_walk.walking.config import WalkingControllerConfig
+from drake_limit_walk.walking.input_design import InputDesign
+from drake_limit_walk.walking.soles import SoleGeometry, feet_centre, rot
+from drake_limit_walk.walking.state import (
+    FEET,
+    FOOT,
+    RAMP_TIME,
+    RAMP_WEIGHT,
+    SWING0,
+    TARGET,
+    C,
+    SteppingState,
+    support_foot,
+    swing_foot,
+)
+
+
+class PlanTargets(NamedTuple):
+    """The IK's targets at one instant: a function of the time and the stepping state only."""
+
+    feet: np.ndarray  # [x y z roll pitch yaw] of the left and right sole frames [m, rad]
+    torso: np.ndarray  # [0, 0, heading] [rad]
+    weights: np.ndarray  # per-foot contact weight factors [-]
+
+
+@dc.dataclass
+class ControllerPlan(InputDesign):
+    """What the controller outputs at one instant, and what its state update needs: the input
+    design's fields, the stepping estimates and the IK's targets."""
+
+    # Per support side (+1 left, -1 right): (phase estimate, remaining phase) or None.
+    phase_info: dict = dc.field(default_factory=dict)
+    omega: float = 0.0  # the lateral oscillation frequency [1/s]
+    # The swing foot's landing estimate (x, y, yaw), world; None when no foot swings.
+    landing_estimate: np.ndarray | None = None
+    phase: float = 0.0  # the swing phase in use
+    feet: np.ndarray = dc.field(default_factory=lambda: np.zeros(12))  # foot pose targets
+    torso: np.ndarray = dc.field(default_factory=lambda: np.zeros(3))  # torso rpy target
+    weights: np.ndarray = dc.field(default_factory=lambda: np.ones(2))  # foot contact weights
+
+
+def swing_profile(phase: float) -> tuple[float, float]:
+    """(horizontal fraction, height fraction) of the swing at phase in [0, 1]: a cycloid, with
+    zero velocity at lift-off and touchdown."""
+    phase = min(max(phase, 0.0), 1.0)
+    return phase - math.sin(2 * math.pi * phase) / (2 * math.pi), (1 - math.cos(2 * math.pi * phase)) / 2
+
+
+def ramp(w_from: float, w_to: float, elapsed: float, duration: float) -> float:
+    """Raised-cosine ramp from w_from to w_to over duration."""
+    s = min(max(elapsed / duration, 0.0), 1.0) if duration > 0 else 1.0
+    return w_from + (w_to - w_from) * (1 - math.cos(math.pi * s)) / 2
+
+
+def initial_state(feet: np.ndarray, soles: SoleGeometry) -> SteppingState:
+    """Standing in double support on the foot poses ``feet`` (2 x 6: x y z roll pitch yaw per
+    sole frame), c between them, the heading their mean yaw."""
+    feet = np.asarray(feet, float).reshape(2, 6)
+    x = SteppingState.Zero()
+    for i in range(2):
+        x[FOOT[i]] = [feet[i, 0], feet[i, 1], feet[i, 2], feet[i, 5]]
+        setattr(x, RAMP_WEIGHT[i], 1.0)
+    x.t_switch = -1.0
+    x.t_touchdown = -1.0
+    x.heading = 0.5 * (feet[0, 5] + feet[1, 5])
+    x.c_x, x.c_y = feet_centre(soles, x)
+    return x
+
+
+class Stepping:
+    """The stepping laws for one robot: its config, control period [s] and sole geometry."""
+
+    def __init__(self, config: WalkingControllerConfig, period: float, soles: SoleGeometry):
+        self.config, self.period, self.soles = config, period, soles
+        # The landing target's largest change per tick: x, y [m] and yaw [rad].
+        self._target_step = np.array([config.max_target_speed, config.max_target_speed,
+                                      config.max_target_yaw_speed]) * period
+
+    def targets(self, t: float, x) -> PlanTargets:
+        """The foot poses, torso and contact weights at time t from the stepping state x: the
+        landed feet, and the swing foot along its profile (phase and landing target of the
+        state, advanced once per tick by `next_state`)."""
+        cfg = self.config
+        x = SteppingState(x)
+        feet = x[FEET].reshape(2, 4)
+        support = int(x.support)
+        swinging = x.swing > 0.5
+        poses = np.zeros((2, 6))
+        for i in range(2):
+            poses[i] = [feet[i, 0], feet[i, 1], feet[i, 2], 0.0, 0.0, feet[i, 3]]
+        if swinging:
+            j = swing_foot(support)
+            x0 = x[SWING0]
+            target = x[TARGET]
+            fh, fz_frac = swing_profile(x.phase)
+            xy = x0[:2] + (target[:2] - x0[:2]) * fh
+            yaw = x0[2] + (target[2] - x0[2]) * fh
+            z = cfg.step_height * fz_frac  # over the floor at z = 0
+            if cfg.landing_height != 0.0:
+                # From the lift-off height (the stored pose) to the planned landing height.
+                z0 = feet[j, 2]
+                z += z0 + (self.landing_z(x.t_switch) - z0) * fh
+            poses[j] = [xy[0], xy[1], z, 0.0, 0.0, yaw]
+        weights = np.zeros(2)
+        for i in range(2):
+            stance = not (swinging and i == swing_foot(support))
+            target = 1.0 if stance else cfg.swing_foot_weight
+            w_from, t_switch = getattr(x, RAMP_WEIGHT[i]), getattr(x, RAMP_TIME[i])
+            duration = cfg.contact_ramp_duration if cfg.contact_ramp else 0.0
+            weights[i] = ramp(w_from, target, t - t_switch, duration) if t_switch > -1e9 else target
+        return PlanTargets(poses.reshape(-1), np.array([0.0, 0.0, x.heading]), weights)
+
+    def plan_from(self, t: float, x, d: InputDesign, targets: PlanTargets) -> ControllerPlan:
+        """The plan from the input design ``d`` and the targets at time t: adds the stepping
+        estimates (the phase of single support, the landing target) the state update needs."""
+        cfg = self.config
+        x = SteppingState(x)
+        R, c_H, v_H, zeta, walking = d.R, d.c_H, d.v_H, d.zeta, d.walking
+        _, vy, yaw_rate, _ = d.command
+        v_yd = vy if walking else 0.0
+        # Stepping: the phase of single support from the lateral state (heading frame).
+        omega = zeta * math.sqrt(cfg.q_y1 * cfg.q_y2)
+        u = d.designed_H[1] - c_H[1]
+        w = (1 + cfg.q_y1 * cfg.q_y2) * (v_H[1] - v_yd) / omega
+        feet = x[FEET].reshape(2, 4)
+        feet_H_y = [(R.T @ (feet[i, :2] + rot(feet[i, 3]) @ self.soles.center))[1] for i in range(2)]
+        support = int(x.support)
+        swinging = x.swing > 0.5
+        phase_info = {}
+        for i, side in enumerate((+1, -1)):
+            # Offset of this foot's inner edge from the lateral centre, positive.
+            u_in = side * (feet_H_y[i] - c_H[1]) - self.soles.half_width
+            phase_info[side] = com_zmp.step_phase(u, w, max(u_in, 1e-4), side)
+        # The swing uses the phase and the landing target of the state (advanced once per tick
+        # by next_state); the estimates here feed that update.
+        landing_estimate = None
+        if swinging:
+            info = phase_info[support]
+            t_rem = info[1] / omega if info is not None else 0.0
+            landing_estimate = self.landing_target(
+                x, support, d.p_H, v_H, c_H, zeta, t_rem, v_yd, yaw_rate if walking else 0.0, R, t)
+        # Every field given (no default factories run): the design's, then the stepping's.
+        return ControllerPlan(
+            **vars(d), phase_info=phase_info, omega=omega, landing_estimate=landing_estimate,
+            phase=x.phase, feet=targets.feet, torso=targets.torso, weights=targets.weights)
+
+    def stance_width(self, vy: float, zeta: float) -> float:
+        """Lateral distance between the sole centres the stepping aims at, for a sideward speed
+        vy [m/s] (``foot_distance`` when vy = 0; see ``sideward_width_gain``) [m]."""
+        cfg = self.config
+        if vy == 0.0:
+            return cfg.foot_distance
+        nominal_step_time = math.pi / (zeta * math.sqrt(cfg.q_y1 * cfg.q_y2))
+        return max(cfg.foot_distance,
+                   cfg.min_foot_separation + cfg.sideward_width_gain * abs(vy) * nominal_step_time)
+
+    def landing_z(self, lift_off_time: float) -> float:
+        """The planned landing height of a swing that lifted off at ``lift_off_time`` [m]."""
+        cfg = self.config
+        return cfg.landing_height if lift_off_time >= cfg.landing_height_time - 1e-9 else 0.0
+
+    def landing_target(self, x: SteppingState, support: int, p_H, v_H, c_H, zeta: float, t_rem: float,
+                       vy: float, yaw_rate: float, R: np.ndarray, t: float) -> np.ndarray:
+        """Where the swing foot's sole frame lands: (x, y, yaw), world. Heading-frame COM state
+        p_H, v_H and centre c_H; t_rem the predicted time to touchdown [s]."""
+        cfg = self.config
+        # Capture point at touchdown, along the heading.
+        x_star = p_H[0] + v_H[0] * t_rem + v_H[0] / zeta
+        sup = x[FOOT[support_foot(support)]]
+        sup_H = R.T @ (sup[:2] + rot(sup[3]) @ self.soles.center)
+        x_star = float(min(max(x_star, sup_H[0] - cfg.max_step_length), sup_H[0] + cfg.max_step_length))
+        # Lateral: the swing foot lands on its side of the centre, where the centre will be, and
+        # at least min_foot_separation from the support foot (side -support).
+        # Sideward [ours]: each touchdown re-centres c between the feet, and the support foot
+        # landed one step time T earlier, when c was vy T behind; landing vy T / 2 ahead puts the
+        # new middle of the feet where c is, so the re-centring takes nothing back (without it c
+        # kept half its drift: measured 39-56 % of vy). T is this step's, from the last
+        # touchdown to the predicted one. The stance widens with |vy| (stance_width) so the
+        # trailing foot, which closes by vy T, still lands min_foot_separation away; one width
+        # for both feet (a width from each step's own T made the feet's mean offset from c
+        # differ and lost 14 %: trailing steps ~0.64 s, leading ~0.46 s at vy 0.05). With vy = 0
+        # this is c + vy t_rem - support foot_distance / 2 to the bit.
+        step_time = (t - x.t_touchdown) + t_rem if x.t_touchdown > -1.0 and cfg.sideward_landing_lead else 0.0
+        y_star = c_H[1] + vy * (t_rem + step_time / 2) - support * self.stance_width(vy, zeta) / 2
+        yaw = x.heading + yaw_rate * t_rem
+        # A sole turned by d_yaw against the support sole swings its heel or toe in by
+        # half-length x |sin d_yaw| (ours; measured without it: the soles 1-2 mm through each
+        # other at 0.3 rad/s on the kinematic robot, where the feet differ by up to 0.24 rad).
+        separation = cfg.min_foot_separation + (self.soles.half_length * abs(math.sin(yaw - sup[3]))
+                                                if cfg.yaw_aware_separation else 0.0)
+        if -support * (y_star - sup_H[1]) < separation:
+            y_star = sup_H[1] - support * separation
+        centre_W = R @ np.array([x_star, y_star])
+        # Sole frame origin = sole centre minus the centre's offset (rotated by the foot yaw).
+        origin = centre_W - rot(yaw) @ self.soles.center
+        return np.array([origin[0], origin[1], yaw])
+
+    def next_state(self, t: float, x, plan: ControllerPlan, contact: np.ndarray) -> np.ndarray:
+        """The stepping state after this tick (lift-off, touchdown, heading, centre), from the
+        plan at time t and the 8 corner contact flags."""
+        cfg = self.config
+        x = SteppingState(np.array(x, dtype=float))
+        vx, vy, yaw_rate, _ = plan.command
+        walking = plan.walking
+        was_walking = x.walking > 0.5
+        x.kick = 1.0 if (walking and not was_walking) else 0.0
+        x.walking = float(walking)
+        if plan.commanded:
+            x.stopping = 0.0
+        elif was_walking and not plan.stopping:
+            x.stopping = 1.0  # the command just stopped: one more touchdown, then stand
+            walking = True
+        R = plan.R
+        if walking:
+            x.heading += yaw_rate * self.period
+            x[C] += R @ np.array([vx, vy]) * self.period
+        support = int(x.support)
+        swinging = x.swing > 0.5
+        since = t - x.t_switch
+        if swinging:
+            info = plan.phase_info[support]
+            # Monotone, rate-limited phase: the estimate when single support goes on; once the
+            # ZMP has left it, run out at the fastest rate so the foot still lands smoothly.
+            rate = self.period / cfg.min_swing_time
+            estimate = info[0] if info is not None else 1.0
+            x.phase = min(max(estimate, x.phase), x.phase + rate, 1.0)
+            # Landing target: towards the capture-point estimate at a bounded speed.
+            step = self._target_step
+            target = x[TARGET]
+            target += np.clip(plan.landing_estimate - target, -step, step)
+            x[TARGET] = target
+            if x.phase >= 1.0 - 1e-9:
+                j = swing_foot(support)
+                x[FOOT[j]] = [target[0], target[1], self.landing_z(x.t_switch), target[2]]
+                x.swing, x.support, x.steps = 0.0, 0.0, x.steps + 1
+                x.phase = 1.0
+                _switch_ramp(x, j, plan.weights[j], t)
+                x.t_switch = x.t_touchdown = t
+                if cfg.reanchor_time > 0:
+                    reanchoring.start(x, self.soles, support_foot(support), plan.corners, contact)
+                centre = feet_centre(self.soles, x)
+                # Re-centre the lateral centre between the feet; the standing x too if stopped.
+                c_H = R.T @ centre
+                old_H = R.T @ x[C]
+                stop_now = x.stopping > 0.5
+                x[C] = R @ np.array([c_H[0] if stop_now else old_H[0], c_H[1]])
+                if stop_now:
+                    x.stopping = 0.0
+                    x.walking = 0.0
+        elif walking and since >= cfg.min_double_support_time:
+            for side in (+1, -1):
+                info = plan.phase_info[side]
+                i_sup, j = support_foot(side), swing_foot(side)
+                sup_contact = contact[4 * i_sup : 4 * i_sup + 4].any()
+                if info is not None and info[0] < 0.5 and sup_contact:
+                    x.swing, x.support, x.phase = 1.0, float(side), 0.0
+                    foot = x[FOOT[j]]
+                    x[SWING0] = [foot[0], foot[1], foot[3]]
+                    # The landing target starts where the foot is and moves to the estimate.
+                    x[TARGET] = [foot[0], foot[1], foot[3]]
+                    _switch_ramp(x, j, plan.weights[j], t)
+                    x.t_switch = t
+                    break
+        if cfg.reanchor_time > 0:
+            reanchoring.apply(x, min(1.0, self.period / cfg.reanchor_time))
+        if x.walking < 0.5 and x.stopping < 0.5 and x.swing < 0.5:
+            # Standing: regulate to the middle of the soles.
+            x[C] = feet_centre(self.soles, x)
+        return x[:]
+
+
+def _switch_ramp(x: SteppingState, foot: int, current_weight: float, t: float) -> None:
+    setattr(x, RAMP_WEIGHT[foot], current_weight)
+    setattr(x, RAMP_TIME[foot], t)
