@@ -25,7 +25,6 @@ from drake_limit_walk.experiments.metrics import (
     controller_metrics,
     derived_series,
 )
-from drake_limit_walk.experiments.plots import plot_com_and_corners, plot_height, plot_support_com_zmp_feet
 from drake_limit_walk.experiments.replay import make_replay_html
 from drake_limit_walk.experiments.results import check_writable, write_results
 from drake_limit_walk.experiments.scenario import Scenario
@@ -181,14 +180,17 @@ def run_scenario(
     metrics = {"scenario": scenario.name, **metrics}
     written = None
     if out_dir is not None:
-        import matplotlib.pyplot as plt
+        import matplotlib.pyplot as plt  # (here: importing the package loads no matplotlib)
+
+        from drake_limit_walk.experiments.plots import plot_com_and_corners, plot_height, plot_support_com_zmp_feet
 
         replay_html = None
         if replay:
             replay_html = make_replay_html(
                 scenario.robot, logs["t"], logs["state"], fps=scenario.record.replay_fps,
                 meshcat=meshcat or make_meshcat())
-        title = f"{scenario.name}: {scenario.description}"
+        # The run's own length first: a description may name the scenario file's duration.
+        title = f"{scenario.name} ({logs['t'][-1]:.1f} s run): {scenario.description}"
         figures = {"com_and_corners.png": plot_com_and_corners(logs, series, title=title)}
         if scenario.controller == "walking":
             figures["height.png"] = plot_height(logs, title=title)
