@@ -31,13 +31,14 @@ paper preset), so the schedule then feeds the controller directly.
 
 from __future__ import annotations
 
+import dataclasses as dc
 import logging
 
 import numpy as np
 from pydrake.geometry import Meshcat
 from pydrake.math import RollPitchYaw
 from pydrake.multibody.plant import MultibodyPlant
-from pydrake.systems.framework import Diagram, DiagramBuilder, OutputPort
+from pydrake.systems.framework import Diagram, DiagramBuilder, OutputPort, System
 
 from drake_limit_walk.built_diagram import AddLoggers, BuiltDiagram, joint_positions_from_q
 from drake_limit_walk.experiments.scenario import Scenario
@@ -84,6 +85,74 @@ CONTROL_LOGS = {
 }
 
 
+# The ports the loop connects on each Fig. 2 block, by name: (inputs, outputs). A block handed in
+# through ``MakeWalkingDiagram(blocks=...)`` must have these; the loggers record the other outputs
+# of `CONTROL_LOGS` where it has them. (The torso stabilizer's, and the controller's
+# ``stepping_state`` it reads, apply to the physics robot only.)
+LOOP_PORTS = {
+    "command_schedule": ((), ("walking_command",)),
+    "command_limiter": (("walking_command",), ("limited_command",)),
+    "walking_controller": (
+        ("walking_command", "actual_com_position", "actual_com_velocity", "sole_corner_positions",
+         "sole_corner_contact"),
+        ("zmp", "vertical_force", "foot_contact_weights", "desired_foot_poses", "desired_torso_rpy")),
+    "reference_com_integrator": (("zmp", "vertical_force", "actual_com_position", "actual_com_velocity"),
+                                 ("desired_com_position",)),
+    "velocity_mitigation": (("desired_com_position", "actual_com_position"), ("mitigated_com_position",)),
+    "task_weights": (("desired_com_position", "actual_com_position", "foot_contact_weights"), ("task_weights",)),
+    "prioritized_ik": (("desired_com_position", "task_weights", "desired_foot_poses", "desired_torso_rpy"),
+                       ("desired_joint_positions", "ik_positions", "achieved_com_position",
+                        "achieved_com_velocity")),
+    "torso_stabilizer": (("desired_joint_positions", "ik_positions", "achieved_com_position",
+                          "achieved_com_velocity", "measured_state", "measured_com_position",
+                          "measured_com_velocity", "stepping_state"), ("stabilized_joint_positions",)),
+}
+
+
+@dc.dataclass(frozen=True)
+class BlockInputs:
+    """What a block factory handed to ``MakeWalkingDiagram(blocks=...)`` is called with: the
+    scenario and the loop's initial conditions, as our blocks get them."""
+
+    scenario: Scenario
+    kin_plant: MultibodyPlant  # the kinematic model (the IK's and the controller's)
+    q0: np.ndarray  # the standing posture
+    mass: float  # [kg]
+    com0: np.ndarray  # the initial COM, world [m]
+    feet0: np.ndarray  # the initial sole poses, [x y z roll pitch yaw] x 2 [m, rad]
+    period: float  # the control period [s]
+    offset: float  # the block's update offset within a tick [s] (its stage: 0 or STAGE_OFFSET)
+
+
+def _CheckBlocks(blocks: dict) -> None:
+    unknown = sorted(set(blocks) - set(LOOP_PORTS))
+    if unknown:
+        raise ValueError(f"blocks: unknown block name(s) {unknown}; the replaceable blocks are "
+                         f"{sorted(LOOP_PORTS)}")
+
+
+def _AddBlock(builder: DiagramBuilder, name: str, ours, blocks: dict, inputs: BlockInputs):
+    """Adds the caller's block ``name`` if ``blocks`` has one (a System, or a factory called with
+    ``inputs``), else ours (``ours()``); checks that a replacement has the ports of `LOOP_PORTS`."""
+    if name not in blocks:
+        return builder.AddNamedSystem(name, ours())
+    system = blocks[name]
+    if not isinstance(system, System):
+        system = system(inputs)
+        if not isinstance(system, System):
+            raise TypeError(f"blocks[{name!r}]: the factory returned {type(system).__name__}, not a Drake System")
+    ins, outs = LOOP_PORTS[name]
+    if name == "walking_controller" and inputs.scenario.walking.robot == "physics":
+        outs = (*outs, "stepping_state")
+    missing = [f"input {p!r}" for p in ins if not system.HasInputPort(p)]
+    missing += [f"output {p!r}" for p in outs if not system.HasOutputPort(p)]
+    if missing:
+        raise ValueError(f"blocks[{name!r}] ({type(system).__name__}) lacks the {', '.join(missing)} the loop "
+                         f"connects; a {name} block needs the inputs {list(ins)} and the outputs {list(outs)}")
+    system.set_name(name)
+    return builder.AddSystem(system)
+
+
 def _InitialConditions(kin_plant: MultibodyPlant, scenario: Scenario):
     """The standing posture q0, the robot's mass, its COM and the sole poses (x y z r p y)."""
     q0 = SolveStandingPosture(kin_plant, scenario.initial_com_height)
@@ -98,28 +167,32 @@ def _InitialConditions(kin_plant: MultibodyPlant, scenario: Scenario):
 
 
 def _AddControlBlocks(builder: DiagramBuilder, scenario: Scenario, kin_plant: MultibodyPlant,
-                      q0, mass, com0, feet0, joint_names: list[str]) -> None:
-    """The Fig. 2 blocks, each from its own config (wired by `_ConnectControlLoop`)."""
+                      q0, mass, com0, feet0, joint_names: list[str], blocks: dict) -> None:
+    """The Fig. 2 blocks, each from its own config or the caller's (wired by `_ConnectControlLoop`)."""
     w = scenario.walking
     dt = w.period
-    add = builder.AddNamedSystem
-    add("command_schedule", CommandSchedule(w.schedule))
+    at = {stage: BlockInputs(scenario, kin_plant, q0, mass, com0, feet0, dt, stage) for stage in (0.0, STAGE_OFFSET)}
+
+    def add(name, ours, stage=0.0):
+        _AddBlock(builder, name, ours, blocks, at[stage])
+
+    add("command_schedule", lambda: CommandSchedule(w.schedule))
     if w.command_limits.enabled:
-        add("command_limiter", CommandLimiter(w.command_limits, period=dt, offset=0.0))
+        add("command_limiter", lambda: CommandLimiter(w.command_limits, period=dt, offset=0.0))
         for message in reach_messages(w.schedule, w.command_limits):
             _LOG.warning(message)
-    add("walking_controller", WalkingController(
+    add("walking_controller", lambda: WalkingController(
         kin_plant, w.controller, mass=mass, period=dt, initial_foot_poses=feet0, offset=0.0,
         gravity=w.gravity))
-    add("reference_com_integrator", ReferenceComIntegrator(
+    add("reference_com_integrator", lambda: ReferenceComIntegrator(
         w.integrator, mass=mass, period=dt, initial_com=com0, offset=0.0, gravity=w.gravity))
-    add("velocity_mitigation", VelocityMitigation(
-        w.mitigation, period=dt, offset=STAGE_OFFSET, initial_com=com0))
-    add("task_weights", TaskWeightScheduler(w.task_weights, base_weights=w.ik.default_weights()))
+    add("velocity_mitigation", lambda: VelocityMitigation(
+        w.mitigation, period=dt, offset=STAGE_OFFSET, initial_com=com0), STAGE_OFFSET)
+    add("task_weights", lambda: TaskWeightScheduler(w.task_weights, base_weights=w.ik.default_weights()))
     recompute = w.mitigation.recompute_body_speed if w.mitigation.mode == "recompute" else 0.0
-    add("prioritized_ik", PrioritizedIK(
+    add("prioritized_ik", lambda: PrioritizedIK(
         kin_plant, w.ik, period=dt, initial_positions=q0, actuated_joint_names=joint_names,
-        offset=STAGE_OFFSET, recompute_body_speed=recompute))
+        offset=STAGE_OFFSET, recompute_body_speed=recompute), STAGE_OFFSET)
 
 
 def _ActualCom(builder: DiagramBuilder, scenario: Scenario, robot: Diagram) -> tuple[OutputPort, OutputPort]:
@@ -167,14 +240,15 @@ def _ConnectControlLoop(builder: DiagramBuilder, scenario: Scenario, robot: Diag
 
 
 def _AddTorsoStabilizer(builder: DiagramBuilder, scenario: Scenario, plant: MultibodyPlant,
-                        kin_plant: MultibodyPlant, q0, robot: Diagram) -> OutputPort:
+                        kin_plant: MultibodyPlant, q0, robot: Diagram, blocks: dict,
+                        inputs: BlockInputs) -> OutputPort:
     """The ankle strategy between the IK and the physics robot (ours, beyond the paper);
     returns its joint-target output."""
     s = builder.GetSubsystemByName
     ik, controller = s("prioritized_ik"), s("walking_controller")
-    stabilizer = builder.AddNamedSystem("torso_stabilizer", TorsoStabilizer(
+    stabilizer = _AddBlock(builder, "torso_stabilizer", lambda: TorsoStabilizer(
         plant, kin_plant, scenario.walking.stabilizer, period=scenario.walking.period,
-        offset=2 * STAGE_OFFSET, initial_joint_positions=joint_positions_from_q(plant, q0)))
+        offset=2 * STAGE_OFFSET, initial_joint_positions=joint_positions_from_q(plant, q0)), blocks, inputs)
     c = builder.Connect
     for name in ("desired_joint_positions", "ik_positions", "achieved_com_position",
                  "achieved_com_velocity"):
@@ -191,7 +265,9 @@ def _LoggedPorts(builder: DiagramBuilder, scenario: Scenario, robot: Diagram) ->
     ports = {k: robot.GetOutputPort(v) for k, v in ROBOT_LOGS.items() if robot.HasOutputPort(v)}
     ports["corner_contact"] = robot.GetOutputPort("sole_corner_contact")
     for key, (system, port) in CONTROL_LOGS.items():
-        ports[key] = builder.GetSubsystemByName(system).GetOutputPort(port)
+        block = builder.GetSubsystemByName(system)
+        if block.HasOutputPort(port):  # (a caller's block may not have our extra outputs)
+            ports[key] = block.GetOutputPort(port)
     ports["actual_com"] = _ActualCom(builder, scenario, robot)[0]
     if builder.HasSubsystemNamed("command_limiter"):
         limiter = builder.GetSubsystemByName("command_limiter")
@@ -201,14 +277,20 @@ def _LoggedPorts(builder: DiagramBuilder, scenario: Scenario, robot: Diagram) ->
 
 
 def MakeWalkingDiagram(scenario: Scenario, meshcat: Meshcat | None = None, *,
-                       log: bool = True) -> BuiltDiagram:
+                       log: bool = True, blocks: dict | None = None) -> BuiltDiagram:
     """The whole loop of Fig. 2 for ``scenario`` (``walking.robot``: physics or ideal).
 
     Args:
         scenario: a validated scenario with ``controller: walking``.
         meshcat: optional Meshcat for live drawing (physics robot only; localhost by the caller).
         log: add the loggers (False: the control loop alone, e.g. to draw the diagram).
+        blocks: the caller's own blocks, by Fig. 2 name (`LOOP_PORTS`): a Drake System with the
+            ports the loop connects, or a factory called with a `BlockInputs`, e.g.
+            ``{"velocity_mitigation": MyMitigation()}``. A System is added as it is (its update
+            offset is its own: the mitigation and the IK stage run at STAGE_OFFSET).
     """
+    blocks = dict(blocks or {})
+    _CheckBlocks(blocks)
     w = scenario.walking
     builder = DiagramBuilder()
     kin_plant = MakeMightyPlant(scenario.robot)  # kinematics for the IK and the controller
@@ -224,12 +306,13 @@ def MakeWalkingDiagram(scenario: Scenario, meshcat: Meshcat | None = None, *,
         robot = builder.AddSystem(MakeIdealRobot(
             kin_plant, q0, period=w.period, offset=2 * STAGE_OFFSET, contact_height=contact_height))
     _AddControlBlocks(builder, scenario, kin_plant, q0, mass, com0, feet0,
-                      actuated_joint_names(plant))
+                      actuated_joint_names(plant), blocks)
     _ConnectControlLoop(builder, scenario, robot)
     ik = builder.GetSubsystemByName("prioritized_ik")
     joint_targets = ik.GetOutputPort("desired_joint_positions")
     if w.robot == "physics":
-        joint_targets = _AddTorsoStabilizer(builder, scenario, plant, kin_plant, q0, robot)
+        joint_targets = _AddTorsoStabilizer(builder, scenario, plant, kin_plant, q0, robot, blocks, BlockInputs(
+            scenario, kin_plant, q0, mass, com0, feet0, w.period, 2 * STAGE_OFFSET))
     sources = {"desired_joint_positions": joint_targets, "ik_positions": ik.GetOutputPort("ik_positions")}
     if scenario.servo.velocity_feedforward:
         sources["desired_joint_velocities"] = ik.GetOutputPort("desired_joint_velocities")
