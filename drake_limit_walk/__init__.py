@@ -8,13 +8,14 @@ for a tour and docs/ for the decisions.
 
 from drake_limit_walk.built_diagram import BuiltDiagram
 from drake_limit_walk.experiments.runner import run_scenario
-from drake_limit_walk.experiments.scenario import Scenario, WalkingConfig, load_scenario
+from drake_limit_walk.experiments.scenario import load_scenario
 from drake_limit_walk.experiments.sweep import DaskEngine, LocalEngine, load_sweep, run_sweep
 from drake_limit_walk.hold_diagram import MakeHoldDiagram
 from drake_limit_walk.ik.posture import FindComHeightLimits, SetStandingState, SolveStandingPosture
 from drake_limit_walk.ik.solver import IkConfig, IkTargets, PrioritizedIkSolver
 from drake_limit_walk.robot.plant import AddMightyPlant, MakeMightyPlant, RobotConfig
 from drake_limit_walk.robot_diagrams import MakeIdealRobot, MakePhysicsRobot
+from drake_limit_walk.scenario import Scenario, WalkingConfig
 from drake_limit_walk.systems.com_state_estimator import ComStateEstimator
 from drake_limit_walk.systems.command_schedule import CommandSchedule, CommandSegment
 from drake_limit_walk.systems.contact_monitor import ContactMonitor

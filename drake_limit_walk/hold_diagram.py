@@ -12,10 +12,10 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource
 
 from drake_limit_walk.built_diagram import AddLoggers, BuiltDiagram, joint_positions_from_q
-from drake_limit_walk.experiments.scenario import Scenario
 from drake_limit_walk.ik.posture import SolveStandingPosture
 from drake_limit_walk.robot.plant import MakeMightyPlant
 from drake_limit_walk.robot_diagrams import AddDisturbances, MakePhysicsRobot
+from drake_limit_walk.scenario import Scenario
 
 # The ports every robot run logs (the robot's measured outputs and its contact forces).
 ROBOT_LOGS = {"state": "state", "com_position": "measured_com_position",
@@ -34,8 +34,8 @@ def MakeHoldDiagram(scenario: Scenario, meshcat: Meshcat | None = None) -> Built
     q0 = SolveStandingPosture(MakeMightyPlant(scenario.robot), scenario.initial_com_height)
     builder = DiagramBuilder()
     robot = builder.AddSystem(MakePhysicsRobot(
-        scenario.robot, scenario.servo, q0, contact_height=scenario.walking.controller.contact_height,
-        meshcat=meshcat, visualizer_publish_period=1.0 / scenario.record.replay_fps))
+        scenario.robot, scenario.servo, q0, meshcat=meshcat,
+        visualizer_publish_period=1.0 / scenario.record.replay_fps))
     plant = robot.GetSubsystemByName("plant")
     target = builder.AddNamedSystem(
         "posture_command", ConstantVectorSource(joint_positions_from_q(plant, q0)))

@@ -60,7 +60,7 @@ def _AddEstimators(builder: DiagramBuilder, plant: MultibodyPlant, state: Output
 
 
 def MakePhysicsRobot(robot: RobotConfig, servo: JointServoConfig, q0: np.ndarray, *,
-                     contact_height: float, meshcat: Meshcat | None = None,
+                     meshcat: Meshcat | None = None,
                      visualizer_publish_period: float = 1.0 / 30) -> Diagram:
     """mighty in MultibodyPlant with contact, the `JointServo` and the estimators.
 
@@ -69,10 +69,9 @@ def MakePhysicsRobot(robot: RobotConfig, servo: JointServoConfig, q0: np.ndarray
     the actuation at every plant step.
 
     Args:
-        robot: the robot's settings (plant, contact, model).
+        robot: the robot's settings (plant, contact, model, the sole corners' contact height).
         servo: the servo's gains and motor limits.
         q0: the standing posture (the plant's default positions).
-        contact_height: corner height below which a sole corner is in contact [m].
         meshcat: optional Meshcat to draw in (the caller binds it to localhost).
         visualizer_publish_period: Meshcat's publish period [s].
     """
@@ -94,7 +93,7 @@ def MakePhysicsRobot(robot: RobotConfig, servo: JointServoConfig, q0: np.ndarray
     for name in ("desired_joint_positions", "desired_joint_velocities"):
         builder.ExportInput(joint_servo.GetInputPort(name), name)
     builder.ExportInput(plant.get_applied_spatial_force_input_port(), "applied_spatial_forces")
-    _AddEstimators(builder, plant, plant.get_state_output_port(), contact_height=contact_height)
+    _AddEstimators(builder, plant, plant.get_state_output_port(), contact_height=robot.contact_height)
     monitor = builder.AddNamedSystem("contact_monitor", ContactMonitor(
         plant, handles.scene_graph, handles.model_instance))
     builder.Connect(plant.get_contact_results_output_port(), monitor.GetInputPort("contact_results"))

@@ -41,12 +41,12 @@ from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import Diagram, DiagramBuilder, OutputPort, System
 
 from drake_limit_walk.built_diagram import AddLoggers, BuiltDiagram, joint_positions_from_q
-from drake_limit_walk.experiments.scenario import Scenario
 from drake_limit_walk.hold_diagram import ROBOT_LOGS
 from drake_limit_walk.ik.posture import SolveStandingPosture
 from drake_limit_walk.ik.solver import PrioritizedIkSolver
 from drake_limit_walk.robot.plant import MakeMightyPlant, actuated_joint_names
 from drake_limit_walk.robot_diagrams import AddDisturbances, ConnectRobotInputs, MakeIdealRobot, MakePhysicsRobot
+from drake_limit_walk.scenario import Scenario
 from drake_limit_walk.systems.command_limiter import CommandLimiter, reach_messages
 from drake_limit_walk.systems.command_schedule import CommandSchedule
 from drake_limit_walk.systems.prioritized_ik import PrioritizedIK
@@ -295,16 +295,15 @@ def MakeWalkingDiagram(scenario: Scenario, meshcat: Meshcat | None = None, *,
     builder = DiagramBuilder()
     kin_plant = MakeMightyPlant(scenario.robot)  # kinematics for the IK and the controller
     q0, mass, com0, feet0 = _InitialConditions(kin_plant, scenario)
-    contact_height = w.controller.contact_height
     if w.robot == "physics":
         robot = builder.AddSystem(MakePhysicsRobot(
-            scenario.robot, scenario.servo, q0, contact_height=contact_height, meshcat=meshcat,
+            scenario.robot, scenario.servo, q0, meshcat=meshcat,
             visualizer_publish_period=1.0 / scenario.record.replay_fps))
         plant = robot.GetSubsystemByName("plant")
     else:
         plant = kin_plant
         robot = builder.AddSystem(MakeIdealRobot(
-            kin_plant, q0, period=w.period, offset=2 * STAGE_OFFSET, contact_height=contact_height))
+            kin_plant, q0, period=w.period, offset=2 * STAGE_OFFSET, contact_height=scenario.robot.contact_height))
     _AddControlBlocks(builder, scenario, kin_plant, q0, mass, com0, feet0,
                       actuated_joint_names(plant), blocks)
     _ConnectControlLoop(builder, scenario, robot)

@@ -41,6 +41,13 @@ def test_negative_time_step_is_one_clear_error():
         load_scenario_text("robot: {plant: {time_step: -0.001}}")
 
 
+def test_contact_height_is_the_robot_s_and_positive():
+    """The sole corners' contact height belongs to the robot (its corner estimator reads it)."""
+    assert load_scenario_text("robot: {contact_height: 0.002}").robot.contact_height == 0.002
+    with pytest.raises(ScenarioError, match=r"robot\.contact_height=0\.0 must be a positive height"):
+        load_scenario_text("robot: {contact_height: 0.0}")
+
+
 def test_unknown_config_key_is_one_clear_error():
     with pytest.raises(ScenarioError,
                        match=r"unknown key 'robot\.contact\.frictoin'; allowed keys in 'robot\.contact' are"):

@@ -24,7 +24,7 @@ def test_both_robots_export_the_measured_ports():
     """Same outputs (state, measured COM, sole corners); inputs as each robot needs them."""
     plant = MakeMightyPlant()
     q0 = SolveStandingPosture(plant, 0.27)
-    physics = MakePhysicsRobot(RobotConfig(), JointServoConfig(), q0, contact_height=1e-3)
+    physics = MakePhysicsRobot(RobotConfig(), JointServoConfig(), q0)
     ideal = MakeIdealRobot(plant, q0, period=0.005, offset=0.0, contact_height=1e-3)
     for robot in (physics, ideal):
         assert robot.get_name() == "robot"

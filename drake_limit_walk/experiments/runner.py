@@ -27,9 +27,9 @@ from drake_limit_walk.experiments.metrics import (
 )
 from drake_limit_walk.experiments.replay import make_replay_html
 from drake_limit_walk.experiments.results import check_writable, write_results
-from drake_limit_walk.experiments.scenario import Scenario
 from drake_limit_walk.experiments.touchdowns import touchdown_log, touchdown_metrics, touchdowns_csv
 from drake_limit_walk.hold_diagram import MakeHoldDiagram
+from drake_limit_walk.scenario import Scenario
 
 # Runs longer than this (simulated seconds) show a progress bar.
 PROGRESS_MIN_DURATION = 2.0

@@ -1,8 +1,9 @@
-"""`Scenario`: everything one run needs, as one dataclass loaded from YAML.
+"""Loading a `Scenario` (the schema: `drake_limit_walk.scenario`) from YAML, with overrides.
 
-A scenario gathers the robot (plant, contact), the servo, the controller and what to record. It is
-loaded with Drake's `yaml_load_typed`, so a YAML file names only the fields it changes; unknown
-keys, wrong types and out-of-range values are rejected at load with one message naming the field.
+A scenario is loaded with Drake's `yaml_load_typed`, so a YAML file names only the fields it
+changes; unknown keys, wrong types, unknown presets and out-of-range values are rejected at load
+with one message naming the field. ``--set KEY=VALUE`` overrides and the method presets
+(`presets.PRESETS`) are applied here.
 
 Built-in scenarios live in ``drake_limit_walk/scenarios/*.yaml``; `load_scenario(name_or_path)`
 takes either a built-in name or a path to a user's YAML file.
@@ -14,190 +15,21 @@ import re
 import typing
 from pathlib import Path
 
-import numpy as np
 import yaml
 from pydrake.common.yaml import yaml_dump_typed, yaml_load_typed
-from pydrake.systems.analysis import SimulatorConfig
 
 from drake_limit_walk.experiments.presets import PRESETS
-from drake_limit_walk.ik.solver import IkConfig
-from drake_limit_walk.robot.plant import RobotConfig
-from drake_limit_walk.systems.command_limiter import CommandLimiterConfig
-from drake_limit_walk.systems.command_schedule import CommandSegment, validate_schedule
-from drake_limit_walk.systems.disturbance_source import Disturbance
-from drake_limit_walk.systems.joint_servo import JointServoConfig
-from drake_limit_walk.systems.reference_com_integrator import ReferenceComIntegratorConfig
-from drake_limit_walk.systems.task_weight_scheduler import TaskWeightSchedulerConfig
-from drake_limit_walk.systems.torso_stabilizer import TorsoStabilizerConfig
-from drake_limit_walk.systems.velocity_mitigation import VelocityMitigationConfig
-from drake_limit_walk.walking.config import WalkingControllerConfig
+from drake_limit_walk.scenario import (  # noqa: F401 (the schema, re-exported where loading lives)
+    ACTUAL_COM_MODES,
+    CONTROLLERS,
+    ROBOT_MODES,
+    RecordConfig,
+    Scenario,
+    ScenarioError,
+    WalkingConfig,
+)
 
 SCENARIO_DIR = Path(__file__).resolve().parents[1] / "scenarios"
-
-
-class ScenarioError(ValueError):
-    """A scenario could not be loaded: the message says what is wrong and what is allowed."""
-
-
-@dc.dataclass
-class RecordConfig:
-    """What a run records."""
-
-    # Period of the time-series log [s].
-    log_period: float = 0.005
-    # Write a Meshcat replay (replay.html).
-    replay: bool = True
-    # Frame rate of the replay [1/s]; lower keeps replay.html small.
-    replay_fps: float = 30.0
-
-
-ACTUAL_COM_MODES = ("ik", "measured")
-ROBOT_MODES = ("physics", "ideal")
-
-
-@dc.dataclass
-class WalkingConfig:
-    """The loop of the paper's Fig. 2: one config per block, every mode a field (docs/walking.md)."""
-
-    # Control period of the controller, integrator, mitigation and IK [s].
-    period: float = 0.005
-    # g of the COM-ZMP model (eq. 3) in the controller's vertical law and the integrator
-    # [m/s^2] (the paper: 9.8; ours 9.81, Drake's; the plant's own gravity is Drake's 9.81).
-    gravity: float = 9.81
-    # Which COM is the "actual" one for the integrator, mitigation and weights: "ik" (the IK's
-    # achieved COM: the kinematic saturation of eq. 7) | "measured" (the simulated robot's).
-    actual_com: str = "ik"
-    # Robot: "physics" (MultibodyPlant with contact, servo) | "ideal" (state = IK solution).
-    robot: str = "physics"
-    # The reference COM integrator (eqs. 8-9): naive or bounded.
-    integrator: ReferenceComIntegratorConfig = dc.field(
-        default_factory=ReferenceComIntegratorConfig)
-    # The velocity mitigation (eqs. 10-12), or the recompute baseline.
-    mitigation: VelocityMitigationConfig = dc.field(default_factory=VelocityMitigationConfig)
-    # The low-priority weight manipulation (gap-scaled COM weight).
-    task_weights: TaskWeightSchedulerConfig = dc.field(default_factory=TaskWeightSchedulerConfig)
-    # The IK. Its defaults, except the COM's horizontal multipliers, which the walking loop needs
-    # (see IkConfig.com_horizontal_multiplier and docs/walking.md).
-    ik: IkConfig = dc.field(default_factory=lambda: IkConfig(com_horizontal_multiplier=True))
-    # Ankle strategy between the IK and the servo (physics robot; beyond the paper).
-    stabilizer: TorsoStabilizerConfig = dc.field(default_factory=TorsoStabilizerConfig)
-    controller: WalkingControllerConfig = dc.field(default_factory=WalkingControllerConfig)
-    # Reach and rate limits on the command, with the reason logged (ours; the paper preset
-    # leaves it out).
-    command_limits: CommandLimiterConfig = dc.field(default_factory=CommandLimiterConfig)
-    # The command: piecewise-constant segments (start [s], vx, vy [m/s], yaw_rate [rad/s], refz [m]).
-    schedule: list[CommandSegment] = dc.field(default_factory=lambda: [CommandSegment()])
-
-    def validate(self) -> None:
-        if not np.isfinite(self.period) or not 0.001 <= self.period <= 0.02:
-            raise ScenarioError(f"walking.period={self.period!r} must be in [0.001, 0.02] s")
-        if not np.isfinite(self.gravity) or not 9.0 <= self.gravity <= 10.5:
-            raise ScenarioError(f"walking.gravity={self.gravity!r} must be in [9.0, 10.5] m/s^2")
-        for name, value, allowed in (
-            ("actual_com", self.actual_com, ACTUAL_COM_MODES),
-            ("robot", self.robot, ROBOT_MODES),
-        ):
-            if value not in allowed:
-                raise ScenarioError(f"walking.{name}={value!r} is not one of {allowed}")
-        for block in (self.integrator, self.mitigation, self.task_weights, self.ik,
-                      self.controller, self.stabilizer, self.command_limits):
-            try:
-                block.validate()
-            except ValueError as e:
-                raise ScenarioError(f"walking.{e}") from e
-        try:
-            validate_schedule(self.schedule, "walking.schedule")
-        except ValueError as e:
-            raise ScenarioError(str(e)) from e
-
-
-@dc.dataclass
-class Scenario:
-    """One run: robot, servo, controller, duration, recording."""
-
-    # Name used in results and listings.
-    name: str = "stand"
-    # A method preset applied before this scenario's own fields: "" (none) | "paper" |
-    # "proposed" | "conventional" (`presets.PRESETS`; docs/paper_setting.md).
-    preset: str = ""
-    # One-line description.
-    description: str = ""
-    # Simulated time [s].
-    duration: float = 5.0
-    # COM height of the initial standing posture [m] (soles flat, torso upright).
-    initial_com_height: float = 0.27
-    # "hold": the servo holds the initial posture (no walking controller);
-    # "walking": the loop of the paper's Fig. 2 (see `walking`).
-    controller: str = "hold"
-    robot: RobotConfig = dc.field(default_factory=RobotConfig)
-    walking: WalkingConfig = dc.field(default_factory=WalkingConfig)
-    servo: JointServoConfig = dc.field(default_factory=JointServoConfig)
-    record: RecordConfig = dc.field(default_factory=RecordConfig)
-    # Drake's simulator settings (applied with ApplySimulatorConfig; the plant is discrete, so
-    # the integrator settings matter only for continuous blocks, of which there are none).
-    simulator: SimulatorConfig = dc.field(default_factory=SimulatorConfig)
-    # Evaluation window: the last fraction of the run over which mean velocities are taken.
-    evaluation_fraction: float = 0.6
-    # Pushes on the physics robot (ours, beyond the paper): see `Disturbance`.
-    disturbances: list[Disturbance] = dc.field(default_factory=list)
-    # Stop simulating once the robot has fallen (torso tilt beyond 30 degrees, checked every
-    # 0.1 s of simulated time); the metrics then cover the time simulated. Ours: sweeps use it
-    # so a fallen point does not cost a whole run.
-    stop_on_fall: bool = False
-
-    def validate(self) -> None:
-        """Raises ScenarioError naming the field, the value and what is allowed."""
-        try:
-            self.robot.validate()
-            self.servo.validate()
-        except ValueError as e:
-            raise ScenarioError(str(e)) from e
-        if not np.isfinite(self.duration) or self.duration <= 0:
-            raise ScenarioError(f"duration={self.duration!r} must be a positive number of seconds")
-        if not np.isfinite(self.initial_com_height) or not 0.1 < self.initial_com_height < 0.4:
-            raise ScenarioError(
-                f"initial_com_height={self.initial_com_height!r} must be in (0.1, 0.4) m"
-            )
-        if self.preset and self.preset not in PRESETS:
-            raise ScenarioError(f"preset={self.preset!r} is not one of {sorted(PRESETS)} (or '' for none)")
-        if self.controller not in CONTROLLERS:
-            raise ScenarioError(f"controller={self.controller!r} is not one of {CONTROLLERS}")
-        # (A segment starting after the end is allowed: shortened runs never reach it.)
-        self.walking.validate()
-        r = self.record
-        if not np.isfinite(r.log_period) or r.log_period <= 0:
-            raise ScenarioError(f"record.log_period={r.log_period!r} must be positive")
-        if r.log_period < self.robot.plant.time_step:
-            raise ScenarioError(
-                f"record.log_period={r.log_period!r} must be >= robot.plant.time_step="
-                f"{self.robot.plant.time_step!r}"
-            )
-        if not np.isfinite(r.replay_fps) or not 1 <= r.replay_fps <= 120:
-            raise ScenarioError(f"record.replay_fps={r.replay_fps!r} must be in [1, 120]")
-        sim = self.simulator
-        for name, value, ok in (
-            ("target_realtime_rate", sim.target_realtime_rate, sim.target_realtime_rate >= 0),
-            ("max_step_size", sim.max_step_size, sim.max_step_size > 0),
-            ("accuracy", sim.accuracy, sim.accuracy > 0),
-        ):
-            if not (np.isfinite(value) and ok):
-                raise ScenarioError(f"simulator.{name}={value!r} must be a finite number "
-                                    f"{'>= 0' if name == 'target_realtime_rate' else '> 0'}")
-        for i, d in enumerate(self.disturbances):
-            try:
-                d.validate(f"disturbances[{i}]")
-            except ValueError as e:
-                raise ScenarioError(str(e)) from e
-        if self.disturbances and (self.controller == "walking" and self.walking.robot != "physics"):
-            raise ScenarioError("disturbances act on the physics robot only; with walking.robot="
-                                f"{self.walking.robot!r} remove them or set walking.robot=physics")
-        if not 0 < self.evaluation_fraction <= 1:
-            raise ScenarioError(
-                f"evaluation_fraction={self.evaluation_fraction!r} must be in (0, 1]"
-            )
-
-
-CONTROLLERS = ("hold", "walking")
 
 
 def builtin_scenarios() -> list[str]:
@@ -283,6 +115,8 @@ def _load_typed(text: str, where: str, defaults: Scenario | None = None) -> Scen
 
 
 def _validated(scenario: Scenario, where: str) -> Scenario:
+    if scenario.preset and scenario.preset not in PRESETS:
+        raise ScenarioError(f"{where}: preset={scenario.preset!r} is not one of {sorted(PRESETS)} (or '' for none)")
     try:
         scenario.validate()
     except ScenarioError as e:

@@ -139,6 +139,9 @@ class RobotConfig:
     # Height [m] at which to weld the torso to the world (a robot hanging in a test rig, for
     # servo bench tests); None (default) leaves the floating base free.
     welded_base_height: typing.Optional[float] = None  # (typing.Optional: Drake's YAML needs it)
+    # Height below which a sole corner counts as in contact [m] (ours; the robot's
+    # `SoleCornerEstimator`: the contact flags, and so the support region S of the controller).
+    contact_height: float = 1e-3
 
     def validate(self) -> None:
         """Raises ValueError naming the field and what is allowed."""
@@ -146,6 +149,8 @@ class RobotConfig:
             raise ValueError(f"robot.arms={self.arms!r} is not one of 'servoed', 'fixed'")
         if self.self_collision not in SELF_COLLISION_MODES:
             raise ValueError(f"robot.self_collision={self.self_collision!r} is not one of {SELF_COLLISION_MODES}")
+        if not (np.isfinite(self.contact_height) and self.contact_height > 0):
+            raise ValueError(f"robot.contact_height={self.contact_height!r} must be a positive height [m]")
         ts = self.plant.time_step
         if not np.isfinite(ts) or ts <= 0:
             raise ValueError(

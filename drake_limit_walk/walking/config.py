@@ -64,8 +64,6 @@ class WalkingControllerConfig:
     # faster than 1 / min_swing_time, and only forward.
     min_swing_time: float = 0.15
     min_double_support_time: float = 0.02
-    # Corner height below which a corner is in contact [m] (for S).
-    contact_height: float = 1e-3
     # Fastest change of the landing target during a swing [m/s] (the capture point moves with
     # the COM state; this keeps the swing foot's path smooth).
     max_target_speed: float = 0.5
@@ -94,7 +92,7 @@ class WalkingControllerConfig:
             if not np.isfinite(v):
                 raise ValueError(f"controller.{f.name}={v!r} must be finite")
         for name in ("q_x2", "q_y1", "q_y2", "q_z1", "q_z2", "foot_distance", "max_step_length",
-                     "contact_height", "contact_ramp_duration", "max_target_speed",
+                     "contact_ramp_duration", "max_target_speed",
                      "max_target_yaw_speed"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"controller.{name}={getattr(self, name)!r} must be positive")
