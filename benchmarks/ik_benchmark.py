@@ -73,7 +73,7 @@ def run_lm(plant, q0, sequence, config: IkConfig, repeats: int = 1):
         times, iters, qs = [], [], []
         for targets in sequence:
             start = time.perf_counter()
-            result = solver.solve(q, targets, dt=DT, multipliers=acc)
+            result = solver.solve(q, targets, multipliers=acc)
             times.append(time.perf_counter() - start)
             q = result.q
             acc = result.multipliers if config.warm_start_multipliers else None

@@ -27,8 +27,6 @@ REPO = HERE.parent
 # The modes measured (the first is the walking loop's default).
 MODES = {
     "multiplier/corners + COM x-y (walking default)": dict(com_horizontal_multiplier=True),
-    "walking default + constant-velocity warm start": dict(com_horizontal_multiplier=True,
-                                                            warm_start_extrapolation=True),
     "multiplier/corners": {},
     "multiplier/attitude": dict(foot_task="attitude"),
     "weighted/corners": dict(priority="weighted"),
@@ -37,6 +35,7 @@ MODES = {
 
 def _worker() -> None:
     """Runs in the version's process: solves the sequence for every mode, prints JSON."""
+    import inspect
     import time
 
     from pydrake.math import RigidTransform
@@ -72,15 +71,15 @@ def _worker() -> None:
         except TypeError:  # a setting this version does not have
             continue
         solver = PrioritizedIkSolver(plant, config)
-        q, acc, q_before = q0, None, None
+        q, acc = q0, None
         times, iters, feet, qs = [], [], [], []
+        # (Older revisions took the tick as ``dt``, for a joint-speed bound that was off.)
+        extra_args = {"dt": dt} if "dt" in inspect.signature(solver.solve).parameters else {}
         for targets in sequence:
-            use_previous = getattr(config, "warm_start_extrapolation", False) and q_before is not None
-            extra_args = {"q_previous": q_before} if use_previous else {}
             start = time.perf_counter()
-            result = solver.solve(q, targets, dt=dt, multipliers=acc, **extra_args)
+            result = solver.solve(q, targets, multipliers=acc, **extra_args)
             times.append(time.perf_counter() - start)
-            q_before, q, acc = q, result.q, result.multipliers
+            q, acc = result.q, result.multipliers
             iters.append(result.iterations)
             feet.append(float(result.residuals[:2].max()))
             qs.append(q.tolist())

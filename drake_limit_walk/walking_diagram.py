@@ -103,9 +103,8 @@ LOOP_PORTS = {
     "prioritized_ik": (("desired_com_position", "task_weights", "desired_foot_poses", "desired_torso_rpy"),
                        ("desired_joint_positions", "ik_positions", "achieved_com_position",
                         "achieved_com_velocity")),
-    "torso_stabilizer": (("desired_joint_positions", "ik_positions", "achieved_com_position",
-                          "achieved_com_velocity", "measured_state", "measured_com_position",
-                          "measured_com_velocity", "stepping_state"), ("stabilized_joint_positions",)),
+    "torso_stabilizer": (("desired_joint_positions", "ik_positions", "measured_state", "stepping_state"),
+                         ("stabilized_joint_positions",)),
 }
 
 
@@ -250,12 +249,9 @@ def _AddTorsoStabilizer(builder: DiagramBuilder, scenario: Scenario, plant: Mult
         plant, kin_plant, scenario.walking.stabilizer, period=scenario.walking.period,
         offset=2 * STAGE_OFFSET, initial_joint_positions=joint_positions_from_q(plant, q0)), blocks, inputs)
     c = builder.Connect
-    for name in ("desired_joint_positions", "ik_positions", "achieved_com_position",
-                 "achieved_com_velocity"):
+    for name in ("desired_joint_positions", "ik_positions"):
         c(ik.GetOutputPort(name), stabilizer.GetInputPort(name))
     c(robot.GetOutputPort("state"), stabilizer.GetInputPort("measured_state"))
-    for name in ("measured_com_position", "measured_com_velocity"):
-        c(robot.GetOutputPort(name), stabilizer.GetInputPort(name))
     c(controller.GetOutputPort("stepping_state"), stabilizer.GetInputPort("stepping_state"))
     return stabilizer.GetOutputPort("stabilized_joint_positions")
 

@@ -59,7 +59,7 @@ def solve_across_the_limit(plant):
         for k in range(60):
             z = 0.27 + 0.04 * np.sin(np.pi * k / 60)
             result = solver.solve(q, IkTargets(feet, np.array([centre[0], 0.02 * np.sin(k / 5), z])),
-                                  dt=0.005, multipliers=acc)
+                                  multipliers=acc)
             q, acc = result.q, result.multipliers
             out.append((result.iterations, q))
         return out

@@ -237,7 +237,7 @@ def _sweep(solver, q_stand, centre, dt):
     q, acc = q_stand, None
     steps, feet_err, heights = [], [], []
     for zk in z:
-        result = solver.solve(q, IkTargets(feet, [centre[0], 0.0, zk]), dt=dt, multipliers=acc)
+        result = solver.solve(q, IkTargets(feet, [centre[0], 0.0, zk]), multipliers=acc)
         steps.append(np.abs(solver.leg_positions(result.q) - solver.leg_positions(q)).max())
         feet_err.append(result.residuals[:2].max())
         heights.append(result.com[2])
@@ -255,32 +255,11 @@ def test_com_path_across_the_boundary_without_speed_bound(plant, q_stand, centre
     (multiplier within twice its 1e-5 m per-tick stopping tolerance).
     """
     for priority, feet_bound in (("weighted", 0.5e-3), ("multiplier", 2e-5)):
-        solver = _solver(plant, priority=priority, max_joint_speed=0.0)
+        solver = _solver(plant, priority=priority)
         z, steps, feet_err, heights = _sweep(solver, q_stand, centre, 0.005)
         assert steps.max() <= 0.07, priority
         assert feet_err.max() <= feet_bound, priority
         assert heights.max() == pytest.approx(0.2923, abs=1e-3)
-
-
-def test_com_path_across_the_boundary_is_smooth(plant, q_stand, centre):
-    """Joint-speed bound of 6 rad/s (0.03 rad per 5 ms tick; off by default), same sweep.
-
-    The bound acts like a joint limit: the knee takes at most 0.03 rad per tick while the feet
-    stay put (multiplier <= 2e-5 m: twice the per-tick stopping tolerance of 1e-5 m; weighted
-    <= 0.5 mm, measured 0.32 mm) and the COM lags.
-    The COM still reaches the limit (within 1 mm of 0.2923 m) and comes back to the target
-    (within 0.1 mm at the end): smooth, and no worse at tracking.
-    """
-    for priority, feet_bound in (("weighted", 0.5e-3), ("multiplier", 2e-5)):
-        solver = _solver(plant, priority=priority, max_joint_speed=6.0)
-        z, steps, feet_err, heights = _sweep(solver, q_stand, centre, 0.005)
-        assert steps.max() <= 6.0 * 0.005 + 1e-12, priority
-        assert feet_err.max() <= feet_bound, priority
-        assert heights.max() == pytest.approx(0.2923, abs=1e-3)
-        assert heights[-1] == pytest.approx(z[-1], abs=1e-4)
-        # The lag is short: the achieved COM is within 2 mm of the reachable target everywhere.
-        reachable = np.minimum(z, heights.max())
-        assert np.abs(heights - reachable).max() < 2e-3, priority
 
 
 finite = st.floats(allow_nan=False, allow_infinity=False)

@@ -41,7 +41,7 @@ def test_one_update_matches_the_solver(dut, plant, q_stand):
     context = _context(dut, com)
     state = dut.EvalUniquePeriodicDiscreteUpdate(context)
     q = state.get_vector(0).value()
-    expected = dut.solver.solve(q_stand, IkTargets.from_vectors(FEET, com), dt=0.005)
+    expected = dut.solver.solve(q_stand, IkTargets.from_vectors(FEET, com))
     assert np.allclose(q, expected.q, atol=1e-12)
     context.SetDiscreteState(state)
     achieved = dut.GetOutputPort("achieved_com_position").Eval(context)

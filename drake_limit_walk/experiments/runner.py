@@ -58,38 +58,6 @@ def build_diagram(scenario: Scenario, meshcat: Meshcat | None = None):
     return MakeWalkingDiagram(scenario, meshcat)
 
 
-class _Progress:
-    def __init__(self, total: float, enabled: bool, stream=sys.stderr, width: int = 30):
-        self.total, self.enabled, self.stream, self.width = total, enabled, stream, width
-        self.start = time.perf_counter()
-
-        # On a terminal the bar redraws in place; otherwise it prints a line every 10 %.
-        self.tty = bool(getattr(stream, "isatty", lambda: False)())
-        self.next_report = 0.1
-
-    def update(self, t: float) -> None:
-        if not self.enabled:
-            return
-        if not self.tty and t < self.next_report * self.total - 1e-9:
-            return
-        self.next_report += 0.1
-        frac = min(1.0, t / self.total)
-        done = int(frac * self.width)
-        elapsed = time.perf_counter() - self.start
-        self.stream.write(
-            ("\r" if self.tty else "")
-            + f"[{'#' * done}{'.' * (self.width - done)}] {t:6.2f}/{self.total:.2f} s sim, "
-            f"{elapsed:6.1f} s wall"
-            + ("" if self.tty else "\n")
-        )
-        self.stream.flush()
-
-    def close(self) -> None:
-        if self.enabled and self.tty:
-            self.stream.write("\n")
-            self.stream.flush()
-
-
 def make_simulator(built, simulator_config: SimulatorConfig | None = None) -> Simulator:
     """A Simulator of ``built.diagram`` with ``simulator_config`` applied (None: Drake's defaults)."""
     simulator = Simulator(built.diagram)
@@ -124,13 +92,16 @@ def simulate(built, duration: float, *, progress: bool = False, chunk: float = 0
     simulator = make_simulator(built, simulator_config)
     context = simulator.get_mutable_context()
     simulator.Initialize()
-    bar = _Progress(duration, progress)
+    from tqdm import tqdm  # (the sweeps' bar too: one progress bar in the package)
+
+    bar = tqdm(total=round(duration, 6), unit="sim s", disable=not progress, file=sys.stderr,
+               bar_format="{l_bar}{bar}| {n:.2f}/{total:.2f} sim s [{elapsed} wall]")
     start = time.perf_counter()
     t = 0.0
     while t < duration - 1e-12:
         t = min(duration, t + chunk)
         simulator.AdvanceTo(t)
-        bar.update(t)
+        bar.update(t - bar.n)
         if stop_on_fall and has_fallen(built, context):
             break
     wall = time.perf_counter() - start

@@ -48,22 +48,10 @@ class IkConfig:
     # keeps them in its state). False resets them every solve (RoKi's forced cells); then a
     # tick needs ~15 iterations instead of ~3 to bring the feet back within foot_tolerance.
     warm_start_multipliers: bool = True
-    # Warm start at constant velocity: given the tick-before's solution (``q_previous`` of
-    # `PrioritizedIkSolver.solve`), start from q0 + (q0 - q_previous) (legs, base position and
-    # attitude) instead of q0 (ours). Off by default: it halves the iterations of the IK
-    # benchmark, but in walk_forward (physics) it shortened the single supports from ~0.20 s
-    # to ~0.18 s, which moves the scenario's per-stance knee metric (docs/speed.md).
-    warm_start_extrapolation: bool = False
     # Stop when the next step, predicted with this iteration's Jacobian, is below
     # step_tolerance (and the feet are met), instead of computing a new Jacobian for a step
     # that small (ours: saves the last iteration of most ticks).
     predict_convergence: bool = True
-    # Multiplier mode: also stop when the feet are met and an iteration lowered E by less than
-    # this fraction of E (ours; 0: off). Off by default: at the stretched-knee singularity it
-    # cuts the creeping iterations (mean 2.6 -> 1.7 per tick on the IK benchmark), but measured
-    # in physics it made walk_crouched fall (without predict_convergence) or slowed it to
-    # 0.081 m/s (with it) instead of 0.090 (docs/speed.md).
-    energy_stall_fraction: float = 0.0
     # Multiplier mode: a foot whose weight is below this fraction of the larger foot weight
     # (the swing foot, see the contact weights of the walking controller) has no accumulator.
     multiplier_weight_fraction: float = 0.99
@@ -96,15 +84,6 @@ class IkConfig:
     attitude_weight_scale: float = 0.0
     # Largest joint or base step per iteration [rad or m]: a safety net, rarely active.
     max_step: float = 0.5
-    # Joint-speed bound of a warm-started solve [rad/s]: with a tick dt, each leg joint moves at
-    # most max_joint_speed * dt from the warm start (handled like a joint limit, so the feet
-    # stay exact and the COM lags). Near the stretched knee dz/dq -> 0, so without it the knee
-    # would leave or reach 0 deg at any speed; 6 rad/s is just below the knee motor's no-load
-    # speed (6.6 rad/s). 0 (default) disables it: in the walking loop a bound makes the achieved
-    # COM lag the model's at the stretched knee, and the bounded integrator then feeds that lag
-    # back (measured: the ideal robot walks at refz 0.30 without it and falls into an irregular
-    # gait with 6 rad/s).
-    max_joint_speed: float = 0.0
 
     def validate(self) -> None:
         if self.priority not in PRIORITY_MODES:
@@ -116,7 +95,7 @@ class IkConfig:
         if not isinstance(self.max_iterations, int) or self.max_iterations < 1:
             raise ValueError(f"ik.max_iterations={self.max_iterations!r} must be an integer >= 1")
         for name in ("energy_tolerance", "step_tolerance", "posture_weight", "torso_weight",
-                     "attitude_weight_scale", "max_joint_speed", "energy_stall_fraction"):
+                     "attitude_weight_scale"):
             v = getattr(self, name)
             if not np.isfinite(v) or v < 0:
                 raise ValueError(f"ik.{name}={v!r} must be a finite number >= 0")

@@ -337,10 +337,8 @@ class PrioritizedIkSolver:
         task_weights: np.ndarray | None = None,
         *,
         max_iterations: int | None = None,
-        dt: float | None = None,
         multipliers: np.ndarray | None = None,
         diagnostics: bool = False,
-        q_previous: np.ndarray | None = None,
     ) -> IkResult:
         """Runs the LM iteration from the warm start ``q0``.
 
@@ -349,15 +347,9 @@ class PrioritizedIkSolver:
             targets: foot poses, COM and torso targets.
             task_weights: five weights in `TASKS` order (default: the config's); >= 0, finite.
             max_iterations: override of the config's iteration cap.
-            dt: the tick [s]; with ``config.max_joint_speed`` > 0 it bounds each leg joint's
-                change from ``q0`` (None: no bound, e.g. a cold start).
             multipliers: multiplier mode: the foot-row accumulators to start from (the previous
                 tick's `IkResult.multipliers`); None starts from zero (RoKi's reset per solve).
             diagnostics: also compute `IkResult.sole_tilt` (else None; it costs ~25 us).
-            q_previous: the solution of the tick before ``q0``; with
-                ``config.warm_start_extrapolation`` the iteration starts from the constant-
-                velocity prediction q0 + (q0 - q_previous) (the joint-speed bound, if any, still
-                counts from q0).
         """
         cfg = self.config
         weights = cfg.default_weights() if task_weights is None else np.asarray(task_weights, float)
@@ -366,12 +358,6 @@ class PrioritizedIkSolver:
         n_iter = cfg.max_iterations if max_iterations is None else max_iterations
         q = self.sanitize(q0)
         lower, upper = self.lower, self.upper
-        q_bound_from = q
-        if dt is not None and cfg.max_joint_speed > 0:
-            bound = cfg.max_joint_speed * dt
-            q_leg0 = q_bound_from[self._leg_q]
-            lower = np.maximum(lower, q_leg0 - bound)
-            upper = np.minimum(upper, q_leg0 + bound)
         w = self.row_weights(weights)
         multiplier = cfg.priority == "multiplier"
         n_high = self._n_high
@@ -393,8 +379,6 @@ class PrioritizedIkSolver:
             acc = np.array(multipliers, float)  # a copy: the compiled step updates it in place
             if acc.shape != (n_acc,) or not math.isfinite(acc.sum()):
                 acc = np.zeros(n_acc)
-        if q_previous is not None and cfg.warm_start_extrapolation:
-            q = self._extrapolate(q, self.sanitize(q_previous), lower, upper)
         self._set_targets(targets)
         def effective(e: np.ndarray) -> tuple[np.ndarray, float]:
             """e + the accumulators on their rows (multiplier mode), and its energy E."""
@@ -451,9 +435,6 @@ class PrioritizedIkSolver:
             if feet_met:
                 if step <= cfg.step_tolerance:
                     break
-                if multiplier and cfg.energy_stall_fraction > 0 and (
-                        E - E_new < cfg.energy_stall_fraction * E):
-                    break
                 if cfg.predict_convergence:
                     # The next step with this iteration's Jacobian (it changes little over a
                     # step this small): if it is negligible too, stop without a new Jacobian.
@@ -478,22 +459,6 @@ class PrioritizedIkSolver:
             sole_tilt=self._sole_tilts() if diagnostics else None,
             multipliers=acc,
         )
-
-    def _extrapolate(self, q: np.ndarray, q_prev: np.ndarray, lower: np.ndarray,
-                     upper: np.ndarray) -> np.ndarray:
-        """q + (q - q_prev): legs (clipped into [lower, upper]), base position and attitude."""
-        out = q.copy()
-        qb = self._qb
-        quat, quat_prev = q[qb : qb + 4], q_prev[qb : qb + 4]
-        # The base's rotation over the last tick, applied once more: (q q_prev^-1) q.
-        conj = quat_prev * np.array([1.0, -1.0, -1.0, -1.0])
-        turn = quat_multiply(quat, conj)
-        new = quat_multiply(turn, quat)
-        out[qb : qb + 4] = new / math.sqrt(new @ new)
-        out[qb + 4 : qb + 7] = 2.0 * q[qb + 4 : qb + 7] - q_prev[qb + 4 : qb + 7]
-        legs = 2.0 * q[self._leg_q] - q_prev[self._leg_q]
-        out[self._leg_q] = np.minimum(np.maximum(legs, lower), upper)
-        return out
 
     def _solve_free(self, H: np.ndarray, g: np.ndarray, free: np.ndarray | None) -> np.ndarray:
         """H dv = g over the free variables (None: all), the others zero."""

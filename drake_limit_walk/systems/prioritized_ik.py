@@ -165,13 +165,9 @@ class PrioritizedIK(LeafSystem):
         multipliers = None
         if self._config.warm_start_multipliers:
             multipliers = context.get_discrete_state(self._multiplier_state).value()
-        # The solution of the tick before (for the constant-velocity warm start).
-        q_before = context.get_discrete_state(self._q_prev_state).value() if dt is not None else None
         start = time.perf_counter()
         result = self._solver.solve(
-            q_prev, targets, weights, max_iterations=iterations, dt=dt, multipliers=multipliers,
-            q_previous=q_before,
-        )
+            q_prev, targets, weights, max_iterations=iterations, multipliers=multipliers)
         solves, iterations_used = 1, result.iterations
         limit = self._recompute_body_speed
         if dt is not None and limit > 0:
@@ -183,9 +179,7 @@ class PrioritizedIK(LeafSystem):
                 targets = IkTargets(targets.foot_poses, com_prev + s * (targets.com - com_prev),
                                     targets.torso)
                 result = self._solver.solve(
-                    q_prev, targets, weights, max_iterations=iterations, dt=dt,
-                    multipliers=multipliers, q_previous=q_before,
-                )
+                    q_prev, targets, weights, max_iterations=iterations, multipliers=multipliers)
                 solves += 1
                 iterations_used += result.iterations
         wall = time.perf_counter() - start
@@ -215,7 +209,3 @@ class PrioritizedIK(LeafSystem):
     def _calc_joint_positions(self, context: Context, output: BasicVector) -> None:
         q = context.get_discrete_state(self._q_state).value()
         output.SetFromVector(q[self._q_index])
-
-    def SetInitialPositions(self, context: Context, q: np.ndarray) -> None:
-        """Sets the warm start (the state) in ``context``; the initialization solve starts there."""
-        context.get_mutable_discrete_state(self._q_state).SetFromVector(self._solver.sanitize(q))

@@ -26,9 +26,8 @@ the closed chain. Corrections are clipped to ``max_correction``.
 Disabled, it passes q_d through.
 
 It runs at the control rate: every period (after the IK's update) it stores the corrected q_d in
-its discrete state, which the output reads; the servo, at the plant rate, reads that. (As a
-direct-feedthrough block it was evaluated at every 1 ms plant step and pulled the controller and
-the estimators with it: 40 % of the run time.)
+its discrete state, which the output reads; the servo, at the plant rate, reads that, so the
+plant's steps do not evaluate the controller and the estimators.
 """
 
 
@@ -50,10 +49,6 @@ class TorsoStabilizerConfig:
 
     # On/off (off: q_d passes through).
     enabled: bool = True
-    # Error signal: "torso" (attitude of the measured torso against the IK's) | "com" (the
-    # measured COM's offset from the IK's achieved COM, divided by the COM height: the tilt of
-    # the whole robot that would explain it).
-    signal: str = "torso"
     # Proportional gains [rad of ankle per rad of torso error].
     k_pitch: float = 0.5
     k_roll: float = 0.5
@@ -64,11 +59,9 @@ class TorsoStabilizerConfig:
     max_correction: float = 0.2
 
     def validate(self) -> None:
-        if self.signal not in ("torso", "com"):
-            raise ValueError(f"stabilizer.signal={self.signal!r} is not one of ('torso', 'com')")
         for f in dc.fields(self):
             v = getattr(self, f.name)
-            if isinstance(v, (bool, str)):
+            if isinstance(v, bool):
                 continue
             if not np.isfinite(v) or v < 0:
                 raise ValueError(f"stabilizer.{f.name}={v!r} must be a finite number >= 0")
@@ -81,9 +74,7 @@ class TorsoStabilizer(LeafSystem):
         desired_joint_positions: the IK's joint targets, actuator order of ``plant`` [rad].
         ik_positions: the IK solution's full positions (of ``ik_plant``), for the planned torso.
         measured_state: the simulated plant's state [q; v].
-        stepping_state: the walking controller's [support side, swing, ...].
-        measured_com_position, measured_com_velocity: the simulated robot's COM [m, m/s].
-        achieved_com_position, achieved_com_velocity: the IK's [m, m/s] (the "com" signal).
+        stepping_state: the walking controller's (`SteppingOutput`).
     Output ports:
         stabilized_joint_positions: q_d with the ankle corrections [rad].
     """
@@ -107,10 +98,6 @@ class TorsoStabilizer(LeafSystem):
         self._state = self.DeclareVectorInputPort(
             "measured_state", plant.num_positions() + plant.num_velocities())
         self._stepping = self.DeclareVectorInputPort("stepping_state", 8)
-        self._com_meas = self.DeclareVectorInputPort("measured_com_position", 3)
-        self._vcom_meas = self.DeclareVectorInputPort("measured_com_velocity", 3)
-        self._com_ik = self.DeclareVectorInputPort("achieved_com_position", 3)
-        self._vcom_ik = self.DeclareVectorInputPort("achieved_com_velocity", 3)
         self._out = self.DeclareDiscreteState(np.asarray(initial_joint_positions, float))
         self.DeclarePeriodicDiscreteUpdateEvent(period, offset, self._update)
         self.DeclareInitializationDiscreteUpdateEvent(self._update)
@@ -125,12 +112,9 @@ class TorsoStabilizer(LeafSystem):
             [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
         ])
 
-    def corrections(self, x: np.ndarray, q_ik: np.ndarray, stepping: np.ndarray,
-                    com: tuple | None = None) -> np.ndarray:
-        """(pitch, roll) corrections per foot: array [[dp_left, dr_left], [dp_right, dr_right]].
-
-        ``com`` = (measured p, measured v, IK p, IK v) for the "com" signal.
-        """
+    def corrections(self, x: np.ndarray, q_ik: np.ndarray, stepping: np.ndarray) -> np.ndarray:
+        """(pitch, roll) corrections per foot: array [[dp_left, dr_left], [dp_right, dr_right]],
+        from the measured state x, the IK's positions q_ik and the stepping output."""
         cfg = self.config
         out = np.zeros((2, 2))
         if not cfg.enabled:
@@ -139,17 +123,9 @@ class TorsoStabilizer(LeafSystem):
         psi = math.atan2(R_plan[1, 0], R_plan[0, 0])
         c, s = math.cos(psi), math.sin(psi)
         to_heading = np.array([[c, s, 0.0], [-s, c, 0.0], [0.0, 0.0, 1.0]])
-        if cfg.signal == "torso":
-            R_meas = self._rotation(x[self._qb : self._qb + 4])
-            e = to_heading @ rotation_error(R_meas, R_plan)
-            w = to_heading @ x[self._vb : self._vb + 3]
-        else:
-            p_m, v_m, p_ik, v_ik = com
-            h = max(p_ik[2], 0.05)
-            dp, dv = to_heading @ (p_m - p_ik), to_heading @ (v_m - v_ik)
-            # A whole-body rotation theta about +y moves the COM by +h theta in x; about +x by -h theta in y.
-            e = np.array([-dp[1] / h, dp[0] / h, 0.0])
-            w = np.array([-dv[1] / h, dv[0] / h, 0.0])
+        R_meas = self._rotation(x[self._qb : self._qb + 4])
+        e = to_heading @ rotation_error(R_meas, R_plan)
+        w = to_heading @ x[self._vb : self._vb + 3]
         support, swinging = int(stepping[SteppingOutput.support]), stepping[SteppingOutput.swing] > 0.5
         pitch = cfg.k_pitch * e[1] + cfg.d_pitch * w[1]
         roll = cfg.k_roll * e[0] + cfg.d_roll * w[0]
@@ -165,13 +141,9 @@ class TorsoStabilizer(LeafSystem):
 
     def _update(self, context: Context, discrete_state) -> None:
         q_d = np.array(self._q_d.Eval(context))
-        com = None
-        if self.config.signal == "com":
-            com = tuple(np.asarray(port.Eval(context)) for port in
-                        (self._com_meas, self._vcom_meas, self._com_ik, self._vcom_ik))
         corr = self.corrections(np.asarray(self._state.Eval(context)),
                                 np.asarray(self._q_ik.Eval(context)),
-                                np.asarray(self._stepping.Eval(context)), com)
+                                np.asarray(self._stepping.Eval(context)))
         for i in range(2):
             q_d[self._pitch[i]] += corr[i, 0]
             q_d[self._roll[i]] += corr[i, 1]
