@@ -308,7 +308,7 @@ def compare_table(rows: list) -> str:
 
 
 VX, VY, YAW, REFZ = ("walking.schedule[0].vx", "walking.schedule[0].vy", "walking.schedule[0].yaw_rate", "refz")
-TRACKING_TOLERANCE = 0.15  # the tracking issue's 15 %
+TRACKING_TOLERANCE = 0.15  # a command is followed when within 15 % on each axis
 
 
 def _ratio(value) -> str:
@@ -524,7 +524,7 @@ def _data_file(name: str) -> Path:
     return DATA / f"{name}.csv"
 
 
-def _load(name: str):
+def load(name: str):
     path = _data_file(name)
     if path.parent == KEPT:
         with open(path, newline="", encoding="utf-8") as f:
@@ -603,7 +603,7 @@ def main(argv: list[str] | None = None) -> int:
             print(f"{name}: no {_data_file(name).name} and .meta.json in docs/data yet (import one); skipped",
                   file=sys.stderr)
             continue
-        if splice(DOCS / page, name, measured_at(name, page) + "\n\n" + render(_load(name)), check=args.check):
+        if splice(DOCS / page, name, measured_at(name, page) + "\n\n" + render(load(name)), check=args.check):
             stale.append(f"{page} ({name})")
         done.append(name)
     if args.check and stale:

@@ -72,7 +72,7 @@ def test_fig3_naive_gap_grows_bounded_stays_within_2_mm(figures):
     assert c["fig3_bounded_max_gap_m"] <= 0.002
 
 
-# (The walks' claims at full length are tested in test_scenarios.py; here the figures' short
+# (The walks' claims at full length are tested in test_builtin_scenarios.py; here the figures' short
 # runs only have to produce every figure and a claims table, checked above.)
 
 

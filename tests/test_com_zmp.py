@@ -1,4 +1,4 @@
-"""COM-ZMP laws (eqs. 1-6 and the design note's control laws), polygons, step phase."""
+"""COM-ZMP laws (eqs. 1-6 and the regulators of `math.com_zmp`), polygons, step phase."""
 
 import math
 
@@ -32,7 +32,7 @@ def test_eq4_and_model_acceleration():
 
 
 def test_sagittal_law_poles():
-    """Closed loop of the sagittal law on the model has poles -zeta q1, -zeta q2 (design note)."""
+    """Closed loop of the sagittal law on the model has poles -zeta q1, -zeta q2."""
     zeta, q1, q2, x_d, v_d = 5.7, 1.0, 1.0, 0.0, 0.0
     # Linear: x'' = zeta^2 (x - x_Z) = -zeta^2 q1 q2 (x - x_d) - zeta (q1 + q2)(x' - v_d)
     A = np.array([[0, 1], [-zeta**2 * q1 * q2, -zeta * (q1 + q2)]])
@@ -45,7 +45,7 @@ def test_sagittal_law_poles():
 def test_lateral_morphing_regulator_and_limit_cycle():
     """rho = 0 is a regulator; rho = 1 grows a limit cycle whose ZMP swings about +-d/2.
 
-    Point-mass check of the design note: z_d 0.29, d 0.084, q = 1, k_r = 1: ZMP swing ~ d
+    Point-mass check: z_d 0.29, d 0.084, q = 1, k_r = 1: ZMP swing ~ d
     (measured 0.083 m peak to peak), period ~ 2 pi / zeta (1.08 s)."""
     zeta = math.sqrt(G / 0.29)
     y_zmp, eta = com_zmp.lateral_zmp(0.01, 0.0, 0.0, 0.0, zeta, 1, 1, 0.0, 1.0, 0.084)

@@ -63,8 +63,8 @@ def test_a_kept_table_renders_as_it_was_printed(tmp_path, monkeypatch):
     printed = ["| run | wall time [s] |", "|---:|:---|", "| walk_forward | 13.27 (13.26..14.24) |"]
     make_docs.keep_table("bench", "speed.md", printed, "abc1234", "2026-12-18", "python benchmarks/x.py")
     make_docs.keep_table("bench", "results.md", printed, "abc1234", "2026-12-18", "python benchmarks/x.py")
-    assert make_docs._load("bench") == [["run", "wall time [s]"], ["walk_forward", "13.27 (13.26..14.24)"]]
-    assert make_docs.kept_table(make_docs._load("bench")).splitlines() == [
+    assert make_docs.load("bench") == [["run", "wall time [s]"], ["walk_forward", "13.27 (13.26..14.24)"]]
+    assert make_docs.kept_table(make_docs.load("bench")).splitlines() == [
         "| run | wall time [s] |", "|---|---|", "| walk_forward | 13.27 (13.26..14.24) |"]
     assert sorted(page for _, page in make_docs.kept_tables()) == ["results.md", "speed.md"]
     assert make_docs.measured_at("bench", "speed.md").startswith("Measured at abc1234 on 2026-12-18 ")

@@ -1,6 +1,6 @@
 """Following the command on the kinematic robot: sideward placement, turning in place, the
 command limiter in a run (docs/walking.md, "Following the command"). The physics numbers are in
-test_scenarios.py (walk_sideward) and in the `directions` sweeps."""
+test_builtin_scenarios.py (walk_sideward) and in the `directions` sweeps."""
 
 import numpy as np
 import pytest
@@ -24,8 +24,8 @@ def sideward():
 def test_sideward_walk_follows_vy_within_15_percent(sideward):
     """vy 0.05 from standing: the landing leads by vy T / 2, so the re-centring of c at each
     touchdown takes nothing back. Measured (8 s, strides of the last 60 %): 0.96 of the command,
-    the soles 4.0 mm apart at the closest; the first release's stepping (307b86c, same metric)
-    kept half of c's drift: 0.51."""
+    the soles 4.0 mm apart at the closest (landing at c alone keeps half of c's drift: 0.51;
+    docs/walking.md)."""
     m = sideward.metrics
     assert not m["fell"]
     assert m["sideward_tracking_ratio"] == pytest.approx(1.0, abs=0.15)
@@ -34,11 +34,11 @@ def test_sideward_walk_follows_vy_within_15_percent(sideward):
 
 
 def test_turning_in_place_at_0_3_rad_s_keeps_the_posture_and_the_soles_apart():
-    """yaw rate 0.3 rad/s in place. Before (landing yaw at the 0.5 m/s target limit, lateral
-    clearance blind to the feet's yaw): the feet lagged the heading by 0.3 rad, the IK jumped to
-    a crouched posture at 2.5 s (COM 0.29 -> 0.19 m) and the soles went 66 mm through each
-    other (307b86c: COM min 0.194 m, 8.3 m/s peak COM speed, soles -66 mm). Measured now: yaw
-    ratio 1.00, soles 4.0 mm apart at the closest, COM >= 0.270 m, COM speed <= 0.12 m/s."""
+    """yaw rate 0.3 rad/s in place: the landing yaw has its own rate limit and the lateral
+    clearance counts the feet's yaw, so the feet keep up with the heading and the soles apart
+    (without them the IK jumped to a crouched posture and the soles went 66 mm through each
+    other: docs/walking.md). Measured: yaw ratio 1.00, soles 4.0 mm apart at the closest,
+    COM >= 0.270 m, COM speed <= 0.12 m/s."""
     r = _walk(yaw_rate=0.3)
     m = r.metrics
     assert not m["fell"]

@@ -184,7 +184,7 @@ def test_task_jacobians_match_finite_differences(plant, q_stand, centre):
     for foot_task in ("corners", "attitude"):
         solver = _solver(plant, foot_task=foot_task)
         q = q_stand.copy()
-        q[solver._leg_q] += rng.uniform(-0.2, 0.2, 12)
+        q[solver.leg_position_indices] += rng.uniform(-0.2, 0.2, 12)
         q = solver.sanitize(q)
         targets = _targets(solver, q_stand, [centre[0], 0.0, 0.27])
         rows = solver.task_rows()
@@ -281,7 +281,7 @@ def test_robust_to_random_targets_and_warm_starts(plant, q_stand, com, foot_offs
     unit quaternion, no exception."""
     solver = _solver(plant, priority=priority, foot_task=foot_task)
     q0 = q_stand.copy()
-    q0[solver._leg_q] = warm  # may be outside the limits: the solver clips
+    q0[solver.leg_position_indices] = warm  # may be outside the limits: the solver clips
     q0[:4] = quat  # may be zero or unnormalised
     left = RigidTransform(RollPitchYaw(foot_rpy), np.array([0.0, 0.042, 0.0]) + foot_offset)
     right = RigidTransform([0.0, -0.042, 0.0])
@@ -335,14 +335,14 @@ def test_the_compiled_step_gives_the_numpy_steps_solutions(plant, solve_across_t
 
 def test_the_lm_step_kernel_matches_the_active_set_and_reports_a_failed_factorisation(plant):
     """`lm_step` on random normal equations with three leg joints at a bound: the step and the
-    free set of the numpy `_solve_with_limits` (within 1e-12 relative to the step), the clip to
+    free set of the numpy `solve_with_limits` (within 1e-12 relative to the step), the clip to
     max_step; an indefinite H (a negative row weight) is reported, not solved."""
     solver = PrioritizedIkSolver(plant)
     rng = np.random.default_rng(2)
     n = solver.n_var
     J, w, e = rng.normal(size=(30, n)), rng.uniform(0.1, 1.0, 30), rng.normal(size=30)
     q = solver.default_positions()
-    legs = q[solver._leg_q]
+    legs = q[solver.leg_position_indices]
     lower, upper = legs - 1.0, legs + 1.0
     lower[[0, 3]] = legs[[0, 3]]  # two at their lower bound, one at its upper
     upper[7] = legs[7]
@@ -350,7 +350,7 @@ def test_the_lm_step_kernel_matches_the_active_set_and_reports_a_failed_factoris
     L, y = np.zeros((n, n)), np.zeros(n)
     step, ok = lm_step(J, w, e, 1e-3, legs, lower, upper, 1e9, H, g, dv, free, L, y)
     H_ref = (J.T * w) @ J + 1e-3 * np.eye(n)
-    dv_ref, free_ref = solver._solve_with_limits(H_ref, (J.T * w) @ e, q, lower, upper)
+    dv_ref, free_ref = solver.solve_with_limits(H_ref, (J.T * w) @ e, q, lower, upper)
     assert ok and free_ref is not None and not free_ref.all()
     np.testing.assert_array_equal(free, free_ref)
     np.testing.assert_allclose(dv, dv_ref, atol=1e-12 * np.abs(dv_ref).max())

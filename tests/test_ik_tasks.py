@@ -124,7 +124,7 @@ def test_constant_jacobians_are_written_once_and_match_drake(plant, q_bent):
         solver = PrioritizedIkSolver(plant, IkConfig(kinematics=backend))
         torso, posture = solver.tasks[3], solver.tasks[4]
         assert torso.constant_jacobian and posture.constant_jacobian
-        assert torso not in solver._varying_jacobians and posture not in solver._varying_jacobians
+        assert torso not in solver.varying_jacobian_tasks and posture not in solver.varying_jacobian_tasks
         written = torso.jacobian.copy()
         context = plant.CreateDefaultContext()
         plant.SetPositions(context, q_bent)

@@ -1,4 +1,4 @@
-"""Metrics in the robot's heading frame (issue: the envelope), on synthetic trajectories."""
+"""Metrics in the robot's heading frame, on synthetic trajectories."""
 
 import numpy as np
 import pytest

@@ -146,10 +146,10 @@ def test_the_paper_presets_crouched_walk_does_not_follow_the_command():
 
 
 def test_the_crouched_walk_on_the_kinematic_robot_follows_the_command():
-    """The issue's report, `run walk_crouched --set walking.robot=ideal` (the package's defaults
-    on the kinematic robot): 0.1 m/s within 20 % (measured 0.0907; the first release gave 0.162)
-    and the ZMP outside S under 5 % of ticks (measured 0.8 %; first release 34 %). The paper
-    preset's two priority levels still do not (0.51x, 53 % clipped): docs/paper_setting.md."""
+    """`run walk_crouched --set walking.robot=ideal` (the package's defaults on the kinematic
+    robot): 0.1 m/s within 20 % (measured 0.0907) and the ZMP outside S under 5 % of ticks
+    (measured 0.8 %); the three-level IK order is what holds the COM's horizontal position. The
+    paper preset's two priority levels do not (0.51x, 53 % clipped): docs/paper_setting.md."""
     m = run_scenario(load_scenario("walk_crouched", ["walking.robot=ideal", "record.replay=false"]),
                      progress=False).metrics
     assert not m["fell"]

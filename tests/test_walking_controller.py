@@ -148,7 +148,7 @@ def test_each_port_computes_only_what_it_reads():
                         ("actual_com_position", [0.0, 0.0, 0.29]), ("actual_com_velocity", np.zeros(3)),
                         ("sole_corner_positions", corners.reshape(-1)), ("sole_corner_contact", np.ones(8))):
         dut.GetInputPort(name).FixValue(context, value)
-    design, targets, plan = dut._design, dut._targets, dut._plan
+    design, targets, plan = dut.design_cache, dut.targets_cache, dut.plan_cache
     dut.GetOutputPort("desired_foot_poses").Eval(context)
     assert not targets.is_out_of_date(context)
     assert design.is_out_of_date(context) and plan.is_out_of_date(context)

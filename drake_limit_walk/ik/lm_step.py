@@ -2,7 +2,7 @@
 
 One iteration of the solver forms H = J^T W J + (E + w_bar) I and g = J^T W e, solves H dv = g
 with the leg joints at a bound that step outward held fixed (the active set of
-`PrioritizedIkSolver._solve_with_limits`), predicts the next step for the convergence test and
+`PrioritizedIkSolver.solve_with_limits`), predicts the next step for the convergence test and
 updates the multiplier accumulators. On 18 variables and ~30 rows each of these is a few
 thousand flops; in numpy each was a call of a few microseconds (about a third of an
 iteration). The kernels do the same arithmetic in one call each:

@@ -214,7 +214,7 @@ class PrioritizedIkSolver:
         self._acc_foot = np.array(foot_of, dtype=int)
         self._row_weight_cache = None
         # The tasks whose Jacobian depends on q (the others wrote theirs at bind).
-        self._varying_jacobians = [t for t in self.tasks if not t.constant_jacobian]
+        self.varying_jacobian_tasks = [t for t in self.tasks if not t.constant_jacobian]
         # The compiled step's work arrays, allocated once.
         n = self.n_var
         self._H, self._g, self._dv, self._dv_next = (np.zeros((n, n)), np.zeros(n), np.zeros(n),
@@ -259,7 +259,7 @@ class PrioritizedIkSolver:
         The constant rows (posture, torso) were written at bind. The buffer is reused: callers
         consume it before the next call.
         """
-        for task in self._varying_jacobians:
+        for task in self.varying_jacobian_tasks:
             task.compute_jacobian()
         return self._J
 
@@ -414,7 +414,7 @@ class PrioritizedIkSolver:
                 JtW = J.T * w
                 H = JtW @ J
                 H.flat[::n_var + 1] += E + cfg.damping  # + (E + w_bar) I
-                dv, free = self._solve_with_limits(H, JtW @ e_eff, q, lower, upper)
+                dv, free = self.solve_with_limits(H, JtW @ e_eff, q, lower, upper)
                 step = np.abs(dv).max()
                 if step > cfg.max_step:
                     dv *= cfg.max_step / step
@@ -469,10 +469,11 @@ class PrioritizedIkSolver:
         dv[idx] = _spd_solve(H.take(idx, 0).take(idx, 1), g[idx])
         return dv
 
-    def _solve_with_limits(
+    def solve_with_limits(
         self, H: np.ndarray, g: np.ndarray, q: np.ndarray, lower: np.ndarray, upper: np.ndarray
     ) -> tuple[np.ndarray, np.ndarray | None]:
-        """Solves H dv = g with leg joints at a bound, stepping outward, held fixed.
+        """Solves H dv = g with leg joints at a bound, stepping outward, held fixed (the numpy
+        reference of the active set in `ik.lm_step.lm_step`).
 
         Returns:
             (dv, the free-variable mask; None when every variable is free).
@@ -507,6 +508,11 @@ class PrioritizedIkSolver:
     def base_position(self, q: np.ndarray) -> np.ndarray:
         """Torso (floating base) position in q [m]."""
         return np.asarray(q)[self._qb + 4 : self._qb + 7]
+
+    @property
+    def leg_position_indices(self) -> np.ndarray:
+        """The 12 leg joints' indices in q (left then right, hip to ankle)."""
+        return self._leg_q
 
     def leg_positions(self, q: np.ndarray) -> np.ndarray:
         return np.asarray(q)[self._leg_q]

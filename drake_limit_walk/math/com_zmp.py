@@ -6,7 +6,7 @@ call these, and the tests check them against the equations directly.
 Model (eqs. 1-4): x'' = zeta^2 (x - x_Z), y'' = zeta^2 (y - y_Z), z'' = f_z / m - g,
 zeta^2 = f_z / (m (z - z_Z)). Constraints (eqs. 5, 6): p_Z in S, f_z >= 0.
 
-Laws (see docs/walking.md and the design note; [ref] = Sugihara's COM-ZMP controller family):
+Laws (see docs/walking.md; [ref] = Sugihara's COM-ZMP controller family):
 
 - vertical [ref]: f_z = max(0, m [g - xi^2 q1 q2 (z - z_d) - xi (q1 + q2) z']), xi = sqrt(g / z_d)
 - sagittal [ref]: x_Z = x + q1 q2 (x - x_d) + (q1 + q2) / zeta (x' - v_d)
@@ -171,7 +171,7 @@ def step_phase(u: float, w: float, u_in: float, side: float) -> tuple[float, flo
     Single support on ``side`` (+1: the left foot, u > 0) lasts while the ZMP is beyond that
     foot's inner edge, u >= u_in: the arc of half-angle alpha = acos(u_in / |z_hat|) centred on
     the u axis (angle 0 for the left foot, pi for the right), from the entry point p0 to its mirror
-    conj(p0) (design note §1.3).
+    conj(p0).
 
     Args:
         u: ZMP offset from the lateral centre [m].

@@ -11,8 +11,9 @@ Decisions (see also ``docs/robot.md``):
   ``arms: "fixed"`` loads ``mighty_fixed_arms.sdf``, which welds them at the same posture (8 fewer
   degrees of freedom, the same mass distribution).
 - **Contact**: point contact between four small spheres per sole and a ground half-space; every
-  other link has a box, so a fall shows up as a non-sole contact. Contact inside the robot is
-  filtered (the paper ignores self-collision too).
+  other link has a box, so a fall shows up as a non-sole contact. Contact inside the robot:
+  ``self_collision`` "legs" (default, ours: the legs' shanks, foot boxes and sole spheres against
+  each other) or "none" (every pair filtered, as the paper ignores self-collision).
 - **Floating base**: the root body ``body`` is a free body; its quaternion is part of q.
 """
 
@@ -302,8 +303,8 @@ def AddMightyPlant(
         world, X_ground, ground_box, "ground_visual", np.array([0.85, 0.85, 0.8, 1.0])
     )
 
-    # The paper does not model self-collision: filter all contact inside the robot; "legs"
-    # allows the two legs' geometries (`leg_geometries`) against each other again.
+    # Filter all contact inside the robot (the paper's "none"); "legs" (the default) allows the
+    # two legs' geometries (`leg_geometries`) against each other again.
     robot_geometries = GeometrySet(
         [
             gid

@@ -1,4 +1,5 @@
-# Paper Fig. 9: crouched walk, referential height below the lowest reachable (~0.22 m).
+# Paper Fig. 9: crouched walk, the referential height 0.20 m below the lowest COM the legs reach
+# while stepping (0.226-0.230 m; standing, soles flat: 0.204 m, docs/robot.md).
 name: walk_crouched
 description: "vx 0.1 m/s, refz 0.20 m (below reach), bounded + gap, 10 s"
 controller: walking

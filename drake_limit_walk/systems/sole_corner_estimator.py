@@ -2,8 +2,8 @@
 
     measured_state ──► SoleCornerEstimator ──► sole_corner_positions, sole_corner_contact
 
-Kinematic: a corner is in contact when its height is below ``contact_height`` (default 1 mm, the
-design note's choice). This serves the physics robot (where the contact spheres sink ~0.3 mm) and
+Kinematic: a corner is in contact when its height is below ``contact_height`` (``robot.contact_height``,
+default 1 mm, ours). This serves the physics robot (where the contact spheres sink ~0.3 mm) and
 the ideal robot (no contact forces at all) alike, so the controller's support region S is computed
 the same way in both.
 """

@@ -10,7 +10,8 @@ The laws are Drake-free, in `drake_limit_walk.walking`: the input design (paper 
 `walking.input_design`), the stepping state machine and the landing target
 (`walking.stepping`), the re-anchoring to the measured feet (`walking.reanchoring`, ours). This
 block holds the ports, the stepping state (discrete state, updated every period) and three cache
-entries, so that each reader computes only what it reads:
+entries (``targets_cache``, ``design_cache``, ``plan_cache``), so that each reader computes only
+what it reads:
 
 - ``targets`` (foot poses, torso, contact weights): from the time (the contact ramps) and the
   state; read by the IK stage (after the state update) and the loggers;
@@ -103,16 +104,16 @@ class WalkingController(LeafSystem):
         self._contact = self.DeclareVectorInputPort("sole_corner_contact", 8)
         self._state = self.DeclareDiscreteState(x0[:])
         self.DeclarePeriodicDiscreteUpdateEvent(period, offset, self._update)
-        self._targets = self.DeclareCacheEntry(
+        self.targets_cache = self.DeclareCacheEntry(
             "targets", ValueProducer(allocate=lambda: AbstractValue.Make(
                 PlanTargets(np.zeros(12), np.zeros(3), np.ones(2))), calc=self._calc_targets),
             {self.time_ticket(), self.all_state_ticket()})
-        self._design = self.DeclareCacheEntry(
+        self.design_cache = self.DeclareCacheEntry(
             "design", ValueProducer(allocate=lambda: AbstractValue.Make(InputDesign()), calc=self._calc_design),
             {self.all_input_ports_ticket(), self.all_state_ticket()})
-        self._plan = self.DeclareCacheEntry(
+        self.plan_cache = self.DeclareCacheEntry(
             "plan", ValueProducer(allocate=lambda: AbstractValue.Make(ControllerPlan()), calc=self._calc_plan),
-            {self._design.ticket(), self._targets.ticket(), self.time_ticket(), self.all_state_ticket()})
+            {self.design_cache.ticket(), self.targets_cache.ticket(), self.time_ticket(), self.all_state_ticket()})
 
         def output(name, size, entry, field):
             def calc(context, out):
@@ -123,10 +124,10 @@ class WalkingController(LeafSystem):
         for name, size, field in (("zmp", 3, "zmp"), ("designed_zmp", 3, "designed_zmp"),
                                   ("vertical_force", 1, "fz"), ("zmp_outside_support", 1, "outside"),
                                   ("support_bounds", 4, "bounds")):
-            output(name, size, self._design, field)
+            output(name, size, self.design_cache, field)
         for name, size, field in (("desired_foot_poses", 12, "feet"), ("desired_torso_rpy", 3, "torso"),
                                   ("foot_contact_weights", 2, "weights")):
-            output(name, size, self._targets, field)
+            output(name, size, self.targets_cache, field)
         self.DeclareVectorOutputPort(
             "stepping_state", len(SteppingOutput), lambda c, o: o.SetFromVector(stepping_vector(
                 c.get_discrete_state(self._state).value())),
@@ -174,10 +175,10 @@ class WalkingController(LeafSystem):
     def _calc_plan(self, context: Context, value: AbstractValue) -> None:
         value.set_value(self.stepping.plan_from(
             context.get_time(), context.get_discrete_state(self._state).value(),
-            self._design.Eval(context), self._targets.Eval(context)))
+            self.design_cache.Eval(context), self.targets_cache.Eval(context)))
 
     def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
         x = context.get_discrete_state(self._state).value().copy()
-        plan = self._plan.Eval(context)
+        plan = self.plan_cache.Eval(context)
         discrete_state.set_value(self._state, self.stepping.next_state(
             context.get_time(), x, plan, np.array(self._contact.Eval(context)) > 0.5))

@@ -11,7 +11,7 @@ from drake_limit_walk.experiments.scenario import ScenarioError, load_scenario
 
 
 def test_every_public_name_imports():
-    """Each name of the package's __all__ (the old top-level imports included) resolves."""
+    """Each name of the package's __all__ resolves."""
     for name in drake_limit_walk.__all__:
         assert getattr(drake_limit_walk, name) is not None, name
     old = {"AddMightyPlant", "CommandSchedule", "CommandSegment", "ComStateEstimator",

@@ -1,5 +1,5 @@
-"""The built-in scenarios in physics (the real robot, MultibodyPlant with contact): the table of
-the walking issue, each claim checked with the numbers it names.
+"""The built-in scenarios in physics (the real robot, MultibodyPlant with contact): each claim of
+docs/results.md's table checked with the numbers it names.
 
 "No fall" means: only sole corners touch the ground and the torso stays within 30 degrees of
 upright (`metrics.py`). Every scenario runs once per session (a module fixture) at its full
@@ -115,14 +115,13 @@ def test_walk_backward():
 
 def test_walk_sideward_both_ways():
     """vy +0.05 for 5 s then -0.05 for 5 s: no fall, no foot through the other; each segment's
-    mean vy over whole strides of its last 3 s within 15 % of the command (the tracking issue's
-    must-show).
+    mean vy over whole strides of its last 3 s within 15 % of the command.
 
     Measured: 0.978 and 0.976 of the command over strides (the endpoint mean of the same 3 s,
     0.69 / 0.71, holds half a sway of +-2 cm; metrics.stride_window); the legs >= 1 mm apart.
-    Before the sideward lead and the widened stance (docs/walking.md, "Following the command"):
-    55 / 65 %. The reversal at 5 s ramps vy at the limiter's 0.3 m/s^2 (at 0.1 m/s^2 or as a
-    step the reversal fell at 9-11 of 15 switch times; at 0.3 at 1 of 15)."""
+    The sideward lead and the widened stance make it (docs/walking.md, "Following the command").
+    The reversal at 5 s ramps vy at the limiter's 0.3 m/s^2 (measured over 15 switch times: at
+    0.1 m/s^2 or as a step the reversal fell at 9-11 of them, at 0.3 m/s^2 at 1)."""
     r = run("walk_sideward")
     _no_fall(r.metrics)
     assert r.metrics["min_leg_distance_m"] > 0.0 and r.metrics["self_contact_time_s"] == 0.0
