@@ -1,24 +1,10 @@
 """Parameter sweeps: a base scenario, axes over its fields, one run per point, one table.
 
-A sweep spec (YAML; built-ins in ``drake_limit_walk/sweeps/``) names a base scenario, overrides
-for every point (``set``, the ``--set`` form), and ``axes``: dotted scenario keys (as ``--set``,
-list items by index, e.g. ``walking.schedule[0].vx``) or ``method`` (a preset of
-`presets.PRESETS`: paper, proposed, conventional), each with a list of values or a range
-``{low, high, num}``. ``sampling: grid`` takes every combination; ``random`` draws ``samples``
-points (a range uniformly, a list by choice) from ``seed``. Every point's scenario is built and
-validated here, before anything runs, so a bad key or value stops the sweep at once with one
-message.
-
-Each point goes to a worker as its scenario YAML text and seed, and runs in a fresh process
-(`sweep_point`: hard timeout, crash isolation). Engines: `LocalEngine` (``jobs`` points at a
-time on this machine) and `DaskEngine` (a Dask ``distributed`` scheduler: a ``LocalCluster``,
-``dask-jobqueue`` or Kubernetes deployment; the worker processes run the same points).
-
-Results (``out_dir``): ``points.jsonl`` gets one line per finished point as it finishes (fsync'd;
-the record of what is done), and ``sweep.parquet`` / ``sweep.csv`` — one row per point of the
-spec: its axes, status (``ok`` | ``failed`` | ``timeout``), error text, wall time and every metric
-(`metrics.METRIC_KEYS`) — are rewritten atomically after each point. Rerun with the same folder:
-finished points (failed ones included, unless ``retry_failed``) are read back, not recomputed.
+`run_sweep(spec, out_dir, engine=...)` expands the spec (`sweep_spec`: every point's scenario
+validated before anything runs), hands the points not yet finished to an engine
+(`sweep_engines`: each point in a fresh process, hard timeout, crash isolation) and records each
+one in the results folder as it finishes (`sweep_store`). Rerun with the same folder: finished
+points (failed ones included, unless ``retry_failed``) are read back, not recomputed.
 
 Modules: `sweep_spec` (the spec and its points), `sweep_engines` (where points run),
 `sweep_point` (one point, in its own process), `sweep_store` (the results folder), this one (the
