@@ -6,6 +6,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from pydrake.math import RigidTransform, RollPitchYaw
 
+from drake_limit_walk.ik import lm_reference
+from drake_limit_walk.ik.lm_reference import spd_solve
 from drake_limit_walk.ik.lm_step import lm_step
 from drake_limit_walk.ik.posture import (
     FindComHeightLimits,
@@ -13,7 +15,7 @@ from drake_limit_walk.ik.posture import (
     default_sole_poses,
     support_center,
 )
-from drake_limit_walk.ik.solver import IkConfig, IkTargets, PrioritizedIkSolver, _spd_solve, rotation_error
+from drake_limit_walk.ik.solver import IkConfig, IkTargets, PrioritizedIkSolver, rotation_error
 
 
 @pytest.fixture(scope="module")
@@ -311,10 +313,10 @@ def test_the_spd_solve_matches_lu_and_falls_back_when_not_positive_definite():
     A = rng.normal(size=(30, 18))
     H = A.T @ A + 1e-2 * np.eye(18)
     g = rng.normal(size=18)
-    x = _spd_solve(H, g)
+    x = spd_solve(H, g)
     np.testing.assert_allclose(x, np.linalg.solve(H, g), rtol=1e-10, atol=1e-12)
     indefinite = H - 2.0 * np.linalg.eigvalsh(H).max() * np.diag(np.r_[np.ones(9), np.zeros(9)])
-    np.testing.assert_allclose(_spd_solve(indefinite, g), np.linalg.solve(indefinite, g), rtol=1e-12)
+    np.testing.assert_allclose(spd_solve(indefinite, g), np.linalg.solve(indefinite, g), rtol=1e-12)
 
 
 @pytest.mark.parametrize("priority", ["multiplier", "weighted"])
@@ -335,8 +337,9 @@ def test_the_compiled_step_gives_the_numpy_steps_solutions(plant, solve_across_t
 
 def test_the_lm_step_kernel_matches_the_active_set_and_reports_a_failed_factorisation(plant):
     """`lm_step` on random normal equations with three leg joints at a bound: the step and the
-    free set of the numpy `solve_with_limits` (within 1e-12 relative to the step), the clip to
-    max_step; an indefinite H (a negative row weight) is reported, not solved."""
+    free set of its numpy reference (`lm_reference.lm_step`, the same signature; within 1e-12
+    relative to the step), the clip to max_step; an indefinite H (a negative row weight) is
+    reported, not solved."""
     solver = PrioritizedIkSolver(plant)
     rng = np.random.default_rng(2)
     n = solver.n_var
@@ -349,9 +352,9 @@ def test_the_lm_step_kernel_matches_the_active_set_and_reports_a_failed_factoris
     H, g, dv, free = np.zeros((n, n)), np.zeros(n), np.zeros(n), np.zeros(n, bool)
     L, y = np.zeros((n, n)), np.zeros(n)
     step, ok = lm_step(J, w, e, 1e-3, legs, lower, upper, 1e9, H, g, dv, free, L, y)
-    H_ref = (J.T * w) @ J + 1e-3 * np.eye(n)
-    dv_ref, free_ref = solver.solve_with_limits(H_ref, (J.T * w) @ e, q, lower, upper)
-    assert ok and free_ref is not None and not free_ref.all()
+    H_ref, g_ref, dv_ref, free_ref = np.zeros((n, n)), np.zeros(n), np.zeros(n), np.zeros(n, bool)
+    step_ref, _ = lm_reference.lm_step(J, w, e, 1e-3, legs, lower, upper, 1e9, H_ref, g_ref, dv_ref, free_ref, L, y)
+    assert ok and not free_ref.all() and step_ref == pytest.approx(step, rel=1e-12)
     np.testing.assert_array_equal(free, free_ref)
     np.testing.assert_allclose(dv, dv_ref, atol=1e-12 * np.abs(dv_ref).max())
     assert step == pytest.approx(np.abs(dv_ref).max(), rel=1e-12)

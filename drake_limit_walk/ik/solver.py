@@ -49,9 +49,9 @@ quaternion stays unit-norm by construction (and is renormalised against round-of
 Speed (ours, docs/speed.md): the kinematics come from `drake_limit_walk.ik.kinematics` (by
 default the plant's tree in numba kernels, the same numbers as Drake's to round-off), the
 iteration's linear algebra runs in the compiled kernels of `drake_limit_walk.ik.lm_step`
-(``IkConfig.compiled_step``; the numpy path below, with LAPACK's Cholesky `_spd_solve`, is the
-reference and the fallback), and constant Jacobian rows (torso, posture) are written once at
-bind.
+(``IkConfig.compiled_step``; `drake_limit_walk.ik.lm_reference`, the same steps in numpy with
+the same signatures, is the reference and the fallback: the loop picks one of the two once), and
+constant Jacobian rows (torso, posture) are written once at bind.
 """
 
 
@@ -61,8 +61,9 @@ import math
 import numpy as np
 from pydrake.math import RigidTransform
 from pydrake.multibody.plant import MultibodyPlant
-from scipy.linalg import lapack
 
+from drake_limit_walk.ik import lm_reference
+from drake_limit_walk.ik import lm_step as lm_kernels
 from drake_limit_walk.ik.config import (
     FOOT_TASK_MODES,
     PRIORITY_MODES,
@@ -71,7 +72,6 @@ from drake_limit_walk.ik.config import (
     IkTargets,
 )
 from drake_limit_walk.ik.kinematics import make_kinematics
-from drake_limit_walk.ik.lm_step import accumulate, lm_step, predict_step
 from drake_limit_walk.ik.tasks import (
     ComTask,
     FootCornersTask,
@@ -114,20 +114,6 @@ class IkResult:
     multipliers: np.ndarray = dc.field(default_factory=lambda: np.zeros(0))
 
 
-def _spd_solve(H: np.ndarray, g: np.ndarray) -> np.ndarray:
-    """H x = g for the LM's symmetric positive definite H (J^T W J + (E + w_bar) I).
-
-    LAPACK's Cholesky solve (``dposv``, one call: ~2.6 us for 18 x 18 against ~10 us for
-    `numpy.linalg.solve`'s LU, which also pays numpy's error-state setup); it reads H's upper
-    triangle. Falls back to the LU solve if H is not numerically positive definite.
-    """
-    _, x, info = _dposv(H, g)
-    if info != 0:
-        return np.linalg.solve(H, g)
-    return x
-
-
-_dposv = lapack.dposv
 
 
 class PrioritizedIkSolver:
@@ -205,11 +191,9 @@ class PrioritizedIkSolver:
                 foot = feet.index(task) if task in feet else -1
                 foot_of.extend([foot] * len(task.multiplier_rows))
         # The accumulator rows are the stack's first rows by construction (the feet, then the
-        # COM's x, y, which follow the feet): a slice indexes them without a copy, and the
-        # compiled step (`ik.lm_step.accumulate`) relies on it.
+        # COM's x, y, which follow the feet): both step implementations' `accumulate` rely on it.
         if acc_rows != list(range(len(acc_rows))):
             raise AssertionError(f"accumulator rows {acc_rows} are not the stack's first rows")
-        self._acc_rows = slice(0, len(acc_rows))
         self._acc_limit = np.array(limits, float)
         self._acc_foot = np.array(foot_of, dtype=int)
         self._row_weight_cache = None
@@ -361,7 +345,7 @@ class PrioritizedIkSolver:
         w = self.row_weights(weights)
         multiplier = cfg.priority == "multiplier"
         n_high = self._n_high
-        acc_rows, limit = self._acc_rows, self._acc_limit
+        limit = self._acc_limit
         n_acc = len(limit)
         # A foot whose weight is below its full weight (a swinging foot) is a trajectory to
         # follow, not a contact: its rows get no accumulator (and any left over decays), so an
@@ -380,74 +364,41 @@ class PrioritizedIkSolver:
             if acc.shape != (n_acc,) or not math.isfinite(acc.sum()):
                 acc = np.zeros(n_acc)
         self._set_targets(targets)
-        def effective(e: np.ndarray) -> tuple[np.ndarray, float]:
-            """e + the accumulators on their rows (multiplier mode), and its energy E."""
-            if multiplier:
-                e = e.copy()
-                e[acc_rows] += acc
-            return e, 0.5 * float(e @ (w * e))
-
-        # The compiled step (default) or the numpy path (the reference; also the fallback if a
-        # factorisation fails, which only non-finite inputs can cause).
-        compiled = cfg.compiled_step
-        H, g, dv, free, L, y = self._H, self._g, self._dv, self._free, self._L, self._y
+        # One step implementation for the solve: the compiled kernels (default) or their numpy
+        # reference, with the same signatures; the kernels hand over to the reference if a
+        # factorisation fails (only non-finite inputs can cause it).
+        steps = lm_kernels if cfg.compiled_step else lm_reference
+        H, g, dv, free, L, y, e_eff = self._H, self._g, self._dv, self._free, self._L, self._y, self._e_eff
         e = self._errors(q)
-        if compiled:
-            e_eff = self._e_eff
-            E, _ = accumulate(e, acc, gains, limit, w, e_eff, n_high, multiplier, False)
-        else:
-            e_eff, E = effective(e)
+        E, _ = steps.accumulate(e, acc, gains, limit, w, e_eff, n_high, multiplier, False)
         iterations = 0
-        n_var = self.n_var
-        integrating = gains > 0
         for iterations in range(1, n_iter + 1):
             if E < cfg.energy_tolerance:
                 iterations -= 1
                 break
             J = self._jacobian()
-            if compiled:
-                step, compiled = lm_step(J, w, e_eff, E + cfg.damping, q[self._leg_q], lower, upper,
+            step, ok = steps.lm_step(J, w, e_eff, E + cfg.damping, q[self._leg_q], lower, upper,
+                                     cfg.max_step, H, g, dv, free, L, y)
+            if not ok:
+                steps = lm_reference
+                E, _ = steps.accumulate(e, acc, gains, limit, w, e_eff, n_high, multiplier, False)
+                step, ok = steps.lm_step(J, w, e_eff, E + cfg.damping, q[self._leg_q], lower, upper,
                                          cfg.max_step, H, g, dv, free, L, y)
-                if not compiled:
-                    e_eff, E = effective(e)
-            if not compiled:
-                JtW = J.T * w
-                H = JtW @ J
-                H.flat[::n_var + 1] += E + cfg.damping  # + (E + w_bar) I
-                dv, free = self.solve_with_limits(H, JtW @ e_eff, q, lower, upper)
-                step = np.abs(dv).max()
-                if step > cfg.max_step:
-                    dv *= cfg.max_step / step
             q = self.apply_step(q, dv, lower, upper)
             e = self._errors(q)
-            if compiled:
-                E_new, feet_error = accumulate(e, acc, gains, limit, w, e_eff, n_high, multiplier, True)
-            else:
-                if multiplier:
-                    # The accumulator integrates what the step left of the feet error: at a
-                    # fixed point the feet error is zero and acc balances the low-priority pull.
-                    acc = np.where(integrating, acc + gains * e[acc_rows], 0.5 * acc)
-                    np.minimum(np.maximum(acc, -limit, out=acc), limit, out=acc)
-                e_eff, E_new = effective(e)
-                feet_error = np.abs(e[:n_high]).max() if n_high else 0.0
+            # The accumulators integrate what the step left of the feet error: at a fixed point
+            # the feet error is zero and acc balances the low-priority pull.
+            E_new, feet_error = steps.accumulate(e, acc, gains, limit, w, e_eff, n_high, multiplier, True)
             # Converged: the step became negligible and (multiplier) the feet are met.
-            feet_met = not multiplier or feet_error <= cfg.foot_tolerance
-            if feet_met:
+            if not multiplier or feet_error <= cfg.foot_tolerance:
                 if step <= cfg.step_tolerance:
                     break
                 if cfg.predict_convergence:
                     # The next step with this iteration's Jacobian (it changes little over a
                     # step this small): if it is negligible too, stop without a new Jacobian.
-                    if compiled:
-                        next_step = predict_step(J, w, e_eff, E_new - E, H, g, free,
-                                                 self._dv_next, L, y)
-                        if 0.0 <= next_step <= cfg.step_tolerance:
-                            break
-                    else:
-                        H.flat[::n_var + 1] += E_new - E
-                        next_dv = self._solve_free(H, JtW @ e_eff, free)
-                        if np.abs(next_dv).max() <= cfg.step_tolerance:
-                            break
+                    next_step = steps.predict_step(J, w, e_eff, E_new - E, H, g, free, self._dv_next, L, y)
+                    if 0.0 <= next_step <= cfg.step_tolerance:
+                        break
             E = E_new
         E_final = 0.5 * float(e @ (w * e))
         return IkResult(
@@ -459,41 +410,6 @@ class PrioritizedIkSolver:
             sole_tilt=self._sole_tilts() if diagnostics else None,
             multipliers=acc,
         )
-
-    def _solve_free(self, H: np.ndarray, g: np.ndarray, free: np.ndarray | None) -> np.ndarray:
-        """H dv = g over the free variables (None: all), the others zero."""
-        if free is None:
-            return _spd_solve(H, g)
-        dv = np.zeros(self.n_var)
-        idx = np.flatnonzero(free)
-        dv[idx] = _spd_solve(H.take(idx, 0).take(idx, 1), g[idx])
-        return dv
-
-    def solve_with_limits(
-        self, H: np.ndarray, g: np.ndarray, q: np.ndarray, lower: np.ndarray, upper: np.ndarray
-    ) -> tuple[np.ndarray, np.ndarray | None]:
-        """Solves H dv = g with leg joints at a bound, stepping outward, held fixed (the numpy
-        reference of the active set in `ik.lm_step.lm_step`).
-
-        Returns:
-            (dv, the free-variable mask; None when every variable is free).
-        """
-        dv = _spd_solve(H, g)
-        q_leg = q[self._leg_q]
-        at_lower = q_leg <= lower + 1e-12
-        at_upper = q_leg >= upper - 1e-12
-        if not (at_lower.any() or at_upper.any()):
-            return dv, None
-        held = np.zeros(12, dtype=bool)  # leg joints removed from the solve so far
-        for _ in range(3):
-            legs = dv[6:]
-            blocked = (at_lower & (legs < 0)) | (at_upper & (legs > 0))
-            if not (blocked & ~held).any():
-                break
-            held |= blocked
-            free = np.concatenate([np.ones(6, dtype=bool), ~held])
-            dv = self._solve_free(H, g, free)
-        return dv, (np.concatenate([np.ones(6, dtype=bool), ~held]) if held.any() else None)
 
     # ----------------------------------------------------------------------------------
     def foot_poses_from_q(self, q: np.ndarray) -> tuple[RigidTransform, RigidTransform]:
