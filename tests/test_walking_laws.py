@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from drake_limit_walk import walking
+from drake_limit_walk.math.com_zmp import StepPhase
 from drake_limit_walk.walking import (
     SoleGeometry,
     Stepping,
@@ -100,7 +101,7 @@ def test_lift_off_when_the_phase_estimate_starts_and_the_support_foot_touches():
     x = initial_state(FEET, SOLES)
     x.walking, x.t_switch = 1.0, 0.0
     contact = np.ones(8, bool)
-    plan = _plan(stepping, 1.0, x, {+1: (0.2, 0.8), -1: None})
+    plan = _plan(stepping, 1.0, x, {+1: StepPhase(0.2, 0.8), -1: None})
     after = SteppingState(stepping.next_state(1.0, x[:], plan, contact))
     assert (after.swing, after.support, after.phase, after.t_switch) == (1.0, 1.0, 0.0, 1.0)
     np.testing.assert_array_equal(after[SWING0], [0.0, -0.042, 0.0])  # the right foot's start
@@ -129,7 +130,7 @@ def test_touchdown_at_phase_one_stores_the_foot_and_counts_the_step():
     x = initial_state(FEET, SOLES)
     x.walking, x.support, x.swing, x.phase, x.t_switch = 1.0, 1.0, 1.0, 0.99, 0.5
     x.target_x, x.target_y = 0.05, -0.042
-    plan = _plan(stepping, 1.0, x, {+1: (1.0, 0.0), -1: None}, landing=np.array([0.05, -0.042, 0.0]))
+    plan = _plan(stepping, 1.0, x, {+1: StepPhase(1.0, 0.0), -1: None}, landing=np.array([0.05, -0.042, 0.0]))
     after = SteppingState(stepping.next_state(1.0, x[:], plan, np.ones(8, bool)))
     assert (after.swing, after.support, after.steps, after.t_touchdown) == (0.0, 0.0, 1.0, 1.0)
     np.testing.assert_allclose(after[FOOT[1]], [0.05, -0.042, 0.0, 0.0], atol=1e-12)

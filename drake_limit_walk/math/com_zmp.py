@@ -20,6 +20,7 @@ Laws (see docs/walking.md; [ref] = Sugihara's COM-ZMP controller family):
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 
@@ -162,7 +163,14 @@ def project_to_polygon(point: np.ndarray, hull: np.ndarray) -> np.ndarray:
 
 # ----------------------------------------------------------------------------------------
 # Step timing from the lateral oscillation
-def step_phase(u: float, w: float, u_in: float, side: float) -> tuple[float, float] | None:
+class StepPhase(NamedTuple):
+    """Where single support on one side is, from the lateral state (`step_phase`)."""
+
+    phase: float  # in [0, 1]: 0 at the entry point, 1 at the exit point
+    remaining: float  # angle left to the exit point [rad] (divide by omega for a time)
+
+
+def step_phase(u: float, w: float, u_in: float, side: float) -> StepPhase | None:
     """Phase of single support on one side from the lateral state, or None outside it.
 
     The lateral state rotates counter-clockwise, at about omega, on a circle in the plane of
@@ -180,18 +188,18 @@ def step_phase(u: float, w: float, u_in: float, side: float) -> tuple[float, flo
         side: +1 for the left foot (u > 0 side), -1 for the right.
 
     Returns:
-        (phase in [0, 1], remaining angle to the exit point [rad]), or None when the ZMP is not
-        beyond this foot's inner edge.
+        `StepPhase` (phase in [0, 1], remaining angle to the exit point [rad]), or None when the
+        ZMP is not beyond this foot's inner edge.
     """
     if side * u < u_in:
         return None
     radius = math.hypot(u, w)
     alpha = math.acos(min(1.0, u_in / radius)) if radius > 0 else 0.0
     if alpha <= 1e-9:
-        return 1.0, 0.0
+        return StepPhase(1.0, 0.0)
     theta = math.atan2(-w, u)  # angle of z_hat
     if side < 0:
         theta = (theta - math.pi + math.pi) % (2.0 * math.pi) - math.pi  # relative to pi
     phase = (theta + alpha) / (2.0 * alpha)
     phase = min(max(phase, 0.0), 1.0)
-    return phase, max(alpha - theta, 0.0)
+    return StepPhase(phase, max(alpha - theta, 0.0))

@@ -66,7 +66,7 @@ class ControllerPlan(InputDesign):
     """What the controller outputs at one instant, and what its state update needs: the input
     design's fields, the stepping estimates and the IK's targets."""
 
-    # Per support side (+1 left, -1 right): (phase estimate, remaining phase) or None.
+    # Per support side (+1 left, -1 right): its `com_zmp.StepPhase`, or None outside it.
     phase_info: dict = dc.field(default_factory=dict)
     omega: float = 0.0  # the lateral oscillation frequency [1/s]
     # The swing foot's landing estimate (x, y, yaw), world; None when no foot swings.
@@ -174,7 +174,7 @@ class Stepping:
         landing_estimate = None
         if swinging:
             info = phase_info[support]
-            t_rem = info[1] / omega if info is not None else 0.0
+            t_rem = info.remaining / omega if info is not None else 0.0
             landing_estimate = self.landing_target(
                 x, support, d.p_H, v_H, c_H, zeta, t_rem, v_yd, yaw_rate if walking else 0.0, R, t)
         # Every field given (no default factories run): the design's, then the stepping's.
@@ -260,7 +260,7 @@ class Stepping:
             # Monotone, rate-limited phase: the estimate when single support goes on; once the
             # ZMP has left it, run out at the fastest rate so the foot still lands smoothly.
             rate = self.period / cfg.min_swing_time
-            estimate = info[0] if info is not None else 1.0
+            estimate = info.phase if info is not None else 1.0
             x.phase = min(max(estimate, x.phase), x.phase + rate, 1.0)
             # Landing target: towards the capture-point estimate at a bounded speed.
             step = self._target_step
@@ -290,7 +290,7 @@ class Stepping:
                 info = plan.phase_info[side]
                 i_sup, j = support_foot(side), swing_foot(side)
                 sup_contact = contact[4 * i_sup : 4 * i_sup + 4].any()
-                if info is not None and info[0] < 0.5 and sup_contact:
+                if info is not None and info.phase < 0.5 and sup_contact:
                     x.swing, x.support, x.phase = 1.0, float(side), 0.0
                     foot = x[FOOT[j]]
                     x[SWING0] = [foot[0], foot[1], foot[3]]
