@@ -21,6 +21,7 @@ from drake_limit_walk.systems.reference_com_integrator import ReferenceComIntegr
 from drake_limit_walk.systems.task_weight_scheduler import TaskWeightSchedulerConfig
 from drake_limit_walk.systems.torso_stabilizer import TorsoStabilizerConfig
 from drake_limit_walk.systems.velocity_mitigation import VelocityMitigationConfig
+from drake_limit_walk.walking.balance import BalanceFeedbackConfig
 from drake_limit_walk.walking.config import WalkingControllerConfig
 
 
@@ -71,6 +72,9 @@ class WalkingConfig:
     # Ankle strategy between the IK and the servo (physics robot; beyond the paper).
     stabilizer: TorsoStabilizerConfig = dc.field(default_factory=TorsoStabilizerConfig)
     controller: WalkingControllerConfig = dc.field(default_factory=WalkingControllerConfig)
+    # The measured COM in the controller's laws, the integrator keeping the IK's (ours; physics
+    # robot; off by default and in the paper preset).
+    balance: BalanceFeedbackConfig = dc.field(default_factory=BalanceFeedbackConfig)
     # Reach and rate limits on the command, with the reason logged (ours; the paper preset
     # leaves it out).
     command_limits: CommandLimiterConfig = dc.field(default_factory=CommandLimiterConfig)
@@ -88,8 +92,11 @@ class WalkingConfig:
         ):
             if value not in allowed:
                 raise ScenarioError(f"walking.{name}={value!r} is not one of {allowed}")
+        if self.balance.enabled and self.actual_com != "ik":
+            raise ScenarioError("walking.balance.enabled needs walking.actual_com='ik' (it adds the measured "
+                                f"COM's deviation to the IK's), not {self.actual_com!r}")
         for block in (self.integrator, self.mitigation, self.task_weights, self.ik,
-                      self.controller, self.stabilizer, self.command_limits):
+                      self.controller, self.stabilizer, self.command_limits, self.balance):
             try:
                 block.validate()
             except ValueError as e:

@@ -47,6 +47,7 @@ from drake_limit_walk.ik.solver import PrioritizedIkSolver
 from drake_limit_walk.robot.plant import MakeMightyPlant, actuated_joint_names
 from drake_limit_walk.robot_diagrams import AddDisturbances, ConnectRobotInputs, MakeIdealRobot, MakePhysicsRobot
 from drake_limit_walk.scenario import Scenario
+from drake_limit_walk.systems.balance_feedback import BalanceFeedback
 from drake_limit_walk.systems.command_limiter import CommandLimiter, reach_messages
 from drake_limit_walk.systems.command_schedule import CommandSchedule
 from drake_limit_walk.systems.prioritized_ik import PrioritizedIK
@@ -77,6 +78,7 @@ CONTROL_LOGS = {
     "support_bounds": ("walking_controller", "support_bounds"),
     "foot_targets": ("walking_controller", "desired_foot_poses"),
     "stepping_state": ("walking_controller", "stepping_state"),
+    "balance_com": ("balance_feedback", "balance_com_position"),
     "task_weights": ("task_weights", "task_weights"),
     "ik_residuals": ("prioritized_ik", "task_residuals"),
     "ik_iterations": ("prioritized_ik", "ik_iterations"),
@@ -96,6 +98,8 @@ LOOP_PORTS = {
         ("walking_command", "actual_com_position", "actual_com_velocity", "sole_corner_positions",
          "sole_corner_contact"),
         ("zmp", "vertical_force", "foot_contact_weights", "desired_foot_poses", "desired_torso_rpy")),
+    "balance_feedback": (("achieved_com_position", "achieved_com_velocity", "measured_com_position",
+                          "measured_com_velocity"), ("balance_com_position", "balance_com_velocity")),
     "reference_com_integrator": (("zmp", "vertical_force", "actual_com_position", "actual_com_velocity"),
                                  ("desired_com_position",)),
     "velocity_mitigation": (("desired_com_position", "actual_com_position"), ("mitigated_com_position",)),
@@ -183,6 +187,8 @@ def _AddControlBlocks(builder: DiagramBuilder, scenario: Scenario, kin_plant: Mu
     add("walking_controller", lambda: WalkingController(
         kin_plant, w.controller, mass=mass, period=dt, initial_foot_poses=feet0, offset=0.0,
         gravity=w.gravity))
+    if w.balance.enabled and w.robot == "physics":
+        add("balance_feedback", lambda: BalanceFeedback(w.balance, period=dt, offset=0.0))
     add("reference_com_integrator", lambda: ReferenceComIntegrator(
         w.integrator, mass=mass, period=dt, initial_com=com0, offset=0.0, gravity=w.gravity))
     add("velocity_mitigation", lambda: VelocityMitigation(
@@ -220,9 +226,18 @@ def _ConnectControlLoop(builder: DiagramBuilder, scenario: Scenario, robot: Diag
         c(command, s("command_limiter").GetInputPort("walking_command"))
         command = s("command_limiter").GetOutputPort("limited_command")
     c(command, controller.GetInputPort("walking_command"))
-    for block in (controller, integrator):
-        c(actual_p, block.GetInputPort("actual_com_position"))
-        c(actual_v, block.GetInputPort("actual_com_velocity"))
+    c(actual_p, integrator.GetInputPort("actual_com_position"))
+    c(actual_v, integrator.GetInputPort("actual_com_velocity"))
+    balance_p, balance_v = actual_p, actual_v
+    if builder.HasSubsystemNamed("balance_feedback"):  # the laws see the robot (ours)
+        balance = s("balance_feedback")
+        for name, port in (("achieved_com_position", actual_p), ("achieved_com_velocity", actual_v)):
+            c(port, balance.GetInputPort(name))
+        for name in ("measured_com_position", "measured_com_velocity"):
+            c(robot.GetOutputPort(name), balance.GetInputPort(name))
+        balance_p, balance_v = (balance.GetOutputPort(f"balance_com_{k}") for k in ("position", "velocity"))
+    c(balance_p, controller.GetInputPort("actual_com_position"))
+    c(balance_v, controller.GetInputPort("actual_com_velocity"))
     for name in ("sole_corner_positions", "sole_corner_contact"):
         c(robot.GetOutputPort(name), controller.GetInputPort(name))
     for name in ("zmp", "vertical_force"):
@@ -261,6 +276,8 @@ def _LoggedPorts(builder: DiagramBuilder, scenario: Scenario, robot: Diagram) ->
     ports = {k: robot.GetOutputPort(v) for k, v in ROBOT_LOGS.items() if robot.HasOutputPort(v)}
     ports["corner_contact"] = robot.GetOutputPort("sole_corner_contact")
     for key, (system, port) in CONTROL_LOGS.items():
+        if not builder.HasSubsystemNamed(system):  # (a block the scenario leaves out)
+            continue
         block = builder.GetSubsystemByName(system)
         if block.HasOutputPort(port):  # (a caller's block may not have our extra outputs)
             ports[key] = block.GetOutputPort(port)

@@ -1,0 +1,81 @@
+"""The measured COM in the walking controller's laws (ours, `walking.balance`): the law without
+a diagram, the block on fixed inputs, and the designed ZMP and the landing target responding to
+a measured COM offset."""
+
+import numpy as np
+import pytest
+from pydrake.systems.analysis import Simulator
+
+from drake_limit_walk.experiments.scenario import ScenarioError, load_scenario
+from drake_limit_walk.systems.balance_feedback import BalanceFeedback
+from drake_limit_walk.walking import SoleGeometry, Stepping, WalkingControllerConfig, design, initial_state
+from drake_limit_walk.walking.balance import BalanceFeedbackConfig, balance_com, next_slow_deviation
+
+P_IK, V_IK = np.array([0.01, 0.0, 0.29]), np.array([0.1, 0.0, 0.0])
+
+
+def test_the_law_passes_a_fast_deviation_and_removes_a_slow_one():
+    cfg = BalanceFeedbackConfig(enabled=True, position_gain=1.0, velocity_gain=0.5)
+    offset = np.array([0.004, -0.002, -0.003])  # the servo's static error: slow, already tracked
+    p, v = balance_com(cfg, offset, P_IK, V_IK, P_IK + offset, V_IK + [0.2, 0.0, 0.1])
+    np.testing.assert_allclose(p, P_IK, atol=1e-15)  # the slow part is gone
+    np.testing.assert_allclose(v, V_IK + [0.1, 0.0, 0.0], atol=1e-15)  # half the velocity deviation, not z
+    push = np.array([0.005, 0.0, 0.0])  # a push: all fast
+    p, _ = balance_com(cfg, offset, P_IK, V_IK, P_IK + offset + push, V_IK)
+    np.testing.assert_allclose(p, P_IK + push, atol=1e-15)
+    # The slow part follows a constant deviation first order: after n ticks, 1 - (1 - dt/tau)^n of it.
+    d_slow = np.zeros(3)
+    for _ in range(100):
+        d_slow = next_slow_deviation(d_slow, push, 0.005, 0.5)
+    np.testing.assert_allclose(d_slow, push * (1 - (1 - 0.01) ** 100), rtol=1e-12)
+
+
+def test_the_block_starts_on_the_ik_com_and_shows_a_push_at_once():
+    """Fixed inputs: at initialization the measured offset is taken as the slow part (the output
+    is the IK's COM); a 5 mm step of the measured COM shows in full at once and decays with tau
+    (after tau, 101 updates: 0.99^101 = 0.362 of it, the discrete first order)."""
+    dut = BalanceFeedback(BalanceFeedbackConfig(enabled=True), period=0.005)
+    context = dut.CreateDefaultContext()
+    static = np.array([0.003, 0.001, -0.002])
+    for name, value in (("achieved_com_position", P_IK), ("achieved_com_velocity", V_IK),
+                        ("measured_com_position", P_IK + static), ("measured_com_velocity", V_IK)):
+        dut.GetInputPort(name).FixValue(context, value)
+    simulator = Simulator(dut, context)
+    simulator.Initialize()
+    np.testing.assert_allclose(dut.GetOutputPort("balance_com_position").Eval(context), P_IK, atol=1e-15)
+    dut.GetInputPort("measured_com_position").FixValue(context, P_IK + static + [0.005, 0.0, 0.0])
+    np.testing.assert_allclose(dut.GetOutputPort("balance_com_position").Eval(context), P_IK + [0.005, 0, 0],
+                               atol=1e-15)
+    simulator.AdvanceTo(0.5 + 1e-9)  # 101 updates after the step: t = 0, 0.005, ..., 0.5
+    shown = dut.GetOutputPort("balance_com_position").Eval(context)[0] - P_IK[0]
+    assert shown == pytest.approx(0.005 * 0.99 ** 101, rel=1e-9)
+
+
+def test_the_designed_zmp_and_the_landing_target_respond_to_a_measured_offset():
+    """Standing over c, a 1 cm forward offset of the COM the laws read moves the designed ZMP by
+    (1 + q1 q2) x 1 cm = 2 cm (eq. 4, standing gains 1); swinging, a 0.1 m/s forward velocity
+    moves the capture point, so the landing target, by v (t_rem + 1 / zeta)."""
+    offsets = np.array([[0.06, 0.038, 0.0], [0.06, -0.038, 0.0], [-0.04, 0.038, 0.0], [-0.04, -0.038, 0.0]])
+    soles = SoleGeometry.from_corner_offsets([offsets, offsets])
+    feet = np.array([[0.0, 0.042, 0.0, 0.0, 0.0, 0.0], [0.0, -0.042, 0.0, 0.0, 0.0, 0.0]])
+    corners = np.vstack([offsets + [f[0], f[1], 0.0] for f in feet])
+    cfg = WalkingControllerConfig()
+    x = initial_state(feet, soles)
+    p0 = np.array([x.c_x, 0.0, 0.27])
+    command = np.array([0.0, 0.0, 0.0, 0.27])
+    base = design(cfg, 5.5, 9.81, x[:], command, p0, np.zeros(3), corners, np.ones(8, bool))
+    moved = design(cfg, 5.5, 9.81, x[:], command, p0 + [0.01, 0, 0], np.zeros(3), corners, np.ones(8, bool))
+    assert moved.designed_zmp[0] - base.designed_zmp[0] == pytest.approx(0.02, abs=1e-12)
+    stepping = Stepping(cfg, 0.005, soles)
+    x.support, x.swing = 1.0, 1.0
+    args = (np.array([0.01, 0.0]), np.zeros(2), np.array([0.01, 0.0]), 5.0, 0.2, 0.0, 0.0, np.eye(2), 1.0)
+    still = stepping.landing_target(x, 1, *args)
+    pushed = stepping.landing_target(x, 1, args[0], np.array([0.1, 0.0]), *args[2:])
+    assert pushed[0] - still[0] == pytest.approx(0.1 * (0.2 + 1 / 5.0), abs=1e-12)
+
+
+def test_balance_needs_the_ik_com_as_the_actual_one():
+    with pytest.raises(ScenarioError, match=r"walking.balance.enabled needs walking.actual_com='ik'"):
+        load_scenario("walk_forward", ["walking.balance.enabled=true", "walking.actual_com=measured"])
+    with pytest.raises(ScenarioError, match=r"balance.time_constant=0.0 must be a positive time"):
+        load_scenario("walk_forward", ["walking.balance.time_constant=0"])
