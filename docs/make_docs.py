@@ -38,6 +38,8 @@ table; the page's per-cell tables in docs/data are rewritten from it too):
   mitigation form, behind each integrator; rewrites data/abrupt_*.md and their cells in data/abrupt_*.csv;
 - ``feet_stress_runs`` (docs/feet_stress.md): the outcome and worst landing tilt per feet task;
   rewrites data/feet_stress.md (its sweep run with ``--keep-runs`` for the touchdown logs).
+- ``balance_pushes`` (docs/balance.md): the pushes at refz 0.30 with and without the balance
+  feedback (two sweeps imported together);
 - ``pushes``, ``pushes_limit`` (docs/sweeps.md): the largest recovered push per phase, method and
   direction; ``directions``, ``directions_turn``, ``crouched`` (docs/sweeps.md) and their earlier
   runs (docs/history.md): the command grids. Their import copies the sweep's maps to
@@ -396,6 +398,15 @@ def pushes_table(table: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
+def balance_pushes_table(table: pd.DataFrame) -> str:
+    """`pushes_table` with the setting as the method: the IK's COM in the laws (the default) or
+    the balance feedback (ours, `walking.balance`, its gains)."""
+    table = table.copy()
+    on = table.get("walking.balance.enabled", pd.Series(False, index=table.index)).fillna(False).astype(bool)
+    table["method"] = ["balance feedback" if x else "IK COM (default)" for x in on]
+    return pushes_table(table)
+
+
 def claims_table(claims: dict) -> str:
     from drake_limit_walk.experiments.figures import claims_rows_markdown
 
@@ -437,6 +448,7 @@ TABLES = {
     "feet_stress_runs": ("feet_stress.md", feet_stress_table),
     "pushes": ("sweeps.md", pushes_table),
     "pushes_limit": ("sweeps.md", pushes_table),
+    "balance_pushes": ("balance.md", balance_pushes_table),
     "directions": ("sweeps.md", direction_grid(VY, "sideward_tracking_ratio", "vy")),
     "directions_turn": ("sweeps.md", direction_grid(YAW, "yaw_tracking_ratio", "yaw rate")),
     "crouched": ("sweeps.md", direction_grid(YAW, "yaw_tracking_ratio", "yaw rate")),
