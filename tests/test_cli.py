@@ -31,6 +31,8 @@ def test_list(capsys):
         (["run", "missing.yaml"], "scenario file 'missing.yaml' does not exist"),
         (["run", "stand", "--out", "/proc/forbidden"], "--out '/proc/forbidden': cannot write"),
         (["frobnicate"], "invalid choice: 'frobnicate'"),
+        (["run", "stand", "--set", "disturbances=[{impulse: -1}]"], "disturbances[0].impulse=-1.0 must be >= 0 [N s]"),
+        (["run", "stand", "--set", "disturbances=[{impulse: 1, magnitude: 5}]"], "give impulse=1.0"),
     ],
 )
 def test_bad_input_exits_2_with_one_line(argv, message, capsys):

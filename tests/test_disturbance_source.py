@@ -41,6 +41,11 @@ def test_pushes_act_in_their_window_in_their_frame_and_add_up(kin):
     np.testing.assert_allclose(applied[1].p_BoBq_B, [0.01, 0.0, 0.0])
 
 
+def test_a_push_by_impulse_is_its_force_over_its_duration():
+    push = Disturbance(duration=0.08, impulse=0.8, direction_deg=180.0)
+    np.testing.assert_allclose(push.force_in_frame(), [-10.0, 0.0, 0.0], atol=1e-12)
+
+
 def test_bad_disturbances_are_named_at_load():
     for value, words in (
         ("[{start: 1, duration: 0, magnitude: 5}]", "duration=0"),
@@ -48,6 +53,8 @@ def test_bad_disturbances_are_named_at_load():
         ("[{magnitude: 5, force: [1, 0, 0]}]", "not both"),
         ("[{force: [1, 0]}]", "3 finite numbers"),
         ("[{frame: body}]", "frame='body'"),
+        ("[{impulse: -0.5}]", "impulse=-0.5 must be >= 0"),
+        ("[{impulse: 0.5, magnitude: 5}]", "not two of them"),
     ):
         with pytest.raises(ScenarioError, match=words.replace("[", r"\[")):
             load_scenario("walk_forward", [f"disturbances={value}"])
@@ -73,3 +80,18 @@ def test_a_downward_push_on_the_standing_robot_loads_the_soles_by_its_force():
     assert r.metrics["push_peak_force_n"] == pytest.approx(20.0)
     assert r.metrics["push_impulse_ns"] == pytest.approx(6.0, rel=0.02)
     assert r.metrics["fell"] is False
+
+
+@pytest.mark.physics
+def test_a_push_by_impulse_on_the_standing_robot_reports_its_impulse_and_effect():
+    """0.3 N s forward on the standing robot's torso over 0.1 s: the logged push is 3 N for 0.1 s
+    (the impulse to 1e-9), and the measured COM's velocity change over it is positive but far
+    below a free body's impulse / m = 0.054 m/s, because the soles' friction holds the feet
+    (measured 0.0018 m/s)."""
+    scenario = load_scenario("stand", ["duration=2.0", "record.replay=false",
+                                       "disturbances=[{start: 1.0, duration: 0.1, impulse: 0.3}]"])
+    m = run_scenario(scenario, progress=False).metrics
+    assert m["push_impulse_ns"] == pytest.approx(0.3, rel=1e-9)
+    assert m["push_peak_force_n"] == pytest.approx(3.0, rel=1e-9)
+    assert 0.0 < m["push_velocity_change_mps"] < 0.3 / 5.53
+    assert m["fell"] is False

@@ -87,6 +87,7 @@ METRIC_KEYS = (
     "push_start_s",
     "push_peak_force_n",
     "push_impulse_ns",
+    "push_velocity_change_mps",
     "push_phase",
     "push_max_tilt_deg",
     "push_recovery_time_s",
@@ -295,6 +296,11 @@ def push_metrics(logs: dict[str, np.ndarray], tilt: np.ndarray, fell: bool) -> d
         "push_start_s": float(t[k_start]),
         "push_peak_force_n": float(force.max()),
         "push_impulse_ns": float(np.sum(force * dt)),
+        # The measured COM's horizontal velocity change over the push [m/s] (the push's effect:
+        # impulse / mass for a free body; the contact forces and the controller act too).
+        "push_velocity_change_mps": float(np.linalg.norm(
+            logs["com_velocity"][min(k_end + 1, len(t) - 1), :2] - logs["com_velocity"][k_start, :2]))
+        if "com_velocity" in logs else None,
         "push_phase": float(steps[k_start, SteppingOutput.phase]) if steps is not None else None,
         "push_max_tilt_deg": float(np.rad2deg(tilt[k_start:].max())),
         "push_recovery_time_s": float(t[k_rec] - t[k_start]) if recovered else None,

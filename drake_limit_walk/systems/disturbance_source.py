@@ -46,16 +46,21 @@ class Disturbance:
     # frame, i.e. a push from behind; 90 = +y: to the left).
     magnitude: float = 0.0
     direction_deg: float = 0.0
+    # Or the horizontal push by its impulse [N s] (ours): the force impulse / duration towards
+    # `direction_deg` (give `impulse` or `magnitude`, not both).
+    impulse: float = 0.0
     # "world" | "heading" (x forward, y left, z up, turned by the torso's yaw).
     frame: str = "heading"
     # Point of application in the body's frame [m].
     point: list[float] = dc.field(default_factory=lambda: [0.0, 0.0, 0.0])
 
     def force_in_frame(self) -> np.ndarray:
-        """The force [N] in `frame`: `force`, or `magnitude` towards `direction_deg`."""
-        if self.magnitude:
+        """The force [N] in `frame`: `force`, or `magnitude` (or `impulse` / `duration`) towards
+        `direction_deg`."""
+        magnitude = self.impulse / self.duration if self.impulse else self.magnitude
+        if magnitude:
             a = np.deg2rad(self.direction_deg)
-            return self.magnitude * np.array([np.cos(a), np.sin(a), 0.0])
+            return magnitude * np.array([np.cos(a), np.sin(a), 0.0])
         return np.asarray(self.force, dtype=float)
 
     def validate(self, where: str = "disturbances[0]") -> None:
@@ -70,10 +75,16 @@ class Disturbance:
             value = getattr(self, name)
             if len(value) != 3 or not np.all(np.isfinite(value)):
                 raise ValueError(f"{where}.{name}={value!r} must be 3 finite numbers [x, y, z]")
-        for name in ("magnitude", "direction_deg"):
+        for name in ("magnitude", "direction_deg", "impulse"):
             value = getattr(self, name)
             if not isinstance(value, (int, float)) or not np.isfinite(value):
                 raise ValueError(f"{where}.{name}={value!r} must be a finite number")
+        if self.impulse < 0:
+            raise ValueError(f"{where}.impulse={self.impulse!r} must be >= 0 [N s]; turn "
+                             "direction_deg by 180 for the opposite push")
+        if self.impulse and (self.magnitude or np.any(np.asarray(self.force) != 0)):
+            raise ValueError(f"{where}: give impulse={self.impulse!r} (with direction_deg and duration) or "
+                             "magnitude or force, not two of them")
         if self.magnitude < 0:
             raise ValueError(f"{where}.magnitude={self.magnitude!r} must be >= 0 [N]; turn "
                              "direction_deg by 180 for the opposite push")
