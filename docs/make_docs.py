@@ -39,7 +39,7 @@ table; the page's per-cell tables in docs/data are rewritten from it too):
 - ``feet_stress_runs`` (docs/feet_stress.md): the outcome and worst landing tilt per feet task;
   rewrites data/feet_stress.md (its sweep run with ``--keep-runs`` for the touchdown logs).
 - ``balance_pushes`` (docs/balance.md): the pushes at refz 0.30 with and without the balance
-  feedback (two sweeps imported together);
+  feedback (two sweeps imported together); ``pushes_standing`` (docs/balance.md): standing pushes;
 - ``pushes``, ``pushes_limit`` (docs/sweeps.md): the largest recovered push per phase, method and
   direction; ``directions``, ``directions_turn``, ``crouched`` (docs/sweeps.md) and their earlier
   runs (docs/history.md): the command grids. Their import copies the sweep's maps to
@@ -398,6 +398,30 @@ def pushes_table(table: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
+def pushes_standing_table(table: pd.DataFrame) -> str:
+    """Standing pushes: the largest impulse [N s] below which every impulse of the grid was
+    recovered, per refz x setting (the balance feedback off / on) x direction; ``–`` none."""
+    refz, impulse, enabled = "walking.schedule[0].refz", "disturbances[0].impulse", "walking.balance.enabled"
+    directions = sorted(table[PUSH_DIRECTION].unique())
+    names = {0: "forward", 90: "left", 180: "backward", 270: "right"}
+    head = ["refz [m]", "the laws read"] + [f"{d:g}° ({names.get(int(d), '')})" for d in directions]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for z in sorted(table[refz].unique(), reverse=True):
+        for on in (False, True):
+            cells = []
+            for d in directions:
+                runs = table[(table[refz] == z) & (table[enabled] == on) & (table[PUSH_DIRECTION] == d)]
+                largest = None
+                for r in runs.sort_values(impulse).to_dict("records"):
+                    if not (r["status"] == "ok" and r["push_recovered"] == 1):
+                        break
+                    largest = r[impulse]
+                cells.append("–" if largest is None else f"{largest:g}")
+            setting = "balance feedback" if on else "the IK COM (default)"
+            lines.append(f"| {z:.2f} | {setting} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
 def balance_pushes_table(table: pd.DataFrame) -> str:
     """`pushes_table` with the setting as the method: the IK's COM in the laws (the default) or
     the balance feedback (ours, `walking.balance`, its gains)."""
@@ -449,6 +473,7 @@ TABLES = {
     "pushes": ("sweeps.md", pushes_table),
     "pushes_limit": ("sweeps.md", pushes_table),
     "balance_pushes": ("balance.md", balance_pushes_table),
+    "pushes_standing": ("balance.md", pushes_standing_table),
     "directions": ("sweeps.md", direction_grid(VY, "sideward_tracking_ratio", "vy")),
     "directions_turn": ("sweeps.md", direction_grid(YAW, "yaw_tracking_ratio", "yaw rate")),
     "crouched": ("sweeps.md", direction_grid(YAW, "yaw_tracking_ratio", "yaw rate")),
