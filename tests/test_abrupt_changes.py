@@ -34,20 +34,33 @@ def test_a_jumping_foot_target_is_met_by_the_kinematic_robot_and_logged_at_each_
     assert m["touchdown_highest_corner_max_m"] == pytest.approx(max(r["highest_corner_m"] for r in rows))
 
 
+STEP = ["walking.command_limits.max_height_rate=0"]  # the jump as a step (docs/abrupt_changes.md)
+
+
 def test_a_deep_height_jump_topples_the_physics_robot_a_shallow_one_does_not():
-    """Physics, proposed defaults (docs/abrupt_changes.md): refz 0.30 -> 0.20 m at 2 s makes the
-    standing robot fall within 1.5 s of the jump (measured 2.83-2.86 s with every mitigation form)
-    although the reference never leaves it (gap < 1 cm: measured 5.6 mm): the fall is the ZMP
-    saturating during the crouch, not a wind-up. 0.30 -> 0.25 m stands the full 8 s with the gap
-    under 1 mm (measured 0.1 mm; here the first 4.5 s: down at 2 s, up at 4 s)."""
-    deep = run_scenario(load_scenario("stand_height_jumps", ["stop_on_fall=true", "record.replay=false"]),
+    """Physics, proposed defaults but the jump as a step (docs/abrupt_changes.md): refz 0.30 ->
+    0.20 m at 2 s makes the standing robot fall within 1.5 s of the jump (measured 2.68 s) although
+    the reference never leaves it (gap < 1 cm: measured 7.5 mm): the fall is the ZMP saturating
+    during the crouch, not a wind-up. 0.30 -> 0.25 m stands with the gap under 1 mm (measured
+    0.1 mm; here the first 4.5 s: down at 2 s, up at 4 s)."""
+    deep = run_scenario(load_scenario("stand_height_jumps", ["stop_on_fall=true", "record.replay=false", *STEP]),
                         progress=False).metrics
     assert deep["fell"] and 2.0 < deep["fall_time_s"] < 3.5, deep["fall_time_s"]
     assert deep["max_com_gap_m"] < 0.01
     shallow = run_scenario(load_scenario("stand_height_jumps", [
         "walking.schedule[1].refz=0.25", "walking.schedule[3].refz=0.25", "duration=4.5",
-        "record.replay=false"]), progress=False).metrics
+        "record.replay=false", *STEP]), progress=False).metrics
     assert not shallow["fell"] and shallow["max_com_gap_m"] < 1e-3
+
+
+def test_the_command_limiter_s_refz_ramp_takes_the_deep_jump_standing():
+    """The same deep jump with the package's default ramp (refz at <= 0.05 m/s, ours): no fall,
+    the designed ZMP never outside S, and the COM reaches the crouch (below 0.23 m: measured
+    0.222 m, the legs' lowest while standing on flat soles is 0.204 m), first 4.5 s."""
+    m = run_scenario(load_scenario("stand_height_jumps", ["stop_on_fall=true", "record.replay=false",
+                                                          "duration=4.5"]), progress=False).metrics
+    assert not m["fell"] and m["zmp_outside_support_fraction"] == 0.0
+    assert m["com_height_min_m"] < 0.23 and m["max_com_gap_m"] < 1e-3
 
 
 # The floor tests change the plan from 1 s and run 5 s (the built-ins: from 3 s, 8 s; the

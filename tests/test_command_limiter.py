@@ -106,3 +106,29 @@ def test_in_the_walking_diagram_and_left_out_by_the_paper_preset():
     assert built.diagram.HasSubsystemNamed("command_limiter")
     paper = MakeWalkingDiagram(load_scenario("walk_forward", ["preset=paper"]), log=False)
     assert not paper.diagram.HasSubsystemNamed("command_limiter")
+
+
+def test_refz_ramps_at_its_rate_and_starts_as_asked():
+    """max_height_rate 0.05 m/s at a 5 ms tick: refz moves 0.25 mm a tick towards the asked one;
+    the first asked refz is taken at initialization (no ramp from 0), and 0 passes refz as is."""
+    from pydrake.systems.analysis import Simulator
+
+    from drake_limit_walk.systems.command_limiter import CommandLimiter, CommandLimiterConfig
+
+    dut = CommandLimiter(CommandLimiterConfig(max_height_rate=0.05), period=0.005)
+    context = dut.CreateDefaultContext()
+    dut.GetInputPort("walking_command").FixValue(context, [0.0, 0.0, 0.0, 0.30])
+    simulator = Simulator(dut, context)
+    simulator.Initialize()
+    assert dut.GetOutputPort("limited_command").Eval(context)[3] == pytest.approx(0.30, abs=1e-15)
+    dut.GetInputPort("walking_command").FixValue(context, [0.0, 0.0, 0.0, 0.20])
+    simulator.AdvanceTo(0.5 - 1e-9)  # 100 updates after the change (t = 0 .. 0.495) ...
+    # ... and the output is one step ahead of the state (the step it will store next): 101 steps.
+    assert dut.GetOutputPort("limited_command").Eval(context)[3] == pytest.approx(0.30 - 101 * 0.05 * 0.005,
+                                                                                 abs=1e-12)
+    simulator.AdvanceTo(3.0)
+    assert dut.GetOutputPort("limited_command").Eval(context)[3] == pytest.approx(0.20, abs=1e-12)
+    off = CommandLimiter(CommandLimiterConfig(max_height_rate=0.0), period=0.005)
+    ctx = off.CreateDefaultContext()
+    off.GetInputPort("walking_command").FixValue(ctx, [0.0, 0.0, 0.0, 0.20])
+    assert off.GetOutputPort("limited_command").Eval(ctx)[3] == 0.20

@@ -5,6 +5,8 @@ name: abrupt_heights
 description: "refz jumps 0.30 <-> low every 2 s, standing and walking: mitigation x integrator x setting"
 set:
 - stop_on_fall=true
+# The jumps as steps: without the command limiter's refz ramp (measured before it existed).
+- walking.command_limits.max_height_rate=0
 axes:
   scenario: [stand_height_jumps, walk_height_jumps]
   low_refz:

@@ -59,6 +59,11 @@ class CommandLimiterConfig:
     max_forward_acceleration: float = 0.1
     max_sideward_acceleration: float = 0.3
     max_yaw_acceleration: float = 0.5
+    # Fastest change of refz [m/s] (ours; 0: off, refz passes as asked). Measured (physics):
+    # refz jumping 0.30 <-> 0.20 every 2 s, standing and walking at 0.1 m/s, falls at 2.68 s and
+    # 6.66 s as a step; ramped at 0.05 or 0.1 m/s both walk the 8 s with the ZMP in S and the
+    # COM down to 0.217-0.222 m (0.02 m/s never reaches the crouch within the 2 s segments).
+    max_height_rate: float = 0.05
 
     def validate(self) -> None:
         for f in dc.fields(self):
@@ -67,6 +72,11 @@ class CommandLimiterConfig:
                     raise ValueError(f"command_limits.enabled={self.enabled!r} must be true or false")
                 continue
             value = getattr(self, f.name)
+            if f.name == "max_height_rate":
+                if not isinstance(value, (int, float)) or not np.isfinite(value) or value < 0:
+                    raise ValueError(f"command_limits.max_height_rate={value!r} must be a number >= 0 [m/s] "
+                                     "(0: off)")
+                continue
             if not isinstance(value, (int, float)) or not np.isfinite(value) or value <= 0:
                 raise ValueError(f"command_limits.{f.name}={value!r} must be a positive number")
 
@@ -141,7 +151,8 @@ class CommandLimiter(LeafSystem):
     Input ports:
         walking_command: [vx, vy, yaw_rate, refz] as asked [m/s, m/s, rad/s, m].
     Output ports:
-        limited_command: [vx, vy, yaw_rate, refz] the controller follows (refz unchanged).
+        limited_command: [vx, vy, yaw_rate, refz] the controller follows (refz rate-limited at
+            ``max_height_rate`` when it is > 0, else as asked).
         limit_reason: per velocity axis 0 (as asked), 1 (clipped at the reach), 2 (ramping).
     """
 
@@ -152,9 +163,11 @@ class CommandLimiter(LeafSystem):
         if not period > 0:
             raise ValueError(f"command limiter period={period!r} must be positive")
         self._reach, self._step = self.config.reach(), self.config.rates() * period
+        self._height_step = self.config.max_height_rate * period
         self._asked = self.DeclareVectorInputPort("walking_command", 4)
-        self._state = self.DeclareDiscreteState(3)  # the applied velocities of the last tick
+        self._state = self.DeclareDiscreteState(4)  # the applied [vx, vy, yaw_rate, refz] of the last tick
         self.DeclarePeriodicDiscreteUpdateEvent(period, offset, self._update)
+        self.DeclareInitializationDiscreteUpdateEvent(self._initialize)
         # [applied vx, vy, yaw_rate, refz, reason x 3], computed once per input or state change
         # (the two outputs and the update read it).
         self._limited = self.DeclareCacheEntry(
@@ -171,9 +184,16 @@ class CommandLimiter(LeafSystem):
         if not np.all(np.isfinite(asked)):
             raise ValueError(f"walking_command={asked.tolist()} must be finite")
         previous = context.get_discrete_state(self._state).value()
-        applied, reason = limit(asked[:3], previous, self._reach, self._step,
+        applied, reason = limit(asked[:3], previous[:3], self._reach, self._step,
                                 self.config.turn_yaw_rate)
-        value.set_value(np.concatenate([applied, asked[3:], reason]))
+        refz = asked[3]
+        if self._height_step > 0:
+            refz = previous[3] + min(max(refz - previous[3], -self._height_step), self._height_step)
+        value.set_value(np.concatenate([applied, [refz], reason]))
+
+    def _initialize(self, context: Context, discrete_state: DiscreteValues) -> None:
+        # The first refz is taken as asked (the ramp acts on its changes).
+        discrete_state.set_value(self._state, np.concatenate([np.zeros(3), self._asked.Eval(context)[3:]]))
 
     def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
-        discrete_state.set_value(self._state, self._limited.Eval(context)[:3])
+        discrete_state.set_value(self._state, self._limited.Eval(context)[:4])
