@@ -370,6 +370,17 @@ def direction_grid(y_axis: str, second: str, label: str):
 PUSH_START, PUSH_DIRECTION, PUSH_MAGNITUDE = (f"disturbances[0].{k}" for k in ("start", "direction_deg", "magnitude"))
 
 
+def _largest_recovered(runs: pd.DataFrame, size: str) -> str:
+    """The largest ``size`` (a push's magnitude or impulse) below which every run of ``runs`` was
+    recovered too (``push_recovered``), as a cell; ``–`` when the smallest was not."""
+    largest = None
+    for r in runs.sort_values(size).to_dict("records"):
+        if not (r["status"] == "ok" and r["push_recovered"] == 1):
+            break
+        largest = r[size]
+    return "–" if largest is None else f"{largest:g}"
+
+
 def pushes_table(table: pd.DataFrame) -> str:
     """Largest recovered push [N] per start x method x direction: the largest magnitude below which
     every magnitude of the grid was recovered too (``push_recovered``); ``–`` none."""
@@ -380,16 +391,8 @@ def pushes_table(table: pd.DataFrame) -> str:
     methods = sorted(table["method"].unique(), key=lambda m: (m != "proposed", m))
     for start in sorted(table[PUSH_START].unique()):
         for i, method in enumerate(methods):
-            cells = []
-            for d in directions:
-                runs = table[(table[PUSH_START] == start) & (table["method"] == method)
-                             & (table[PUSH_DIRECTION] == d)].sort_values(PUSH_MAGNITUDE)
-                largest = None
-                for r in runs.to_dict("records"):
-                    if not (r["status"] == "ok" and r["push_recovered"] == 1):
-                        break
-                    largest = r[PUSH_MAGNITUDE]
-                cells.append("–" if largest is None else f"{largest:g}")
+            cells = [_largest_recovered(table[(table[PUSH_START] == start) & (table["method"] == method)
+                                              & (table[PUSH_DIRECTION] == d)], PUSH_MAGNITUDE) for d in directions]
             lines.append(f"| {f'{start:.1f} s' if i == 0 else ''} | {method} | " + " | ".join(cells) + " |")
     recovered = table.groupby("method")["push_recovered"].apply(lambda c: int(c.eq(1).sum()))
     lines.append("")
@@ -408,15 +411,8 @@ def pushes_standing_table(table: pd.DataFrame) -> str:
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for z in sorted(table[refz].unique(), reverse=True):
         for on in (False, True):
-            cells = []
-            for d in directions:
-                runs = table[(table[refz] == z) & (table[enabled] == on) & (table[PUSH_DIRECTION] == d)]
-                largest = None
-                for r in runs.sort_values(impulse).to_dict("records"):
-                    if not (r["status"] == "ok" and r["push_recovered"] == 1):
-                        break
-                    largest = r[impulse]
-                cells.append("–" if largest is None else f"{largest:g}")
+            cells = [_largest_recovered(table[(table[refz] == z) & (table[enabled] == on)
+                                              & (table[PUSH_DIRECTION] == d)], impulse) for d in directions]
             setting = "balance feedback" if on else "the IK COM (default)"
             lines.append(f"| {z:.2f} | {setting} | " + " | ".join(cells) + " |")
     return "\n".join(lines)

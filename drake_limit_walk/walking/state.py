@@ -124,7 +124,9 @@ class SteppingOutput(enum.IntEnum):
     walking = 7  # 1 while walking
 
 
+_OUTPUT_FIELDS = np.array([FIELDS.index(f.name) for f in SteppingOutput])
+
+
 def stepping_vector(x) -> np.ndarray:
-    """The ``stepping_state`` output (`SteppingOutput` layout) of the state array x."""
-    x = SteppingState(x)
-    return np.array([getattr(x, f.name) for f in SteppingOutput])
+    """The ``stepping_state`` output (`SteppingOutput` layout) of the state array x (a copy)."""
+    return np.asarray(x)[_OUTPUT_FIELDS]
