@@ -4,6 +4,9 @@ import dataclasses as dc
 
 import numpy as np
 
+# The support regions S the ZMP can be projected into (``support_region``).
+SUPPORT_REGIONS = ("corners", "soles")
+
 
 @dc.dataclass
 class WalkingControllerConfig:
@@ -30,6 +33,13 @@ class WalkingControllerConfig:
     # the COM still at its lowest (0.222 m). Within 1 cm of refz (e.g. 0.292 m under 0.30) the
     # law is unchanged.
     max_height_error: float = 0.01
+    # The support region S the ZMP is projected into: "corners", the convex hull of the sole
+    # corners in contact (the paper, eq. 5); "soles" (ours), of every corner of each sole that has
+    # a corner in contact, so a sole that touches on its toes or one edge (a landing on a tilted
+    # robot, a sole rolled by a push) counts whole. With "corners" a landing on the toes makes
+    # S the toe line in front of the COM and the plan drives the COM backward off it (measured:
+    # walk_forward at refz 0.30 pushed forward 8 N x 0.1 s falls backward; docs/balance.md).
+    support_region: str = "corners"
     # Lateral distance between the sole centres while walking [m] (the model's 0.084).
     foot_distance: float = 0.084
     # Swing apex height of all four corners [m].
@@ -87,7 +97,7 @@ class WalkingControllerConfig:
     def validate(self) -> None:
         for f in dc.fields(self):
             v = getattr(self, f.name)
-            if isinstance(v, bool):
+            if isinstance(v, (bool, str)):
                 continue
             if not np.isfinite(v):
                 raise ValueError(f"controller.{f.name}={v!r} must be finite")
@@ -102,5 +112,8 @@ class WalkingControllerConfig:
                      "min_swing_time", "min_double_support_time"):
             if getattr(self, name) < 0:
                 raise ValueError(f"controller.{name}={getattr(self, name)!r} must be >= 0")
+        if self.support_region not in SUPPORT_REGIONS:
+            raise ValueError(f"controller.support_region={self.support_region!r} must be one of "
+                             f"{', '.join(SUPPORT_REGIONS)}")
         if not 0 <= self.swing_foot_weight <= 1:
             raise ValueError(f"controller.swing_foot_weight={self.swing_foot_weight!r} must be in [0, 1]")

@@ -67,6 +67,14 @@ def mean_height(corners: np.ndarray, contact: np.ndarray) -> float:
     return total / len(zs)
 
 
+def support_corners(region: str, contact: np.ndarray) -> np.ndarray:
+    """The 8 flags of the corners that span S: those in contact ("corners"), or every corner of
+    each sole with a corner in contact ("soles"; corners in `corner_order`, 4 per sole)."""
+    if region == "corners":
+        return contact
+    return np.repeat(contact.reshape(2, 4).any(axis=1), 4)
+
+
 def design(cfg: WalkingControllerConfig, mass: float, gravity: float, x, command: np.ndarray,
            p: np.ndarray, v: np.ndarray, corners: np.ndarray, contact: np.ndarray) -> InputDesign:
     """The vertical force and the ZMP from the actual COM state, the ZMP projected into S.
@@ -106,8 +114,9 @@ def design(cfg: WalkingControllerConfig, mass: float, gravity: float, x, command
         y_zmp -= cfg.start_kick
     designed_H = np.array([x_zmp, y_zmp])
     designed = np.array([*(R @ designed_H), z_ground])
-    # Support region S: hull of the corners in contact; with none, of all corners.
-    pts = corners[contact, :2] if contact.any() else corners[:, :2]
+    # Support region S: hull of the corners in contact ("soles": of every corner of each sole
+    # with a corner in contact); with none, of all corners.
+    pts = corners[support_corners(cfg.support_region, contact), :2] if contact.any() else corners[:, :2]
     hull = com_zmp.convex_hull(pts)
     zmp_xy = com_zmp.project_to_polygon(designed[:2], hull)
     dx, dy = float(zmp_xy[0] - designed[0]), float(zmp_xy[1] - designed[1])
