@@ -85,6 +85,27 @@ def test_design_saturates_at_the_edge_of_s():
     np.testing.assert_allclose(d.bounds, [-0.04, 0.06, -0.08, 0.08], atol=1e-12)
 
 
+def test_a_sole_on_its_toes_is_the_toe_line_for_corners_and_the_whole_sole_for_soles():
+    """Both soles touch on their front corners only (a robot tilted forward), the COM still
+    over c (x = 0.01 m): "corners" (the paper's reading) makes S the toe line x = 0.06 m, so the
+    ZMP is projected 5 cm ahead of the COM, flagged; "soles" (ours) keeps the whole soles, so
+    the ZMP stays under the COM, unflagged (exact to round-off: a projection onto a rectangle)."""
+    x = initial_state(FEET, SOLES)
+    p = np.array([x.c_x, 0.0, 0.27])
+    toes = np.array([1, 1, 0, 0, 1, 1, 0, 0], bool)
+    command = np.array([0.0, 0.0, 0.0, 0.27])
+    on_corners = design(WalkingControllerConfig(support_region="corners"), MASS, G, x[:], command, p,
+                        np.zeros(3), corners(), toes)
+    on_soles = design(WalkingControllerConfig(support_region="soles"), MASS, G, x[:], command, p,
+                      np.zeros(3), corners(), toes)
+    assert on_corners.zmp[0] == pytest.approx(0.06, abs=1e-12) and on_corners.outside
+    np.testing.assert_allclose(on_soles.zmp[:2], p[:2], atol=1e-12)
+    assert not on_soles.outside
+    np.testing.assert_allclose(on_soles.bounds, [-0.04, 0.06, -0.08, 0.08], atol=1e-12)
+    with pytest.raises(ValueError, match="support_region='toes' must be one of corners, soles"):
+        WalkingControllerConfig(support_region="toes").validate()
+
+
 def _plan(stepping, t, x, phase_info, landing=None, command=(0.1, 0.0, 0.0, 0.3)):
     cfg = stepping.config
     p = np.array([x.c_x, x.c_y, 0.29])

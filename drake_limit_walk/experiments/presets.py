@@ -3,14 +3,14 @@ the command line (``--set preset=paper``) and as a sweep's ``method`` axis.
 
 - **paper**: the paper's simulation as closely as the text allows (docs/paper_setting.md): the
   kinematic robot (state = IK solution, the paper's "simplified dynamics environment"), S from
-  the sole corners within 1 mm of the ground, every foot corner at high priority (the swing
-  foot's too, no contact ramps), the two-level priority of [7] (feet > COM, multiplier LM: the
-  closest to RoKi's "forced" cells), bounded integrator + gap mitigation (techniques 1 and 2),
-  no weight manipulation, no COM x-y multipliers, no stabilizer, no command limiter (the schedule
-  feeds the controller as is), the vertical law without our height-error saturation, the
-  paper's g = 9.8, and of our remaining additions only those the walks need (the
-  `paper_preset_audit` sweep measured each switched off; docs/paper_setting.md lists what is
-  kept and why).
+  the sole corners within 1 mm of the ground (``support_region: corners``), every foot corner at
+  high priority (the swing foot's too, no contact ramps), the two-level priority of [7] (feet >
+  COM, multiplier LM: the closest to RoKi's "forced" cells), bounded integrator + gap mitigation
+  (techniques 1 and 2), no weight manipulation, no COM x-y multipliers, no stabilizer, no
+  command limiter (the schedule feeds the controller as is), the vertical law without our
+  height-error saturation, the paper's g = 9.8, and of our remaining additions only those the
+  walks need (the `paper_preset_audit` sweep measured each switched off; docs/paper_setting.md
+  lists what is kept and why).
 - **proposed**: bounded integrator + gap mitigation + gap-scaled COM weight, on the scenario's
   robot with the package's defaults (which include our additions: COM x-y multipliers, a swing
   foot at weight 0.3 with ramps, the torso stabilizer in physics, the command limiter).
@@ -47,6 +47,7 @@ PRESETS: dict[str, list[str]] = {
         "walking.command_limits.enabled=false",
         "walking.controller.max_height_error=0",
         "walking.controller.reanchor_time=0",
+        "walking.controller.support_region=corners",
         # The paper's g (§2: "g = 9.8m/s2").
         "walking.gravity=9.8",
         # Ours, off where the walks do without them (docs/paper_setting.md, the audit sweep).

@@ -33,13 +33,17 @@ class WalkingControllerConfig:
     # the COM still at its lowest (0.222 m). Within 1 cm of refz (e.g. 0.292 m under 0.30) the
     # law is unchanged.
     max_height_error: float = 0.01
-    # The support region S the ZMP is projected into: "corners", the convex hull of the sole
-    # corners in contact (the paper, eq. 5); "soles" (ours), of every corner of each sole that has
-    # a corner in contact, so a sole that touches on its toes or one edge (a landing on a tilted
-    # robot, a sole rolled by a push) counts whole. With "corners" a landing on the toes makes
-    # S the toe line in front of the COM and the plan drives the COM backward off it (measured:
-    # walk_forward at refz 0.30 pushed forward 8 N x 0.1 s falls backward; docs/balance.md).
-    support_region: str = "corners"
+    # The support region S the ZMP is projected into [ours: "soles"; the paper preset: "corners"]:
+    # "corners", the convex hull of the sole corners in contact (the reading of eq. 5 that the
+    # paper's section 4 supports: a tilted foot "yields an irregular support region"); "soles",
+    # of every corner of each sole that has a corner in contact, so a sole touching on its toes
+    # or one edge (a landing on a robot tilted by a push, a sole rolled onto its toes) counts
+    # whole. With "corners" such a landing makes S the toe line in front of the COM, and the plan
+    # drives the COM backward off it (measured: walk_forward at refz 0.30, 0.1 s pushes of
+    # 6-12 N, 11 of 48 recovered with "corners", 43 with "soles"; on the built-in walks the two
+    # are the same to the bit but for walk_sideward, 0.84 of the command either way;
+    # docs/balance.md).
+    support_region: str = "soles"
     # Lateral distance between the sole centres while walking [m] (the model's 0.084).
     foot_distance: float = 0.084
     # Swing apex height of all four corners [m].
