@@ -1,8 +1,10 @@
-# The balance feedback (ours, `walking.balance`): walk_forward at refz 0.30 (the limit) pushed on
-# the torso for 0.1 s, with the laws reading the IK's COM (the default) and the IK's plus the
-# measured deviation (position gain 1, velocity gain 0.3). docs/balance.md.
+# What the laws read while pushed: walk_forward at refz 0.30 (the limit) pushed on the torso for
+# 0.1 s, with the laws reading the IK's COM (the default) or the IK's plus the measured deviation
+# (the balance feedback, ours: position gain 1, velocity gain 0.3), and S from the corners in
+# contact (the paper's reading) or from the whole soles that touch (ours, the default).
+# docs/balance.md.
 name: balance_pushes
-description: "0.1 s torso pushes 6..12 N x 4 directions x 3 start times at refz 0.30, balance feedback off / on"
+description: "0.1 s torso pushes 6..12 N x 4 directions x 3 start times at refz 0.30, balance feedback off / on, S of corners / soles"
 base: walk_forward
 set:
 - duration=7.0
@@ -11,6 +13,7 @@ set:
 - "disturbances=[{start: 4.1, duration: 0.1, magnitude: 1.0, direction_deg: 0.0, frame: heading}]"
 axes:
   walking.balance.enabled: [false, true]
+  walking.controller.support_region: [corners, soles]
   disturbances[0].start: [4.0, 4.1, 4.2]
   disturbances[0].direction_deg: [0.0, 90.0, 180.0, 270.0]
   disturbances[0].magnitude: [6.0, 8.0, 10.0, 12.0]

@@ -2,7 +2,7 @@
 # direction (heading frame) x start time (gait phase), proposed vs conventional. A push counts as
 # survived when the robot did not fall and its torso settled (push_recovered), 1 s before the end.
 name: pushes
-description: "0.1 s torso pushes 2..12 N x 4 directions (heading frame) x 3 start times, refz 0.25 m, vx 0.1 m/s"
+description: "0.1 s torso pushes 2..20 N x 4 directions (heading frame) x 3 start times, refz 0.25 m, vx 0.1 m/s"
 base: walk_forward
 set:
 - duration=7.0
@@ -13,7 +13,7 @@ axes:
   method: [proposed, conventional]
   disturbances[0].start: [4.0, 4.1, 4.2]
   disturbances[0].direction_deg: [0.0, 90.0, 180.0, 270.0]
-  disturbances[0].magnitude: [2.0, 4.0, 6.0, 8.0, 10.0, 12.0]
+  disturbances[0].magnitude: [2.0, 4.0, 6.0, 8.0, 10.0, 12.0, 14.0, 16.0, 18.0, 20.0]
 timeout_s: 900
 quick:
   set: [duration=5.5]

@@ -1,7 +1,7 @@
 # Pushes at the limit: the `pushes` sweep at refz 0.30 m, beyond the COM's reach (0.2923 m
 # standing): the stance knees stretched, the bounded integrator and the mitigation acting.
 name: pushes_limit
-description: "0.1 s torso pushes 2..12 N x 4 directions x 3 start times, refz 0.30 m (beyond reach), vx 0.1 m/s"
+description: "0.1 s torso pushes 2..20 N x 4 directions x 3 start times, refz 0.30 m (beyond reach), vx 0.1 m/s"
 base: walk_forward
 set:
 - duration=7.0
@@ -12,7 +12,7 @@ axes:
   method: [proposed, conventional]
   disturbances[0].start: [4.0, 4.1, 4.2]
   disturbances[0].direction_deg: [0.0, 90.0, 180.0, 270.0]
-  disturbances[0].magnitude: [2.0, 4.0, 6.0, 8.0, 10.0, 12.0]
+  disturbances[0].magnitude: [2.0, 4.0, 6.0, 8.0, 10.0, 12.0, 14.0, 16.0, 18.0, 20.0]
 timeout_s: 900
 quick:
   set: [duration=5.5]
