@@ -37,16 +37,23 @@ def test_a_jumping_foot_target_is_met_by_the_kinematic_robot_and_logged_at_each_
 STEP = ["walking.command_limits.max_height_rate=0"]  # the jump as a step (docs/abrupt_changes.md)
 
 
-def test_a_deep_height_jump_topples_the_physics_robot_a_shallow_one_does_not():
+def test_a_deep_height_jump_topples_the_robot_with_s_of_the_corners_not_of_the_soles():
     """Physics, proposed defaults but the jump as a step (docs/abrupt_changes.md): refz 0.30 ->
-    0.20 m at 2 s makes the standing robot fall within 1.5 s of the jump (measured 2.68 s) although
-    the reference never leaves it (gap < 1 cm: measured 7.5 mm): the fall is the ZMP saturating
-    during the crouch, not a wind-up. 0.30 -> 0.25 m stands with the gap under 1 mm (measured
-    0.1 mm; here the first 4.5 s: down at 2 s, up at 4 s)."""
-    deep = run_scenario(load_scenario("stand_height_jumps", ["stop_on_fall=true", "record.replay=false", *STEP]),
-                        progress=False).metrics
+    0.20 m at 2 s. With S of the corners in contact (the paper's reading) the standing robot
+    falls within 1.5 s of the jump (measured 2.68 s) although the reference never leaves it
+    (gap < 1 cm: measured 7.5 mm): the soles roll onto their edges in the crouch, S shrinks to
+    those edges and the ZMP saturates (measured outside S on 25 % of the ticks), not a wind-up.
+    With S of the whole soles (the default) it crouches standing, the ZMP never outside S and
+    the COM below 0.23 m (measured 0.222 m), first 4.5 s. 0.30 -> 0.25 m stands with the gap
+    under 1 mm (measured 0.1 mm; down at 2 s, up at 4 s)."""
+    deep = run_scenario(load_scenario("stand_height_jumps", [
+        "stop_on_fall=true", "record.replay=false", *STEP, "walking.controller.support_region=corners"]),
+        progress=False).metrics
     assert deep["fell"] and 2.0 < deep["fall_time_s"] < 3.5, deep["fall_time_s"]
     assert deep["max_com_gap_m"] < 0.01
+    soles = run_scenario(load_scenario("stand_height_jumps", [
+        "stop_on_fall=true", "record.replay=false", *STEP, "duration=4.5"]), progress=False).metrics
+    assert not soles["fell"] and soles["zmp_outside_support_fraction"] == 0.0 and soles["com_height_min_m"] < 0.23
     shallow = run_scenario(load_scenario("stand_height_jumps", [
         "walking.schedule[1].refz=0.25", "walking.schedule[3].refz=0.25", "duration=4.5",
         "record.replay=false", *STEP]), progress=False).metrics
@@ -112,13 +119,20 @@ def test_corners_and_attitude_meet_a_5mm_target_jump_alike_on_the_kinematic_robo
     assert ratios[0] == pytest.approx(ratios[1], rel=0.01)
 
 
-def test_a_5mm_floor_error_topples_the_physics_robot_with_either_foot_task():
-    """Physics, proposed defaults: a floor 5 mm higher than planned from 1 s. Both foot tasks fall
-    after the first wrong landings (measured 2.87 s corners, 2.96 s attitude at unit row
-    weights; with the change at 3 s the sweep gives 3.96-4.54 s for every weight) and the worst
-    touchdown tilts the landing sole by more than 3 deg (measured 5.9 and 6.0 deg): neither
-    task absorbs the floor error. Bounds: 1.5-3.5 s, after the change and before 2.5 s of it."""
-    for feet in (CORNERS, ATTITUDE_UNIT_ROWS):
-        m = _feet_run(feet).metrics
-        assert m["fell"] and 1.5 < m["fall_time_s"] < 3.5, (feet, m["fall_time_s"])
-        assert m["touchdown_foot_tilt_max_deg"] > 3.0
+def test_a_5mm_floor_error_topples_the_physics_robot_only_with_the_paper_s_s_and_the_clock():
+    """Physics, proposed defaults: a floor 5 mm off the plan from 1 s, the corners foot task.
+    With S of the corners in contact and the swing ending on the clock (the paper's readings of
+    both) the higher floor topples the robot after the first wrong landings (measured 2.62 s, the
+    worst landing tilted 14.7 deg; bounds 1.5-3.5 s, after the change and before 2.5 s of it).
+    With the defaults (S of the whole soles, touchdown on contact) it walks the 5 s, higher or
+    lower, every landing within 2 deg of flat (measured 0.38 and 0.21 deg) and the forward
+    speed within 15 % of the command (measured 0.95, 0.96). Each alone is measured in
+    docs/abrupt_changes.md (the lower floor needs the touchdown detection: with the clock it
+    falls at 2.89 s)."""
+    paper = _feet_run(CORNERS, "walking.controller.support_region=corners", "walking.controller.touchdown=clock")
+    assert paper.metrics["fell"] and 1.5 < paper.metrics["fall_time_s"] < 3.5, paper.metrics["fall_time_s"]
+    assert paper.metrics["touchdown_foot_tilt_max_deg"] > 3.0
+    for h in ("-0.005", "0.005"):
+        m = _feet_run(CORNERS, f"walking.controller.landing_height={h}").metrics
+        assert not m["fell"] and m["touchdown_foot_tilt_max_deg"] < 2.0, (h, m["touchdown_foot_tilt_max_deg"])
+        assert abs(m["forward_tracking_ratio"] - 1.0) < 0.15, (h, m["forward_tracking_ratio"])

@@ -106,10 +106,11 @@ def test_a_sole_on_its_toes_is_the_toe_line_for_corners_and_the_whole_sole_for_s
         WalkingControllerConfig(support_region="toes").validate()
 
 
-def _plan(stepping, t, x, phase_info, landing=None, command=(0.1, 0.0, 0.0, 0.3)):
+def _plan(stepping, t, x, phase_info, landing=None, command=(0.1, 0.0, 0.0, 0.3), measured=None):
     cfg = stepping.config
     p = np.array([x.c_x, x.c_y, 0.29])
-    d = design(cfg, MASS, G, x[:], np.array(command), p, np.zeros(3), corners(), np.ones(8, bool))
+    measured = corners() if measured is None else measured
+    d = design(cfg, MASS, G, x[:], np.array(command), p, np.zeros(3), measured, np.ones(8, bool))
     plan = stepping.plan_from(t, x[:], d, stepping.targets(t, x[:]))
     plan.phase_info = phase_info
     plan.landing_estimate = landing
@@ -156,3 +157,87 @@ def test_touchdown_at_phase_one_stores_the_foot_and_counts_the_step():
     assert (after.swing, after.support, after.steps, after.t_touchdown) == (0.0, 0.0, 1.0, 1.0)
     np.testing.assert_allclose(after[FOOT[1]], [0.05, -0.042, 0.0, 0.0], atol=1e-12)
     assert after.c_y == pytest.approx(0.0, abs=1e-12)  # re-centred between the feet
+
+
+def _swinging_right(stepping, phase):
+    """Left supports, the right foot swings at ``phase`` towards (0.05, -0.042), yaw 0."""
+    x = initial_state(FEET, SOLES)
+    x.walking, x.support, x.swing, x.phase, x.t_switch = 1.0, 1.0, 1.0, phase, 0.5
+    x.target_x, x.target_y = 0.05, -0.042
+    x.swing0_x, x.swing0_y = 0.0, -0.042
+    return x
+
+
+def _tick(stepping, x, swing_contact, swing_z=0.0, t=1.0):
+    """One update with the left sole down and the right's 4 corners at height ``swing_z`` with
+    the contact flags ``swing_contact``."""
+    measured = corners()
+    measured[4:, 2] = swing_z
+    plan = _plan(stepping, t, x, {+1: StepPhase(1.0, 0.0), -1: None}, landing=np.array([0.05, -0.042, 0.0]),
+                 measured=measured)
+    contact = np.concatenate([np.ones(4, bool), np.asarray(swing_contact, bool)])
+    return SteppingState(stepping.next_state(t, x[:], plan, contact)), plan
+
+
+def test_an_early_contact_ends_the_swing_where_it_is_at_the_height_found():
+    """Phase 0.7: the planned foot is 5.2 mm up (0.015 x (1 - cos 0.7 2 pi) / 2), more than the
+    3 mm margin, but three of its corners touch at 0.4 mm (a floor higher than planned): the
+    swing ends there, the foot stored at its planned x-y of this instant and the height found."""
+    stepping = Stepping(WalkingControllerConfig(reanchor_time=0.0), PERIOD, SOLES)
+    x = _swinging_right(stepping, 0.7)
+    after, plan = _tick(stepping, x, [1, 1, 1, 0], swing_z=4e-4)
+    planned = plan.feet[6:]
+    assert planned[2] == pytest.approx(0.015 * (1 - math.cos(0.7 * 2 * math.pi)) / 2, abs=1e-12)
+    assert (after.swing, after.steps) == (0.0, 1.0)
+    np.testing.assert_allclose(after[FOOT[1]], [planned[0], planned[1], 4e-4, 0.0], atol=1e-12)
+    assert after.touchdown_dz == pytest.approx(4e-4, abs=1e-12)
+    # Two corners are not enough (touchdown_corners 3: a tilted sole's edge), and "clock"
+    # ignores contact altogether.
+    assert _tick(stepping, x, [1, 1, 0, 0], swing_z=4e-4)[0].swing == 1.0
+    clock = Stepping(WalkingControllerConfig(reanchor_time=0.0, touchdown="clock"), PERIOD, SOLES)
+    assert _tick(clock, _swinging_right(clock, 0.7), [1, 1, 1, 1], swing_z=4e-4)[0].swing == 1.0
+
+
+def test_on_time_the_foot_lands_as_planned():
+    stepping = Stepping(WalkingControllerConfig(reanchor_time=0.0), PERIOD, SOLES)
+    after, _ = _tick(stepping, _swinging_right(stepping, 0.999), [1, 1, 1, 1], swing_z=3e-4)
+    assert after.swing == 0.0 and after.touchdown_dz == 0.0
+    np.testing.assert_allclose(after[FOOT[1]], [0.05, -0.042, 0.0, 0.0], atol=1e-12)
+
+
+def test_a_late_contact_searches_downward_until_a_corner_touches():
+    """No corner of the swing sole touches at phase 1 (a floor lower than planned): the target
+    goes down 0.5 mm a tick (0.1 m/s x 5 ms); 4 mm down the corners touch at -4 mm and the foot
+    is stored there."""
+    stepping = Stepping(WalkingControllerConfig(reanchor_time=0.0), PERIOD, SOLES)
+    x = _swinging_right(stepping, 0.999)
+    for k in range(1, 9):
+        x, _ = _tick(stepping, x, [0, 0, 0, 0], swing_z=0.01)
+        assert x.swing == 1.0 and x.phase == 1.0 and x.swing_depth == pytest.approx(5e-4 * k, abs=1e-12)
+        assert stepping.targets(1.0, x[:]).feet[8] == pytest.approx(-5e-4 * k, abs=1e-12)
+    after, _ = _tick(stepping, x, [0, 1, 0, 1], swing_z=-0.004)
+    assert (after.swing, after.swing_depth) == (0.0, 0.0)
+    np.testing.assert_allclose(after[FOOT[1]], [0.05, -0.042, -0.004, 0.0], atol=1e-12)
+    assert after.touchdown_dz == pytest.approx(-0.004, abs=1e-12)
+
+
+def test_with_no_contact_within_the_search_the_foot_lands_as_planned():
+    """3 cm (60 ticks of 0.5 mm) without a contact: the search ends and the foot is stored at
+    the planned height (there is no ground found to take)."""
+    stepping = Stepping(WalkingControllerConfig(reanchor_time=0.0), PERIOD, SOLES)
+    x = _swinging_right(stepping, 0.999)
+    for _ in range(60):
+        x, _ = _tick(stepping, x, [0, 0, 0, 0], swing_z=0.05)
+        assert x.swing == 1.0
+    assert x.swing_depth == pytest.approx(0.03, abs=1e-12)
+    after, _ = _tick(stepping, x, [0, 0, 0, 0], swing_z=0.05)
+    assert after.swing == 0.0 and after.right_z == 0.0 and after.touchdown_dz == 0.0
+
+
+def test_the_horizontal_lead_puts_the_foot_over_its_target_before_it_lands():
+    """swing_horizontal_lead 0.2: at phase 0.8 the foot is over its target, still up; without
+    the lead it is 2.4 mm short of it (0.05 x (1 - f), f = 0.8 - sin(1.6 pi) / (2 pi))."""
+    for lead, short in ((0.2, 0.0), (0.0, 0.05 * (1 - (0.8 - math.sin(1.6 * math.pi) / (2 * math.pi))))):
+        stepping = Stepping(WalkingControllerConfig(swing_horizontal_lead=lead), PERIOD, SOLES)
+        feet = stepping.targets(1.0, _swinging_right(stepping, 0.8)[:]).feet
+        assert feet[6] == pytest.approx(0.05 - short, abs=1e-12) and feet[8] > 0.003

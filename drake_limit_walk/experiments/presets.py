@@ -48,6 +48,7 @@ PRESETS: dict[str, list[str]] = {
         "walking.controller.max_height_error=0",
         "walking.controller.reanchor_time=0",
         "walking.controller.support_region=corners",
+        "walking.controller.touchdown=clock",
         # The paper's g (§2: "g = 9.8m/s2").
         "walking.gravity=9.8",
         # Ours, off where the walks do without them (docs/paper_setting.md, the audit sweep).

@@ -6,6 +6,8 @@ import numpy as np
 
 # The support regions S the ZMP can be projected into (``support_region``).
 SUPPORT_REGIONS = ("corners", "soles")
+# How a swing ends (``touchdown``).
+TOUCHDOWN_MODES = ("clock", "contact")
 
 
 @dc.dataclass
@@ -92,6 +94,28 @@ class WalkingControllerConfig:
     # and the target stays h below it), +h a floor h lower (the foot stops h above it).
     landing_height: float = 0.0
     landing_height_time: float = 0.0
+    # The swing's horizontal lead [ours; 0: the horizontal and the vertical profiles both end at
+    # phase 1]: the foot's horizontal motion completes at phase 1 - lead, the last part of the
+    # descent is vertical, so an early touchdown lands where the step was aimed [-, in [0, 0.5)].
+    swing_horizontal_lead: float = 0.0
+    # Touchdown detection [ours; the paper preset: "clock"]. "clock": the swing ends when its
+    # phase reaches 1 and the foot is stored where it was planned. "contact": an early contact
+    # (phase >= touchdown_min_phase, at least touchdown_corners of the swing sole's corners in
+    # contact while the planned foot is still more than touchdown_early_margin above its landing
+    # height) ends the swing where it is; a swing that reaches phase 1 with no corner in contact
+    # goes on downward at touchdown_search_speed, up to touchdown_search_depth below the plan,
+    # until a corner touches (none: it lands as planned). Early or late, the foot is stored at
+    # the height its corners found; on time, as planned, so on the flat floor the two modes are
+    # the same (measured: the built-in walks identical to the bit). 3 corners, not 2: a robot
+    # tilted by a push grazes the floor with the swing sole's edge, and ending that swing early
+    # topples it (walk_forward at refz 0.30, 8 N x 0.1 s to the left at 4.2 s: recovered with 3,
+    # falls with 2); a sole meeting a higher floor flat touches with all 4.
+    touchdown: str = "contact"
+    touchdown_min_phase: float = 0.5
+    touchdown_corners: int = 3
+    touchdown_early_margin: float = 0.003
+    touchdown_search_depth: float = 0.03
+    touchdown_search_speed: float = 0.1
     # Re-anchoring to the measured feet [ours; 0: off, the paper preset]: at every touchdown the
     # rigid motion that takes the support foot's stored pose (where the IK holds it) to its
     # measured one (from the sole corners) is applied to the stored feet, the swing, c and the
@@ -119,5 +143,16 @@ class WalkingControllerConfig:
         if self.support_region not in SUPPORT_REGIONS:
             raise ValueError(f"controller.support_region={self.support_region!r} must be one of "
                              f"{', '.join(SUPPORT_REGIONS)}")
+        if self.touchdown not in TOUCHDOWN_MODES:
+            raise ValueError(f"controller.touchdown={self.touchdown!r} must be one of {', '.join(TOUCHDOWN_MODES)}")
+        if not 0 <= self.swing_horizontal_lead < 0.5:
+            raise ValueError(f"controller.swing_horizontal_lead={self.swing_horizontal_lead!r} must be in [0, 0.5)")
+        if not 0 <= self.touchdown_min_phase <= 1:
+            raise ValueError(f"controller.touchdown_min_phase={self.touchdown_min_phase!r} must be in [0, 1]")
+        if self.touchdown_corners not in (1, 2, 3, 4):
+            raise ValueError(f"controller.touchdown_corners={self.touchdown_corners!r} must be 1, 2, 3 or 4")
+        for name in ("touchdown_early_margin", "touchdown_search_depth", "touchdown_search_speed"):
+            if getattr(self, name) < 0:
+                raise ValueError(f"controller.{name}={getattr(self, name)!r} must be >= 0 [m, m/s]")
         if not 0 <= self.swing_foot_weight <= 1:
             raise ValueError(f"controller.swing_foot_weight={self.swing_foot_weight!r} must be in [0, 1]")

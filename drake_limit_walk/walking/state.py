@@ -37,6 +37,10 @@ FIELDS = (
     # The re-anchoring still to apply (reanchor_time): a rigid motion of the stored poses about
     # (centre_x, centre_y) by yaw d, then a translation (shift_x, shift_y), world [m, rad].
     "reanchor_cx", "reanchor_cy", "reanchor_tx", "reanchor_ty", "reanchor_d",
+    # Touchdown detection (``controller.touchdown: contact``): how far the late search has
+    # lowered the swing foot below its planned landing height [m], and at the last touchdown the
+    # ground found relative to the plan (found - planned sole height; 0 on time) [m].
+    "swing_depth", "touchdown_dz",
 )
 
 

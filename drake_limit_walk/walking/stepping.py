@@ -17,6 +17,13 @@ the swing lands v_y T / 2 ahead (``sideward_landing_lead``) in a stance widened 
 at touchdown, its rate limited by ``max_target_yaw_speed``; the torso follows the heading.
 Re-anchoring [ours]: `reanchoring`.
 
+Touchdown [ours: ``touchdown: contact``, the paper preset ``clock``]: the swing ends on the clock
+(phase 1) or, detected, on contact: early when the sole meets the ground while still planned
+above it, late (the target goes on downward, a bounded search) when it has not met it at phase
+1; the foot is then stored at the height found, so the next step starts from the ground as it
+is. ``swing_horizontal_lead`` (ours, 0 by default) ends the horizontal motion before the
+vertical one, so that an early touchdown lands where the step was aimed.
+
 Stopping: when the command returns to zero the sagittal law regulates to c and the oscillator
 becomes a regulator; a swing in progress finishes, then c is the middle of the soles, so the
 robot stops over its feet.
@@ -131,13 +138,17 @@ class Stepping:
             x0 = x[SWING0]
             target = x[TARGET]
             fh, fz_frac = swing_profile(x.phase)
-            xy = x0[:2] + (target[:2] - x0[:2]) * fh
-            yaw = x0[2] + (target[2] - x0[2]) * fh
+            # The horizontal motion may lead the vertical one (swing_horizontal_lead, ours), so
+            # that the foot is over its target for the last part of the descent.
+            f_xy = swing_profile(x.phase / (1.0 - cfg.swing_horizontal_lead))[0] if cfg.swing_horizontal_lead else fh
+            xy = x0[:2] + (target[:2] - x0[:2]) * f_xy
+            yaw = x0[2] + (target[2] - x0[2]) * f_xy
             z = cfg.step_height * fz_frac  # over the floor at z = 0
             if cfg.landing_height != 0.0:
                 # From the lift-off height (the stored pose) to the planned landing height.
                 z0 = feet[j, 2]
                 z += z0 + (self.landing_z(x.t_switch) - z0) * fh
+            z -= x.swing_depth  # the late touchdown's search below the plan
             poses[j] = [xy[0], xy[1], z, 0.0, 0.0, yaw]
         weights = np.zeros(2)
         for i in range(2):
@@ -257,34 +268,25 @@ class Stepping:
         since = t - x.t_switch
         if swinging:
             info = plan.phase_info[support]
-            # Monotone, rate-limited phase: the estimate when single support goes on; once the
-            # ZMP has left it, run out at the fastest rate so the foot still lands smoothly.
-            rate = self.period / cfg.min_swing_time
-            estimate = info.phase if info is not None else 1.0
-            x.phase = min(max(estimate, x.phase), x.phase + rate, 1.0)
-            # Landing target: towards the capture-point estimate at a bounded speed.
-            step = self._target_step
-            target = x[TARGET]
-            target += np.clip(plan.landing_estimate - target, -step, step)
-            x[TARGET] = target
-            if x.phase >= 1.0 - 1e-9:
-                j = swing_foot(support)
-                x[FOOT[j]] = [target[0], target[1], self.landing_z(x.t_switch), target[2]]
-                x.swing, x.support, x.steps = 0.0, 0.0, x.steps + 1
-                x.phase = 1.0
-                _switch_ramp(x, j, plan.weights[j], t)
-                x.t_switch = x.t_touchdown = t
-                if cfg.reanchor_time > 0:
-                    reanchoring.start(x, self.soles, support_foot(support), plan.corners, contact)
-                centre = feet_centre(self.soles, x)
-                # Re-centre the lateral centre between the feet; the standing x too if stopped.
-                c_H = R.T @ centre
-                old_H = R.T @ x[C]
-                stop_now = x.stopping > 0.5
-                x[C] = R @ np.array([c_H[0] if stop_now else old_H[0], c_H[1]])
-                if stop_now:
-                    x.stopping = 0.0
-                    x.walking = 0.0
+            j = swing_foot(support)
+            landed = self._detected_touchdown(x, plan, contact, j)
+            if landed is None:
+                # Monotone, rate-limited phase: the estimate when single support goes on; once
+                # the ZMP has left it, run out at the fastest rate so the foot still lands smoothly.
+                rate = self.period / cfg.min_swing_time
+                estimate = info.phase if info is not None else 1.0
+                x.phase = min(max(estimate, x.phase), x.phase + rate, 1.0)
+                target = x[TARGET]
+                if x.swing_depth == 0.0:
+                    # Landing target: towards the capture-point estimate at a bounded speed (held
+                    # while a late touchdown searches downward).
+                    step = self._target_step
+                    target += np.clip(plan.landing_estimate - target, -step, step)
+                    x[TARGET] = target
+                if x.phase >= 1.0 - 1e-9:
+                    landed = self._late_touchdown(x, contact, j, target)
+            if landed is not None:
+                self._touch_down(t, x, plan, contact, support, landed)
         elif walking and since >= cfg.min_double_support_time:
             for side in (+1, -1):
                 info = plan.phase_info[side]
@@ -305,6 +307,79 @@ class Stepping:
             # Standing: regulate to the middle of the soles.
             x[C] = feet_centre(self.soles, x)
         return x[:]
+
+    def _found_height(self, contact: np.ndarray, corners: np.ndarray, foot: int) -> float | None:
+        """The sole frame's height from the foot's corners in contact (their mean z less their
+        mean offset z in the sole frame) [m]; None when none touches."""
+        touching = contact[4 * foot : 4 * foot + 4]
+        if not touching.any():
+            return None
+        zs = corners[4 * foot : 4 * foot + 4, 2][touching]
+        return float(zs.mean() - self.soles.corner_offsets[foot][touching, 2].mean())
+
+    def _detected_touchdown(self, x: SteppingState, plan: ControllerPlan, contact: np.ndarray,
+                            foot: int) -> np.ndarray | None:
+        """An early touchdown (``touchdown: contact``): the swing foot's pose (x, y, z, yaw) where
+        it is, at the height found, when enough of its corners touch while it is still planned
+        above its landing height; else None."""
+        cfg = self.config
+        if cfg.touchdown != "contact" or x.phase < cfg.touchdown_min_phase or x.swing_depth > 0.0:
+            return None
+        if contact[4 * foot : 4 * foot + 4].sum() < cfg.touchdown_corners:
+            return None
+        planned = plan.feet[6 * foot : 6 * foot + 6]
+        if planned[2] - self.landing_z(x.t_switch) <= cfg.touchdown_early_margin:
+            return None  # on time: the clock lands it
+        z = self._found_height(contact, plan.corners, foot)
+        return np.array([planned[0], planned[1], z, planned[5]])
+
+    def _late_touchdown(self, x: SteppingState, contact: np.ndarray, foot: int,
+                        target: np.ndarray) -> np.ndarray | None:
+        """At phase 1: the landed pose (x, y, z, yaw); or None while a late touchdown
+        (``touchdown: contact``, no corner of the swing sole in contact) still searches
+        downward, one tick deeper."""
+        cfg = self.config
+        planned_z = self.landing_z(x.t_switch)
+        if cfg.touchdown != "contact":
+            return np.array([target[0], target[1], planned_z, target[2]])
+        if not contact[4 * foot : 4 * foot + 4].any():
+            if x.swing_depth < cfg.touchdown_search_depth:
+                x.swing_depth = min(x.swing_depth + cfg.touchdown_search_speed * self.period,
+                                    cfg.touchdown_search_depth)
+                return None
+            x.swing_depth = 0.0  # nothing found within the search: land as planned
+        return np.array([target[0], target[1], planned_z - x.swing_depth, target[2]])
+
+    def _touch_down(self, t: float, x: SteppingState, plan: ControllerPlan, contact: np.ndarray,
+                    support: int, pose: np.ndarray) -> None:
+        """End the swing of the foot opposite ``support`` at ``pose`` (x, y, z, yaw; a late
+        touchdown's z is the height its corners found, when they found it)."""
+        cfg = self.config
+        j = swing_foot(support)
+        planned_z = self.landing_z(x.t_switch)
+        if x.swing_depth > 0.0:
+            found = self._found_height(contact, plan.corners, j)
+            if found is not None:
+                pose = np.array([pose[0], pose[1], found, pose[3]])
+        x.touchdown_dz = pose[2] - planned_z
+        x.swing_depth = 0.0
+        x[FOOT[j]] = pose
+        x.swing, x.support, x.steps = 0.0, 0.0, x.steps + 1
+        x.phase = 1.0
+        _switch_ramp(x, j, plan.weights[j], t)
+        x.t_switch = x.t_touchdown = t
+        if cfg.reanchor_time > 0:
+            reanchoring.start(x, self.soles, support_foot(support), plan.corners, contact)
+        R = plan.R
+        centre = feet_centre(self.soles, x)
+        # Re-centre the lateral centre between the feet; the standing x too if stopped.
+        c_H = R.T @ centre
+        old_H = R.T @ x[C]
+        stop_now = x.stopping > 0.5
+        x[C] = R @ np.array([c_H[0] if stop_now else old_H[0], c_H[1]])
+        if stop_now:
+            x.stopping = 0.0
+            x.walking = 0.0
 
 
 def _switch_ramp(x: SteppingState, foot: int, current_weight: float, t: float) -> None:
