@@ -36,12 +36,15 @@ table; the page's per-cell tables in docs/data are rewritten from it too):
   and technique; rewrites data/ablation.md, ablation.csv, ablation_effects.md, images/ablation.png;
 - ``abrupt_heights_runs``, ``abrupt_floors_runs`` (docs/abrupt_changes.md): the outcome per
   mitigation form, behind each integrator; rewrites data/abrupt_*.md and their cells in data/abrupt_*.csv;
+- ``floor_contact`` (docs/abrupt_changes.md): a floor off the plan under both readings of S and
+  of the swing's end;
 - ``feet_stress_runs`` (docs/feet_stress.md): the outcome and worst landing tilt per feet task;
   rewrites data/feet_stress.md (its sweep run with ``--keep-runs`` for the touchdown logs).
-- ``balance_pushes`` (docs/balance.md): the pushes at refz 0.30 with and without the balance
-  feedback (two sweeps imported together); ``pushes_standing`` (docs/balance.md): standing pushes;
+- ``balance_pushes`` (docs/balance.md): the pushes at refz 0.30 with S of the corners or the
+  soles, with and without the balance feedback; ``pushes_standing`` (docs/balance.md): standing pushes;
 - ``pushes``, ``pushes_limit`` (docs/sweeps.md): the largest recovered push per phase, method and
-  direction; ``directions``, ``directions_turn``, ``crouched`` (docs/sweeps.md) and their earlier
+  direction (``pushes_corners``, ``pushes_limit_corners``: the runs before S of the soles, 2-12 N);
+  ``directions``, ``directions_turn``, ``crouched`` (docs/sweeps.md) and their earlier
   runs (docs/history.md): the command grids. Their import copies the sweep's maps to
   images/sweeps/NAME_*.png.
 """
@@ -256,6 +259,31 @@ def paper_setting_table(table: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
+def floor_contact_table(table: pd.DataFrame) -> str:
+    """A floor off the plan: per S reading x touchdown x horizontal lead (rows) and landing height
+    (columns), ``walks <forward tracking>`` or ``falls <t> s``, and the worst landing's tilt."""
+    region, touchdown, lead = ("walking.controller.support_region", "walking.controller.touchdown",
+                               "walking.controller.swing_horizontal_lead")
+    heights = sorted(table["landing_height"].unique())
+    def floor(h):
+        return f"{abs(h) * 1e3:g} mm {'higher' if h < 0 else 'lower'}"
+    head = ["S of the", "touchdown", "horizontal lead"] + [floor(h) for h in heights]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for (r, k, a), group in table.groupby([region, touchdown, lead], sort=True):
+        cells = []
+        for h in heights:
+            row = group[group["landing_height"] == h].iloc[0]
+            outcome = (f"falls {row['fall_time_s']:.2f} s" if row["fell"]
+                       else f"walks {_fmt(row['forward_tracking_ratio'], '.2f')}")
+            cells.append(f"{outcome}, {_fmt(row['touchdown_foot_tilt_max_deg'], '.1f')}°")
+        default = " (default)" if (r, k, a) == ("soles", "contact", 0.0) else ""
+        paper = " (the paper's)" if (r, k) == ("corners", "clock") and a == 0.0 else ""
+        lines.append(f"| {r}{default}{paper} | {k} | {a:g} | " + " | ".join(cells) + " |")
+    walked = int((~table["fell"].astype(bool)).sum())
+    lines += ["", f"Walked: {walked} of {len(table)}."]
+    return "\n".join(lines)
+
+
 def builtins_table(table: pd.DataFrame) -> str:
     """Every built-in scenario at its defaults: what it asks (its YAML's description), the outcome
     and the numbers a reader checks first."""
@@ -419,11 +447,14 @@ def pushes_standing_table(table: pd.DataFrame) -> str:
 
 
 def balance_pushes_table(table: pd.DataFrame) -> str:
-    """`pushes_table` with the setting as the method: the IK's COM in the laws (the default) or
-    the balance feedback (ours, `walking.balance`, its gains)."""
+    """`pushes_table` with the setting as the method: S of the corners in contact (the paper's
+    reading) or of the whole soles that touch (ours, the default), and the laws reading the IK's
+    COM (the default) or the balance feedback (ours, `walking.balance`, its gains)."""
     table = table.copy()
     on = table.get("walking.balance.enabled", pd.Series(False, index=table.index)).fillna(False).astype(bool)
-    table["method"] = ["balance feedback" if x else "IK COM (default)" for x in on]
+    region = table.get("walking.controller.support_region", pd.Series("corners", index=table.index)).fillna("corners")
+    table["method"] = [f"S of the {r}, {'balance feedback' if x else 'IK COM'}"
+                       + (" (default)" if r == "soles" and not x else "") for r, x in zip(region, on)]
     return pushes_table(table)
 
 
@@ -466,8 +497,11 @@ TABLES = {
     "abrupt_floors_runs": ("abrupt_changes.md", _abrupt(
         "abrupt_floors", ["landing_height", "setting", "integrator", "mitigation"], ["landing_height", "setting"])),
     "feet_stress_runs": ("feet_stress.md", feet_stress_table),
+    "floor_contact": ("abrupt_changes.md", floor_contact_table),
     "pushes": ("sweeps.md", pushes_table),
     "pushes_limit": ("sweeps.md", pushes_table),
+    "pushes_corners": ("sweeps.md", pushes_table),
+    "pushes_limit_corners": ("sweeps.md", pushes_table),
     "balance_pushes": ("balance.md", balance_pushes_table),
     "pushes_standing": ("balance.md", pushes_standing_table),
     "directions": ("sweeps.md", direction_grid(VY, "sideward_tracking_ratio", "vy")),

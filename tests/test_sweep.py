@@ -268,3 +268,21 @@ def test_bad_scenario_and_option_axes_exit_2_with_one_line(tmp_path, capsys, tex
     assert main(["sweep", str(_spec(tmp_path, text)), "--out", str(tmp_path / "out")]) == 2
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and words in err, err
+
+
+def test_maps_over_a_mode_axis_label_its_names(tmp_path):
+    """A map whose y axis holds names (a mode such as ``touchdown: clock | contact``), not
+    numbers: the maps are drawn and the survival table names the modes."""
+    from drake_limit_walk.experiments.sweep_plots import survival_markdown, write_maps
+    from drake_limit_walk.experiments.sweep_spec import parse_sweep
+
+    spec = parse_sweep("name: modes\nbase: stand\naxes:\n  walking.controller.touchdown: [clock, contact]\n"
+                       "  duration: [1.0, 2.0]\nmaps: {x: duration, y: walking.controller.touchdown, "
+                       "metrics: [fell]}\n")
+    table = pd.DataFrame({"walking.controller.touchdown": ["clock", "clock", "contact", "contact"],
+                          "duration": [1.0, 2.0, 1.0, 2.0], "fell": [False, True, False, False],
+                          "status": ["ok"] * 4})
+    written = write_maps(table, spec, tmp_path)
+    assert [p.name for p in written if p.suffix == ".png"] == ["fell.png"]
+    text = survival_markdown(table, spec)
+    assert "| clock | 1 .. 1 |" in text and "| contact | 1 .. 2 |" in text

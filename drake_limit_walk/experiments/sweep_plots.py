@@ -60,6 +60,11 @@ def _panels(table, spec):
     return out, others, rows, panel_values
 
 
+def _label(value) -> str:
+    """An axis value as a tick label: numbers in %g, anything else (a mode name) as it is."""
+    return f"{value:g}" if isinstance(value, (int, float)) and not isinstance(value, bool) else str(value)
+
+
 def write_maps(table, spec, out_dir: str | Path) -> list[Path]:
     """Draws the maps of ``spec.maps`` from ``table`` into ``out_dir``; returns the files."""
     import matplotlib
@@ -108,8 +113,8 @@ def write_maps(table, spec, out_dir: str | Path) -> list[Path]:
                     cells[ys.index(y), xs.index(x)] = value
                 image = ax.imshow(cells, origin="lower", aspect="auto", cmap=cmap, vmin=vmin, vmax=vmax,
                                   interpolation="nearest")
-                ax.set_xticks(range(len(xs)), [f"{x:g}" for x in xs], rotation=45, fontsize=7)
-                ax.set_yticks(range(len(ys)), [f"{y:g}" for y in ys], fontsize=7)
+                ax.set_xticks(range(len(xs)), [_label(x) for x in xs], rotation=45, fontsize=7)
+                ax.set_yticks(range(len(ys)), [_label(y) for y in ys], fontsize=7)
                 to_x = lambda x: np.interp(x, xs, range(len(xs)))  # noqa: E731
                 to_y = lambda y: np.interp(y, ys, range(len(ys)))  # noqa: E731
             else:
@@ -185,6 +190,6 @@ def survival_markdown(table, spec) -> str:
         for y, group in sorted(sub.groupby(maps.y), key=lambda kv: kv[0]):
             span = walking_range(group, maps.x, maps.success)
             cells = [f"{v:g}" if isinstance(v, float) else str(v) for v in r] + [
-                str(p), f"{y:g}", "none" if span is None else f"{span[0]:g} .. {span[1]:g}"]
+                str(p), _label(y), "none" if span is None else f"{span[0]:g} .. {span[1]:g}"]
             lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"

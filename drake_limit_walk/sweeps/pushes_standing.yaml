@@ -2,8 +2,8 @@
 # velocity command) at refz 0.30 (beyond reach: the knees stretched) and 0.27, pushed on the
 # torso for 0.1 s by an impulse of 0.25-2 N s in 4 directions, with the laws reading the IK's COM
 # (the default) or the balance feedback (ours), and S of the corners or of the whole soles in
-# contact. There is no recovery step: this maps where the
-# ankles alone hold (docs/balance.md, beside the model's ankle-only limit).
+# contact. There is no recovery step: this maps where the ankles alone hold (docs/balance.md,
+# beside the model's ankle-only limit).
 name: pushes_standing
 description: "standing, 0.1 s torso pushes of 0.25..2 N s x 4 directions at refz 0.30 and 0.27, balance feedback off / on, S of corners / soles"
 base: stand_limit
