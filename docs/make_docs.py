@@ -88,8 +88,9 @@ def measured_at(name: str, page: str) -> str:
     data = _data_file(name)
     meta = json.loads(_meta(name).read_text(encoding="utf-8"))
     if page == "../README.md":  # (the front door names no revisions: the page it summarises does)
-        return (f"Measured on {meta['date']} (Python {meta['python']}, drake {meta['drake']}; the revision and "
-                f"the data: [docs/claims.md](docs/claims.md)).")
+        summarised = "sweeps.md" if name.startswith("pushes") else "claims.md"
+        return (f"Measured on {meta['date']} (Python {meta['python']}, drake {meta['drake']}; the revisions and "
+                f"the data: [docs/{summarised}](docs/{summarised})).")
     link = Path(os.path.relpath(data, DOCS)).as_posix()
     return (f"Measured at {meta['revision']} on {meta['date']} (Python {meta['python']}, drake {meta['drake']}; "
             f"data: [{link}]({link})).")
@@ -429,6 +430,31 @@ def pushes_table(table: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
+def pushes_readme_table(limit: pd.DataFrame) -> str:
+    """The README's pushes, before and after S of the soles: per refz, the proposed method's
+    recovered pushes and the largest push recovered in every direction and phase (with every
+    smaller one), from ``pushes``/``pushes_limit`` and their ``_corners`` runs."""
+    runs = {("0.25", "corners (before)"): load("pushes_corners"),
+            ("0.25", "soles (now)"): load("pushes"),
+            ("0.30", "corners (before)"): load("pushes_limit_corners"),
+            ("0.30", "soles (now)"): limit}
+    head = ["refz [m]", "S of the", "recovered (proposed)", "every direction and phase up to", "conventional"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for (refz, setting), table in runs.items():
+        cells = []
+        for method in ("proposed", "conventional"):
+            t = table[table["method"] == method]
+            largest = [_largest_recovered(t[(t[PUSH_START] == s) & (t[PUSH_DIRECTION] == d)], PUSH_MAGNITUDE)
+                       for s in sorted(t[PUSH_START].unique()) for d in sorted(t[PUSH_DIRECTION].unique())]
+            worst = min((0.0 if c == "–" else float(c)) for c in largest)
+            n = f"{int(t['push_recovered'].eq(1).sum())} of {len(t)}"
+            cells.append((n, f"{worst:g} N ({worst * 0.1:g} N s)" if worst else "–"))
+        (p_n, p_worst), (c_n, _) = cells
+        top = int(table[PUSH_MAGNITUDE].max())
+        lines.append(f"| {refz} | {setting}, 2-{top} N | {p_n} | {p_worst} | {c_n} |")
+    return "\n".join(lines)
+
+
 def pushes_standing_table(table: pd.DataFrame) -> str:
     """Standing pushes: the largest impulse [N s] below which every impulse of the grid was
     recovered, per refz x setting (the balance feedback off / on) x direction; ``–`` none."""
@@ -500,6 +526,7 @@ TABLES = {
     "floor_contact": ("abrupt_changes.md", floor_contact_table),
     "pushes": ("sweeps.md", pushes_table),
     "pushes_limit": ("sweeps.md", pushes_table),
+    ("pushes_limit", "README"): ("../README.md", pushes_readme_table),
     "pushes_corners": ("sweeps.md", pushes_table),
     "pushes_limit_corners": ("sweeps.md", pushes_table),
     "balance_pushes": ("balance.md", balance_pushes_table),
@@ -638,7 +665,8 @@ def main(argv: list[str] | None = None) -> int:
                         help="write nothing; exit 1 when a page's table differs from what docs/data gives")
     sub = parser.add_subparsers(dest="command")
     imp = sub.add_parser("import", help="copy a finished sweep's table into docs/data")
-    imp.add_argument("name", choices=sorted(TABLES))  # (the folder: that sweep's --out)
+    # (the folder: that sweep's --out)
+    imp.add_argument("name", choices=sorted(k for k in TABLES if isinstance(k, str)))
     imp.add_argument("folders", type=Path, nargs="+")
     imp.add_argument("--revision", default=None,
                      help="the revision the runs were made at (default: the checkout's now)")
