@@ -455,6 +455,30 @@ def pushes_readme_table(limit: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
+def pushes_against_ankles_table(limit: pd.DataFrame) -> str:
+    """Per direction: the ankle-only bound (the kept ``ankle_push_limits``: one sole, both soles)
+    beside the largest 0.1 s push [N s] recovered with every smaller one, over the three phases
+    (worst .. best), walking at refz 0.30 and 0.25 (``pushes_limit``, ``pushes``), proposed."""
+    bound = {}
+    for support, direction, _, _, impulse in load("ankle_push_limits")[1:]:
+        bound.setdefault(direction, {})["one" if support.startswith("one") else "both"] = impulse
+    names = {0: "forward", 90: "left", 180: "backward", 270: "right"}
+    head = ["direction", "ankles alone, one sole [N s]", "both soles [N s]", "walking at refz 0.30 [N s]",
+            "at refz 0.25 [N s]"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    runs = (limit, load("pushes"))
+    for d in sorted(limit[PUSH_DIRECTION].unique()):
+        spans = []
+        for table in runs:
+            t = table[(table["method"] == "proposed") & (table[PUSH_DIRECTION] == d)]
+            per_phase = [_largest_recovered(t[t[PUSH_START] == s], PUSH_MAGNITUDE) for s in sorted(t[PUSH_START].unique())]
+            values = [0.0 if c == "–" else float(c) * 0.1 for c in per_phase]  # 0.1 s pushes: N -> N s
+            spans.append(f"{min(values):.1f} .. {max(values):.1f}")
+        name = names[int(d)]
+        lines.append(f"| {name} | {bound[name]['one']} | {bound[name]['both']} | {spans[0]} | {spans[1]} |")
+    return "\n".join(lines)
+
+
 def pushes_standing_table(table: pd.DataFrame) -> str:
     """Standing pushes: the largest impulse [N s] below which every impulse of the grid was
     recovered, per refz x setting (the balance feedback off / on) x direction; ``–`` none."""
@@ -527,6 +551,7 @@ TABLES = {
     "pushes": ("sweeps.md", pushes_table),
     "pushes_limit": ("sweeps.md", pushes_table),
     ("pushes_limit", "README"): ("../README.md", pushes_readme_table),
+    ("pushes_limit", "balance.md"): ("balance.md", pushes_against_ankles_table),
     "pushes_corners": ("sweeps.md", pushes_table),
     "pushes_limit_corners": ("sweeps.md", pushes_table),
     "balance_pushes": ("balance.md", balance_pushes_table),
