@@ -111,11 +111,11 @@ class WalkingControllerConfig:
     # topples it (walk_forward at refz 0.30, 8 N x 0.1 s to the left at 4.2 s: recovered with 3,
     # falls with 2); a sole meeting a higher floor flat touches with all 4.
     touchdown: str = "contact"
-    touchdown_min_phase: float = 0.5
-    touchdown_corners: int = 3
-    touchdown_early_margin: float = 0.003
-    touchdown_search_depth: float = 0.03
-    touchdown_search_speed: float = 0.1
+    touchdown_min_phase: float = 0.5  # [-]
+    touchdown_corners: int = 3  # of the sole's 4
+    touchdown_early_margin: float = 0.003  # [m]
+    touchdown_search_depth: float = 0.03  # [m]
+    touchdown_search_speed: float = 0.1  # [m/s]
     # Re-anchoring to the measured feet [ours; 0: off, the paper preset]: at every touchdown the
     # rigid motion that takes the support foot's stored pose (where the IK holds it) to its
     # measured one (from the sole corners) is applied to the stored feet, the swing, c and the
