@@ -471,7 +471,8 @@ def pushes_against_ankles_table(limit: pd.DataFrame) -> str:
         spans = []
         for table in runs:
             t = table[(table["method"] == "proposed") & (table[PUSH_DIRECTION] == d)]
-            per_phase = [_largest_recovered(t[t[PUSH_START] == s], PUSH_MAGNITUDE) for s in sorted(t[PUSH_START].unique())]
+            per_phase = [_largest_recovered(t[t[PUSH_START] == s], PUSH_MAGNITUDE)
+                         for s in sorted(t[PUSH_START].unique())]
             values = [0.0 if c == "–" else float(c) * 0.1 for c in per_phase]  # 0.1 s pushes: N -> N s
             spans.append(f"{min(values):.1f} .. {max(values):.1f}")
         name = names[int(d)]
@@ -481,18 +482,25 @@ def pushes_against_ankles_table(limit: pd.DataFrame) -> str:
 
 def pushes_standing_table(table: pd.DataFrame) -> str:
     """Standing pushes: the largest impulse [N s] below which every impulse of the grid was
-    recovered, per refz x setting (the balance feedback off / on) x direction; ``–`` none."""
+    recovered, per refz x S (the corners or the soles; a table without the axis: the corners) x
+    the laws' COM (the balance feedback off / on) x direction; ``–`` none."""
     refz, impulse, enabled = "walking.schedule[0].refz", "disturbances[0].impulse", "walking.balance.enabled"
+    region = "walking.controller.support_region"
+    table = table.copy()
+    if region not in table:
+        table[region] = "corners"
     directions = sorted(table[PUSH_DIRECTION].unique())
     names = {0: "forward", 90: "left", 180: "backward", 270: "right"}
-    head = ["refz [m]", "the laws read"] + [f"{d:g}° ({names.get(int(d), '')})" for d in directions]
+    head = ["refz [m]", "S of the", "the laws read"] + [f"{d:g}° ({names.get(int(d), '')})" for d in directions]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for z in sorted(table[refz].unique(), reverse=True):
-        for on in (False, True):
-            cells = [_largest_recovered(table[(table[refz] == z) & (table[enabled] == on)
-                                              & (table[PUSH_DIRECTION] == d)], impulse) for d in directions]
-            setting = "balance feedback" if on else "the IK COM (default)"
-            lines.append(f"| {z:.2f} | {setting} | " + " | ".join(cells) + " |")
+        for r in sorted(table[region].unique()):
+            for on in (False, True):
+                cells = [_largest_recovered(table[(table[refz] == z) & (table[region] == r) & (table[enabled] == on)
+                                                  & (table[PUSH_DIRECTION] == d)], impulse) for d in directions]
+                setting = "balance feedback" if on else "the IK COM"
+                default = " (default)" if (r, on) == ("soles", False) else ""
+                lines.append(f"| {z:.2f} | {r}{default} | {setting} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
 
