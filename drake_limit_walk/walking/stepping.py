@@ -284,7 +284,7 @@ class Stepping:
                     target += np.clip(plan.landing_estimate - target, -step, step)
                     x[TARGET] = target
                 if x.phase >= 1.0 - 1e-9:
-                    landed = self._late_touchdown(x, contact, j, target)
+                    landed = self._late_touchdown(x, plan, contact, j, target)
             if landed is not None:
                 self._touch_down(t, x, plan, contact, support, landed)
         elif walking and since >= cfg.min_double_support_time:
@@ -333,35 +333,30 @@ class Stepping:
         z = self._found_height(contact, plan.corners, foot)
         return np.array([planned[0], planned[1], z, planned[5]])
 
-    def _late_touchdown(self, x: SteppingState, contact: np.ndarray, foot: int,
+    def _late_touchdown(self, x: SteppingState, plan: ControllerPlan, contact: np.ndarray, foot: int,
                         target: np.ndarray) -> np.ndarray | None:
-        """At phase 1: the landed pose (x, y, z, yaw); or None while a late touchdown
-        (``touchdown: contact``, no corner of the swing sole in contact) still searches
-        downward, one tick deeper."""
+        """At phase 1: the landed pose (x, y, z, yaw), at the planned height (on time, or nothing
+        found within the search) or, after a search, at the height found; None while a late
+        touchdown (``touchdown: contact``, no corner of the swing sole in contact) still
+        searches downward, one tick deeper."""
         cfg = self.config
-        planned_z = self.landing_z(x.t_switch)
-        if cfg.touchdown != "contact":
-            return np.array([target[0], target[1], planned_z, target[2]])
-        if not contact[4 * foot : 4 * foot + 4].any():
-            if x.swing_depth < cfg.touchdown_search_depth:
-                x.swing_depth = min(x.swing_depth + cfg.touchdown_search_speed * self.period,
-                                    cfg.touchdown_search_depth)
-                return None
-            x.swing_depth = 0.0  # nothing found within the search: land as planned
-        return np.array([target[0], target[1], planned_z - x.swing_depth, target[2]])
+        z = self.landing_z(x.t_switch)
+        if cfg.touchdown == "contact":
+            if not contact[4 * foot : 4 * foot + 4].any():
+                if x.swing_depth < cfg.touchdown_search_depth:
+                    x.swing_depth = min(x.swing_depth + cfg.touchdown_search_speed * self.period,
+                                        cfg.touchdown_search_depth)
+                    return None
+            elif x.swing_depth > 0.0:
+                z = self._found_height(contact, plan.corners, foot)
+        return np.array([target[0], target[1], z, target[2]])
 
     def _touch_down(self, t: float, x: SteppingState, plan: ControllerPlan, contact: np.ndarray,
                     support: int, pose: np.ndarray) -> None:
-        """End the swing of the foot opposite ``support`` at ``pose`` (x, y, z, yaw; a late
-        touchdown's z is the height its corners found, when they found it)."""
+        """End the swing of the foot opposite ``support`` at ``pose`` (x, y, z, yaw)."""
         cfg = self.config
         j = swing_foot(support)
-        planned_z = self.landing_z(x.t_switch)
-        if x.swing_depth > 0.0:
-            found = self._found_height(contact, plan.corners, j)
-            if found is not None:
-                pose = np.array([pose[0], pose[1], found, pose[3]])
-        x.touchdown_dz = pose[2] - planned_z
+        x.touchdown_dz = pose[2] - self.landing_z(x.t_switch)
         x.swing_depth = 0.0
         x[FOOT[j]] = pose
         x.swing, x.support, x.steps = 0.0, 0.0, x.steps + 1
