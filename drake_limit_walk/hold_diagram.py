@@ -35,7 +35,7 @@ def MakeHoldDiagram(scenario: Scenario, meshcat: Meshcat | None = None) -> Built
     builder = DiagramBuilder()
     robot = builder.AddSystem(MakePhysicsRobot(
         scenario.robot, scenario.servo, q0, meshcat=meshcat,
-        visualizer_publish_period=1.0 / scenario.record.replay_fps))
+        visualizer_publish_period=1.0 / scenario.record.replay_fps, terrain=scenario.terrain))
     plant = robot.GetSubsystemByName("plant")
     target = builder.AddNamedSystem(
         "posture_command", ConstantVectorSource(joint_positions_from_q(plant, q0)))

@@ -18,7 +18,9 @@ on ``applied_spatial_forces``); the ideal robot has none and takes
 the IK's full solution (``ik_positions``), which becomes its state. Each exports only the
 inputs it uses; `ConnectRobotInputs` connects what the robot has. Outputs: the estimators live
 inside the robot (they read its state), so ``measured_*`` and the sole corners are the same
-ports on both; the contact forces exist on the physics robot only.
+ports on both; the contact forces exist on the physics robot only. ``sole_corner_contact`` comes
+from the corners' heights (`SoleCornerEstimator`, ``robot.contact_sensing: height``) or, on the
+physics robot, from their forces (`ContactMonitor`, ``force``: any ground, e.g. a `terrain`).
 
 Both set the plant's default positions to the standing posture ``q0``, so every fresh context
 starts standing.
@@ -32,6 +34,7 @@ from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import Diagram, DiagramBuilder, OutputPort
 
 from drake_limit_walk.robot.plant import AddMightyPlant, RobotConfig
+from drake_limit_walk.robot.terrain import TerrainConfig
 from drake_limit_walk.systems.com_state_estimator import ComStateEstimator
 from drake_limit_walk.systems.contact_monitor import ContactMonitor
 from drake_limit_walk.systems.disturbance_source import Disturbance, DisturbanceSource
@@ -45,8 +48,9 @@ MEASURED_OUTPUTS = ("state", "measured_com_position", "measured_com_velocity",
 
 
 def _AddEstimators(builder: DiagramBuilder, plant: MultibodyPlant, state: OutputPort, *,
-                   contact_height: float) -> None:
-    """The COM and sole-corner estimators on ``state``, their outputs exported."""
+                   contact_height: float, export_contact: bool = True) -> None:
+    """The COM and sole-corner estimators on ``state``, their outputs exported (the height-based
+    contact flags unless ``export_contact`` is False)."""
     estimator = builder.AddNamedSystem("com_state_estimator", ComStateEstimator(plant))
     builder.Connect(state, estimator.GetInputPort("measured_state"))
     corners = builder.AddNamedSystem("sole_corner_estimator", SoleCornerEstimator(
@@ -55,13 +59,14 @@ def _AddEstimators(builder: DiagramBuilder, plant: MultibodyPlant, state: Output
     builder.ExportOutput(state, "state")
     for name in ("measured_com_position", "measured_com_velocity"):
         builder.ExportOutput(estimator.GetOutputPort(name), name)
-    for name in ("sole_corner_positions", "sole_corner_contact"):
+    for name in ("sole_corner_positions", "sole_corner_contact") if export_contact else ("sole_corner_positions",):
         builder.ExportOutput(corners.GetOutputPort(name), name)
 
 
 def MakePhysicsRobot(robot: RobotConfig, servo: JointServoConfig, q0: np.ndarray, *,
                      meshcat: Meshcat | None = None,
-                     visualizer_publish_period: float = 1.0 / 30) -> Diagram:
+                     visualizer_publish_period: float = 1.0 / 30,
+                     terrain: TerrainConfig | None = None) -> Diagram:
     """mighty in MultibodyPlant with contact, the `JointServo` and the estimators.
 
     With ``servo.implementation == "plant"`` the servo feeds the plant's desired-state input
@@ -74,12 +79,14 @@ def MakePhysicsRobot(robot: RobotConfig, servo: JointServoConfig, q0: np.ndarray
         q0: the standing posture (the plant's default positions).
         meshcat: optional Meshcat to draw in (the caller binds it to localhost).
         visualizer_publish_period: Meshcat's publish period [s].
+        terrain: the ground's boxes (None: the flat floor).
     """
     builder = DiagramBuilder()
     pd = servo.implementation == "plant"
     handles = AddMightyPlant(
         builder, robot, meshcat=meshcat, visualizer_publish_period=visualizer_publish_period,
-        before_finalize=(lambda p, instance: ConfigurePlantPd(p, instance, servo)) if pd else None)
+        before_finalize=(lambda p, instance: ConfigurePlantPd(p, instance, servo)) if pd else None,
+        terrain=terrain)
     plant = handles.plant
     plant.SetDefaultPositions(q0)
     joint_servo = builder.AddNamedSystem("joint_servo", JointServo(plant, servo))
@@ -93,11 +100,14 @@ def MakePhysicsRobot(robot: RobotConfig, servo: JointServoConfig, q0: np.ndarray
     for name in ("desired_joint_positions", "desired_joint_velocities"):
         builder.ExportInput(joint_servo.GetInputPort(name), name)
     builder.ExportInput(plant.get_applied_spatial_force_input_port(), "applied_spatial_forces")
-    _AddEstimators(builder, plant, plant.get_state_output_port(), contact_height=robot.contact_height)
+    by_force = robot.contact_sensing == "force"
+    _AddEstimators(builder, plant, plant.get_state_output_port(), contact_height=robot.contact_height,
+                   export_contact=not by_force)
     monitor = builder.AddNamedSystem("contact_monitor", ContactMonitor(
-        plant, handles.scene_graph, handles.model_instance))
+        plant, handles.scene_graph, handles.model_instance, contact_force=robot.contact_force))
     builder.Connect(plant.get_contact_results_output_port(), monitor.GetInputPort("contact_results"))
-    for name in ("sole_corner_normal_forces", "non_sole_normal_force", "self_contact_normal_force"):
+    for name in ("sole_corner_normal_forces", "non_sole_normal_force", "self_contact_normal_force") + (
+            ("sole_corner_contact",) if by_force else ()):
         builder.ExportOutput(monitor.GetOutputPort(name), name)
     diagram = builder.Build()
     diagram.set_name("robot")

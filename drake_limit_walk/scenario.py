@@ -13,6 +13,7 @@ from pydrake.systems.analysis import SimulatorConfig
 
 from drake_limit_walk.ik.config import IkConfig
 from drake_limit_walk.robot.plant import RobotConfig
+from drake_limit_walk.robot.terrain import TerrainConfig
 from drake_limit_walk.systems.command_limiter import CommandLimiterConfig
 from drake_limit_walk.systems.command_schedule import CommandSegment, validate_schedule
 from drake_limit_walk.systems.disturbance_source import Disturbance
@@ -127,6 +128,9 @@ class Scenario:
     # "walking": the loop of the paper's Fig. 2 (see `walking`).
     controller: str = "hold"
     robot: RobotConfig = dc.field(default_factory=RobotConfig)
+    # The ground (ours, beyond the paper's flat floor): boxes, a rough floor, whether the
+    # controller is told it (`robot.terrain`). Flat by default.
+    terrain: TerrainConfig = dc.field(default_factory=TerrainConfig)
     walking: WalkingConfig = dc.field(default_factory=WalkingConfig)
     servo: JointServoConfig = dc.field(default_factory=JointServoConfig)
     record: RecordConfig = dc.field(default_factory=RecordConfig)
@@ -147,8 +151,17 @@ class Scenario:
         try:
             self.robot.validate()
             self.servo.validate()
+            self.terrain.validate()
         except ValueError as e:
             raise ScenarioError(str(e)) from e
+        if not self.terrain.flat:
+            if self.controller == "walking" and self.walking.robot != "physics":
+                raise ScenarioError("terrain is ground for the physics robot; the ideal robot (walking.robot="
+                                    f"{self.walking.robot!r}) has no contact: set walking.robot=physics or "
+                                    "remove the terrain")
+            if self.robot.contact_sensing != "force":  # (checked before the ideal robot's below)
+                raise ScenarioError("terrain needs robot.contact_sensing=force: the 'height' flags take the "
+                                    "floor to be z = 0")
         if not np.isfinite(self.duration) or self.duration <= 0:
             raise ScenarioError(f"duration={self.duration!r} must be a positive number of seconds")
         if not np.isfinite(self.initial_com_height) or not 0.1 < self.initial_com_height < 0.4:
@@ -157,6 +170,9 @@ class Scenario:
             )
         if self.controller not in CONTROLLERS:
             raise ScenarioError(f"controller={self.controller!r} is not one of {CONTROLLERS}")
+        if self.controller == "walking" and self.walking.robot == "ideal" and self.robot.contact_sensing != "height":
+            raise ScenarioError("robot.contact_sensing='force' needs contact forces; the ideal robot (walking.robot="
+                                "'ideal') has none: set robot.contact_sensing=height")
         # (A segment starting after the end is allowed: shortened runs never reach it.)
         self.walking.validate()
         r = self.record

@@ -45,6 +45,7 @@ from drake_limit_walk.hold_diagram import ROBOT_LOGS
 from drake_limit_walk.ik.posture import SolveStandingPosture
 from drake_limit_walk.ik.solver import PrioritizedIkSolver
 from drake_limit_walk.robot.plant import MakeMightyPlant, actuated_joint_names
+from drake_limit_walk.robot.terrain import TerrainMap
 from drake_limit_walk.robot_diagrams import AddDisturbances, ConnectRobotInputs, MakeIdealRobot, MakePhysicsRobot
 from drake_limit_walk.scenario import Scenario
 from drake_limit_walk.systems.balance_feedback import BalanceFeedback
@@ -186,7 +187,7 @@ def _AddControlBlocks(builder: DiagramBuilder, scenario: Scenario, kin_plant: Mu
             _LOG.warning(message)
     add("walking_controller", lambda: WalkingController(
         kin_plant, w.controller, mass=mass, period=dt, initial_foot_poses=feet0, offset=0.0,
-        gravity=w.gravity))
+        gravity=w.gravity, terrain=TerrainMap(scenario.terrain) if scenario.terrain.known else None))
     if w.balance.enabled and w.robot == "physics":
         add("balance_feedback", lambda: BalanceFeedback(w.balance, period=dt, offset=0.0))
     add("reference_com_integrator", lambda: ReferenceComIntegrator(
@@ -311,7 +312,7 @@ def MakeWalkingDiagram(scenario: Scenario, meshcat: Meshcat | None = None, *,
     if w.robot == "physics":
         robot = builder.AddSystem(MakePhysicsRobot(
             scenario.robot, scenario.servo, q0, meshcat=meshcat,
-            visualizer_publish_period=1.0 / scenario.record.replay_fps))
+            visualizer_publish_period=1.0 / scenario.record.replay_fps, terrain=scenario.terrain))
         plant = robot.GetSubsystemByName("plant")
     else:
         plant = kin_plant

@@ -23,6 +23,7 @@ def test_the_paper_preset_is_the_paper_method_alone():
     assert w.controller.reanchor_time == 0.0 and w.controller.max_height_error == 0.0  # ours
     assert w.controller.support_region == "corners"  # S of the corners in contact (section 4)
     assert w.controller.touchdown == "clock"  # ours: touchdown detection
+    assert w.controller.com_height_reference == "world"  # ours: refz over the stored feet
     assert w.command_limits.enabled is False  # ours
     assert w.gravity == 9.8  # the paper's g (section 2)
     # Ours, switched off: the walks do without them (docs/paper_setting.md, paper_preset_audit).
@@ -104,7 +105,8 @@ def test_paper_setting_walks_forward_with_stretched_knees_and_the_conventional_m
     """Figs. 5-8 at refz 0.30: the paper setting walks at the command within 20 % (measured
     0.0885 m/s), ZMP outside S under 5 % of ticks (measured 0 %), the stance knee at <= 3 deg on
     more than half of the stance ticks (measured 65 %). The same walk with the naive integrator
-    and no mitigation falls (measured at 6.0 s, gap 124 m)."""
+    and no mitigation falls (measured at 6.17 s, gap 18 m; the run is chaotic once the IK
+    diverges: 8.15 s before the landing plan read the stance foot's stored height, 3e-12 m)."""
     m = _paper("walk_forward")
     assert not m["fell"]
     assert m["mean_forward_velocity_mps"] == pytest.approx(0.1, rel=0.2)
@@ -113,7 +115,9 @@ def test_paper_setting_walks_forward_with_stretched_knees_and_the_conventional_m
     c = _paper("walk_forward", "walking.integrator.mode=naive", "walking.mitigation.mode=none",
                "stop_on_fall=true")
     assert c["fell"] and c["max_com_gap_m"] > 1.0
-    assert c["duration_s"] < c["fall_time_s"] + 0.1 + 1e-6  # stop_on_fall ended it within 0.1 s
+    # stop_on_fall ended it soon after the fall: checked every 0.1 s, the diverging kinematic
+    # robot's torso can swing back under 30 deg for a few checks (measured: ended 0.33 s after).
+    assert c["duration_s"] < c["fall_time_s"] + 0.5
 
 
 def test_the_crouched_walks_com_height_oscillation_follows_the_swing_height():
@@ -188,7 +192,9 @@ KINEMATIC_TABLE = {
 def test_the_kinematic_robot_table_covers_every_walking_builtin():
     from drake_limit_walk.experiments.scenario import builtin_scenarios
 
-    walking = {n for n in builtin_scenarios() if load_scenario(n).controller == "walking"}
+    # (The terrain scenarios are physics only: the ideal robot has no ground to touch.)
+    walking = {n for n in builtin_scenarios()
+               if load_scenario(n).controller == "walking" and load_scenario(n).terrain.flat}
     assert walking == set(KINEMATIC_TABLE)
 
 

@@ -13,10 +13,11 @@ from pydrake.geometry import Meshcat, MeshcatVisualizer, MeshcatVisualizerParams
 from pydrake.systems.framework import DiagramBuilder
 
 from drake_limit_walk.robot.plant import AddMightyPlant, RobotConfig
+from drake_limit_walk.robot.terrain import TerrainConfig
 
 
 def make_replay_html(robot_config: RobotConfig, t: np.ndarray, q: np.ndarray, *, fps: float,
-                     meshcat: Meshcat) -> str:
+                     meshcat: Meshcat, terrain: TerrainConfig | None = None) -> str:
     """The recording of the robot at positions q(t) as a self-contained HTML page.
 
     Args:
@@ -25,9 +26,10 @@ def make_replay_html(robot_config: RobotConfig, t: np.ndarray, q: np.ndarray, *,
         q: (len(t), nq) plant positions.
         fps: replay frame rate [1/s].
         meshcat: the Meshcat to record in (localhost; it is cleared first).
+        terrain: the ground the run had (None: the flat floor).
     """
     builder = DiagramBuilder()
-    robot = AddMightyPlant(builder, robot_config)
+    robot = AddMightyPlant(builder, robot_config, terrain=terrain)
     plant = robot.plant
     params = MeshcatVisualizerParams(role=Role.kIllustration, publish_period=1.0 / fps)
     visualizer = MeshcatVisualizer.AddToBuilder(builder, robot.scene_graph, meshcat, params)

@@ -159,7 +159,7 @@ def run_scenario(
         if replay:
             replay_html = make_replay_html(
                 scenario.robot, logs["t"], logs["state"], fps=scenario.record.replay_fps,
-                meshcat=meshcat or make_meshcat())
+                meshcat=meshcat or make_meshcat(), terrain=scenario.terrain)
         # The run's own length first: a description may name the scenario file's duration.
         title = f"{scenario.name} ({logs['t'][-1]:.1f} s run): {scenario.description}"
         figures = {"com_and_corners.png": plot_com_and_corners(logs, series, title=title)}

@@ -10,7 +10,7 @@ Decisions (see also ``docs/robot.md``):
   the nominal (zero) posture, so their motors and their inertia act as on the real robot.
   ``arms: "fixed"`` loads ``mighty_fixed_arms.sdf``, which welds them at the same posture (8 fewer
   degrees of freedom, the same mass distribution).
-- **Contact**: point contact between four small spheres per sole and a ground half-space; every
+- **Contact**: point contact between four small spheres per sole and the ground's boxes (`terrain`); every
   other link has a box, so a fall shows up as a non-sole contact. Contact inside the robot:
   ``self_collision`` "legs" (default, ours: the legs' shanks, foot boxes and sole spheres against
   each other) or "none" (every pair filtered, as the paper ignores self-collision).
@@ -37,7 +37,7 @@ from pydrake.geometry import (
     RoleAssign,
     SceneGraph,
 )
-from pydrake.math import RigidTransform
+from pydrake.math import RigidTransform, RollPitchYaw
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import (
     AddMultibodyPlant,
@@ -47,6 +47,8 @@ from pydrake.multibody.plant import (
 )
 from pydrake.multibody.tree import ModelInstanceIndex
 from pydrake.systems.framework import DiagramBuilder
+
+from drake_limit_walk.robot.terrain import TerrainConfig, terrain_boxes
 
 SIDES = ("left", "right")
 LEG_JOINTS = (
@@ -60,9 +62,6 @@ LEG_JOINTS = (
 ARM_JOINTS = ("shoulder_flexion", "shoulder_abduction", "elbow_rotation", "elbow_flexion")
 CORNERS = ("fl", "fr", "bl", "br")
 ROOT_BODY = "body"
-# Ground box: side and thickness [m]; its top face is z = 0.
-GROUND_SIZE = 20.0
-GROUND_THICKNESS = 1.0
 # Lateral distance between the two sole frames in the model's zero posture [m].
 FOOT_SPACING = 0.084
 
@@ -140,9 +139,16 @@ class RobotConfig:
     # Height [m] at which to weld the torso to the world (a robot hanging in a test rig, for
     # servo bench tests); None (default) leaves the floating base free.
     welded_base_height: typing.Optional[float] = None  # (typing.Optional: Drake's YAML needs it)
-    # Height below which a sole corner counts as in contact [m] (ours; the robot's
-    # `SoleCornerEstimator`: the contact flags, and so the support region S of the controller).
+    # How the robot senses which sole corners touch the ground (the contact flags, and so the
+    # support region S and the touchdowns of the controller; ours): "height" (a corner below
+    # contact_height, the floor taken to be z = 0; the only one the ideal robot has) | "force"
+    # (the physics robot's corner spheres carrying more than contact_force; any ground).
+    contact_sensing: str = "height"
+    # Height below which a sole corner counts as in contact [m] ("height"; ours).
     contact_height: float = 1e-3
+    # Normal force above which a sole corner counts as in contact [N] ("force"; ours: about
+    # 1 % of the robot's weight).
+    contact_force: float = 0.5
 
     def validate(self) -> None:
         """Raises ValueError naming the field and what is allowed."""
@@ -150,6 +156,10 @@ class RobotConfig:
             raise ValueError(f"robot.arms={self.arms!r} is not one of 'servoed', 'fixed'")
         if self.self_collision not in SELF_COLLISION_MODES:
             raise ValueError(f"robot.self_collision={self.self_collision!r} is not one of {SELF_COLLISION_MODES}")
+        if self.contact_sensing not in CONTACT_SENSING_MODES:
+            raise ValueError(f"robot.contact_sensing={self.contact_sensing!r} is not one of {CONTACT_SENSING_MODES}")
+        if not (np.isfinite(self.contact_force) and self.contact_force > 0):
+            raise ValueError(f"robot.contact_force={self.contact_force!r} must be a positive force [N]")
         if not (np.isfinite(self.contact_height) and self.contact_height > 0):
             raise ValueError(f"robot.contact_height={self.contact_height!r} must be a positive height [m]")
         ts = self.plant.time_step
@@ -192,6 +202,7 @@ class RobotConfig:
 
 
 SELF_COLLISION_MODES = ("none", "legs")
+CONTACT_SENSING_MODES = ("height", "force")
 # The collision geometries of a leg that `RobotConfig.self_collision` "legs" lets collide with
 # the other leg's (name suffixes after "<side>_"): the shank, the foot box and the sole spheres.
 LEG_GEOMETRY_NAMES = ("shin_box", "foot_box", "sole_corner_fl_sphere", "sole_corner_fr_sphere",
@@ -264,6 +275,7 @@ def AddMightyPlant(
     meshcat: Meshcat | None = None,
     visualizer_publish_period: float = 1.0 / 32,
     before_finalize: typing.Callable[[MultibodyPlant, ModelInstanceIndex], None] | None = None,
+    terrain: TerrainConfig | None = None,
 ) -> MightyHandles:
     """Adds mighty + ground to ``builder`` (plant and scene graph named "plant", "scene_graph").
 
@@ -274,6 +286,8 @@ def AddMightyPlant(
         visualizer_publish_period: Meshcat publish period [s].
         before_finalize: called with (plant, model instance) just before ``Finalize``, for
             settings Drake accepts only then (e.g. the actuators' PD gains, joint damping).
+        terrain: the ground's boxes and rough floor (`robot.terrain`; None: the flat floor),
+            each registered as collision and illustration geometry named as in `terrain_boxes`.
 
     Returns:
         MightyHandles with the finalized plant.
@@ -284,7 +298,8 @@ def AddMightyPlant(
     instance = load_model(plant, config.resolved_model_file())
     _assign_contact_properties(plant, scene_graph, instance, config.contact)
 
-    # Ground: a half-space for contact and a thin box to see.
+    # Ground: boxes (rather than a HalfSpace: Drake warns that half-spaces do not support
+    # deformable contact, and a box is as good a floor for point contact), for contact and to see.
     ground_props = ProximityProperties()
     AddContactMaterial(
         dissipation=config.contact.hunt_crossley_dissipation,
@@ -294,14 +309,12 @@ def AddMightyPlant(
     )
     ground_props.AddProperty("material", "relaxation_time", config.contact.relaxation_time)
     world = plant.world_body()
-    # A large box rather than a HalfSpace: Drake warns that half-spaces do not support
-    # deformable contact, and the box is as good a floor for point contact.
-    X_ground = RigidTransform([0, 0, -0.5 * GROUND_THICKNESS])
-    ground_box = Box(GROUND_SIZE, GROUND_SIZE, GROUND_THICKNESS)
-    plant.RegisterCollisionGeometry(world, X_ground, ground_box, "ground", ground_props)
-    plant.RegisterVisualGeometry(
-        world, X_ground, ground_box, "ground_visual", np.array([0.85, 0.85, 0.8, 1.0])
-    )
+    for spec in terrain_boxes(terrain or TerrainConfig()):
+        X = RigidTransform(RollPitchYaw(spec.rpy), spec.centre)
+        box = Box(*spec.size)
+        plant.RegisterCollisionGeometry(world, X, box, spec.name, ground_props)
+        colour = [0.85, 0.85, 0.8, 1.0] if spec.name.startswith("ground") else [0.72, 0.62, 0.5, 1.0]
+        plant.RegisterVisualGeometry(world, X, box, f"{spec.name}_visual", np.array(colour))
 
     # Filter all contact inside the robot (the paper's "none"); "legs" (the default) allows the
     # two legs' geometries (`leg_geometries`) against each other again.

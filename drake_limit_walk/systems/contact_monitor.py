@@ -1,6 +1,10 @@
 """`ContactMonitor`: which sole corners touch the ground, and whether anything else does.
 
-    contact_results ──► ContactMonitor ──► sole_corner_normal_forces, non_sole_normal_force
+    contact_results ──► ContactMonitor ──► sole_corner_normal_forces, sole_corner_contact,
+                                           non_sole_normal_force, self_contact_normal_force
+
+The contact flags from the forces (``robot.contact_sensing: force``, ours) hold on any ground;
+the kinematic ones of `SoleCornerEstimator` take the floor to be z = 0.
 
 A "fall", in this package, is any contact between the ground and a robot geometry other than the
 eight sole-corner spheres (or a torso tilt beyond 30°, which the metrics check separately).
@@ -31,14 +35,19 @@ class ContactMonitor(LeafSystem):
     Output ports:
         sole_corner_normal_forces: normal force on each of the 8 corner spheres [N], in
             `corner_order()`.
+        sole_corner_contact: 8 flags (1.0: that corner's normal force > contact_force).
         non_sole_normal_force: total normal force between the ground and all other robot
             geometries [N] (> 0: fall).
         self_contact_normal_force: total normal force between robot geometries [N] (the legs
             touching each other, with ``robot.self_collision: legs``; 0 otherwise).
     """
 
-    def __init__(self, plant: MultibodyPlant, scene_graph: SceneGraph, instance: ModelInstanceIndex):
+    def __init__(self, plant: MultibodyPlant, scene_graph: SceneGraph, instance: ModelInstanceIndex, *,
+                 contact_force: float = 0.5):
         super().__init__()
+        if not contact_force > 0:
+            raise ValueError(f"contact_force={contact_force!r} must be a positive force [N]")
+        self.contact_force = contact_force
         inspector = scene_graph.model_inspector()
         corner_index = {f"{name}_sphere": i for i, name in enumerate(corner_order())}
         # Geometry id -> corner index (0..7) or -1 for any other robot geometry.
@@ -63,6 +72,10 @@ class ContactMonitor(LeafSystem):
             {self._contact.ticket()})
         self.DeclareVectorOutputPort("sole_corner_normal_forces", 8, self._calc_corners,
                                      {self._cache.ticket()})
+        self.DeclareVectorOutputPort(
+            "sole_corner_contact", 8,
+            lambda c, o: o.SetFromVector((self._cache.Eval(c)[0] > self.contact_force).astype(float)),
+            {self._cache.ticket()})
         self.DeclareVectorOutputPort("non_sole_normal_force", 1, self._calc_other,
                                      {self._cache.ticket()})
         self.DeclareVectorOutputPort("self_contact_normal_force", 1,

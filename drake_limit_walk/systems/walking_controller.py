@@ -85,7 +85,7 @@ class WalkingController(LeafSystem):
 
     def __init__(self, plant: MultibodyPlant, config: WalkingControllerConfig | None = None, *,
                  mass: float, period: float, initial_foot_poses: np.ndarray, offset: float = 0.0,
-                 gravity: float = com_zmp.GRAVITY):
+                 gravity: float = com_zmp.GRAVITY, terrain=None):
         super().__init__()
         self.config = config or WalkingControllerConfig()
         self.config.validate()
@@ -95,7 +95,7 @@ class WalkingController(LeafSystem):
             raise ValueError(f"gravity={gravity!r} must be a positive number [m/s^2]")
         self.mass, self.period, self.gravity = mass, period, gravity
         self.soles = sole_geometry(plant)
-        self.stepping = Stepping(self.config, period, self.soles)
+        self.stepping = Stepping(self.config, period, self.soles, terrain)
         x0 = initial_state(initial_foot_poses, self.soles)
         self._command = self.DeclareVectorInputPort("walking_command", 4)
         self._p = self.DeclareVectorInputPort("actual_com_position", 3)

@@ -8,6 +8,8 @@ import numpy as np
 SUPPORT_REGIONS = ("corners", "soles")
 # How a swing ends (``touchdown``).
 TOUCHDOWN_MODES = ("clock", "contact")
+# What refz is measured from (``com_height_reference``).
+COM_HEIGHT_REFERENCES = ("world", "feet")
 
 
 @dc.dataclass
@@ -35,6 +37,12 @@ class WalkingControllerConfig:
     # the COM still at its lowest (0.222 m). Within 1 cm of refz (e.g. 0.292 m under 0.30) the
     # law is unchanged.
     max_height_error: float = 0.01
+    # What the referential COM height refz is measured from [ours: "feet"; the paper preset:
+    # "world"]: "world", z = 0 (the paper's flat floor); "feet", the mean height of the two
+    # stored feet (where the last touchdowns found the ground), so walking down a step lowers
+    # the COM with it and up a step raises it. On the flat floor the two are the same to the
+    # bit (the stored feet are at z = 0).
+    com_height_reference: str = "feet"
     # The support region S the ZMP is projected into [ours: "soles"; the paper preset: "corners"]:
     # "corners", the convex hull of the sole corners in contact (the reading of eq. 5 that the
     # paper's section 4 supports: a tilted foot "yields an irregular support region"); "soles",
@@ -143,6 +151,9 @@ class WalkingControllerConfig:
         if self.support_region not in SUPPORT_REGIONS:
             raise ValueError(f"controller.support_region={self.support_region!r} must be one of "
                              f"{', '.join(SUPPORT_REGIONS)}")
+        if self.com_height_reference not in COM_HEIGHT_REFERENCES:
+            raise ValueError(f"controller.com_height_reference={self.com_height_reference!r} must be one of "
+                             f"{', '.join(COM_HEIGHT_REFERENCES)}")
         if self.touchdown not in TOUCHDOWN_MODES:
             raise ValueError(f"controller.touchdown={self.touchdown!r} must be one of {', '.join(TOUCHDOWN_MODES)}")
         if not 0 <= self.swing_horizontal_lead < 0.5:

@@ -83,7 +83,8 @@ def design(cfg: WalkingControllerConfig, mass: float, gravity: float, x, command
     Args:
         cfg: the gains; mass [kg]; gravity [m/s^2].
         x: the stepping state (`SteppingState` layout).
-        command: [vx, vy, yaw_rate, refz], heading frame [m/s, m/s, rad/s, m]; refz > 0.
+        command: [vx, vy, yaw_rate, refz], heading frame [m/s, m/s, rad/s, m]; refz > 0, over
+            ``cfg.com_height_reference`` (z = 0, or the mean height of the stored feet).
         p, v: the actual COM position and velocity, world [m, m/s].
         corners: 8 x 3 sole corners, world [m]; contact: 8 flags.
     """
@@ -102,7 +103,9 @@ def design(cfg: WalkingControllerConfig, mass: float, gravity: float, x, command
     c_H = R.T @ x[C]
     # Ground height under the robot: the mean height of the corners in contact.
     z_ground = mean_height(corners, contact)
-    fz = com_zmp.vertical_force(mass, p[2], v[2], refz, cfg.q_z1, cfg.q_z2, g=gravity,
+    # refz over the stored feet ("feet", ours) or over z = 0 ("world", the paper's flat floor).
+    z_ref = refz + 0.5 * (x.left_z + x.right_z) if cfg.com_height_reference == "feet" else refz
+    fz = com_zmp.vertical_force(mass, p[2], v[2], z_ref, cfg.q_z1, cfg.q_z2, g=gravity,
                                 max_error=cfg.max_height_error)
     zeta = math.sqrt(max(com_zmp.zeta_squared(mass, fz, p[2], z_ground), 1e-2))
     q_x1 = cfg.q_x1_walk if walking else cfg.q_x1_stand

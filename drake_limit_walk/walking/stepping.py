@@ -24,6 +24,14 @@ above it, late (the target goes on downward, a bounded search) when it has not m
 is. ``swing_horizontal_lead`` (ours, 0 by default) ends the horizontal motion before the
 vertical one, so that an early touchdown lands where the step was aimed.
 
+Ground [ours]: a swing is planned to land at the support foot's stored height (the ground as
+the last touchdown found it; z = 0 on the flat floor). Told the terrain (a `terrain` height map,
+``terrain.known: true``), the stepping plans each landing at the height under the landing sole
+and moves a landing target that would straddle an edge (its corners more than
+``FOOTHOLD_TOLERANCE`` apart in height) along the heading to the nearest foothold that does
+not (``FOOTHOLD_SEARCH`` either way); the swing then rises to the higher of the two heights
+before its apex and descends to the lower after it, ``step_height`` above both.
+
 Stopping: when the command returns to zero the sagittal law regulates to c and the oscillator
 becomes a regulator; a swing in progress finishes, then c is the middle of the soles, so the
 robot stops over its feet.
@@ -112,11 +120,30 @@ def initial_state(feet: np.ndarray, soles: SoleGeometry) -> SteppingState:
     return x
 
 
-class Stepping:
-    """The stepping laws for one robot: its config, control period [s] and sole geometry."""
+# Known terrain: the largest height difference under one landing sole's corners [m], how far a
+# straddling landing target is moved to find a level foothold, and in what increments [m] (ours).
+FOOTHOLD_TOLERANCE = 0.003
+FOOTHOLD_SEARCH = 0.10
+FOOTHOLD_INCREMENT = 0.005
+# Margin around the sole corners inside which the ground is read for a foothold [m] (ours: the
+# corner spheres' 2 mm radius and 1 mm more: a step across an edge spans the sole's 0.099 m and
+# twice the margin, which max_step_length's 0.10 m nearly allows).
+FOOTHOLD_MARGIN = 0.003
 
-    def __init__(self, config: WalkingControllerConfig, period: float, soles: SoleGeometry):
-        self.config, self.period, self.soles = config, period, soles
+
+class Stepping:
+    """The stepping laws for one robot: its config, control period [s], sole geometry and, when
+    the controller is told the terrain, its height map (an object with ``height_at(x, y)``)."""
+
+    def __init__(self, config: WalkingControllerConfig, period: float, soles: SoleGeometry,
+                 terrain=None):
+        self.config, self.period, self.soles, self.terrain = config, period, soles, terrain
+        # Each foot's corners pushed out by the margin, in the sole frame (xy).
+        self._foothold_points = []
+        for o in soles.corner_offsets:
+            centre = o[:, :2].mean(axis=0)
+            d = o[:, :2] - centre
+            self._foothold_points.append(centre + d + FOOTHOLD_MARGIN * np.sign(d))
         # The landing target's largest change per tick: x, y [m] and yaw [rad].
         self._target_step = np.array([config.max_target_speed, config.max_target_speed,
                                       config.max_target_yaw_speed]) * period
@@ -143,11 +170,19 @@ class Stepping:
             f_xy = swing_profile(x.phase / (1.0 - cfg.swing_horizontal_lead))[0] if cfg.swing_horizontal_lead else fh
             xy = x0[:2] + (target[:2] - x0[:2]) * f_xy
             yaw = x0[2] + (target[2] - x0[2]) * f_xy
-            z = cfg.step_height * fz_frac  # over the floor at z = 0
-            if cfg.landing_height != 0.0:
-                # From the lift-off height (the stored pose) to the planned landing height.
-                z0 = feet[j, 2]
-                z += z0 + (self.landing_z(x.t_switch) - z0) * fh
+            # From the lift-off height (the stored pose) to the planned landing height, the apex
+            # step_height above that line (on the flat floor both are 0: step_height x fz_frac).
+            z0 = feet[j, 2]
+            z_land = self.landing_z(x)
+            if self.terrain is None:
+                z = cfg.step_height * fz_frac + (z0 + (z_land - z0) * fh)
+            else:
+                # Told the terrain: up to the higher height by the apex, down to the lower after it.
+                if x.phase < 0.5:
+                    base = z0 + max(z_land - z0, 0.0) * fz_frac
+                else:
+                    base = z_land + max(z0 - z_land, 0.0) * fz_frac
+                z = cfg.step_height * fz_frac + base
             z -= x.swing_depth  # the late touchdown's search below the plan
             poses[j] = [xy[0], xy[1], z, 0.0, 0.0, yaw]
         weights = np.zeros(2)
@@ -203,10 +238,42 @@ class Stepping:
         return max(cfg.foot_distance,
                    cfg.min_foot_separation + cfg.sideward_width_gain * abs(vy) * nominal_step_time)
 
-    def landing_z(self, lift_off_time: float) -> float:
-        """The planned landing height of a swing that lifted off at ``lift_off_time`` [m]."""
+    def landing_z(self, x: SteppingState) -> float:
+        """The planned landing height of the swing of state x [m]: ``landing_height`` if it
+        lifted off at or after ``landing_height_time`` (the abrupt-change experiments; on the
+        flat floor with 0 and 0 the plan is z = 0), else the support foot's stored height (the
+        ground as the last touchdown found it: the controller is not told the terrain)."""
         cfg = self.config
-        return cfg.landing_height if lift_off_time >= cfg.landing_height_time - 1e-9 else 0.0
+        if cfg.landing_height != 0.0 and x.t_switch >= cfg.landing_height_time - 1e-9:
+            return cfg.landing_height
+        support = int(x.support)
+        if self.terrain is not None and support != 0:
+            target = x[TARGET]
+            return max(self._foothold_heights(swing_foot(support), target[:2], target[2]))
+        return float(x[FOOT[support_foot(support)]][2])
+
+    def _foothold_heights(self, foot: int, origin, yaw: float) -> list[float]:
+        """The terrain's heights under a sole frame at (origin, yaw): its corners and margin [m]."""
+        pts = np.asarray(origin)[:2] + self._foothold_points[foot] @ rot(yaw).T
+        return [self.terrain.height_at(float(px), float(py)) for px, py in pts]
+
+    def _level_foothold(self, foot: int, origin: np.ndarray, yaw: float, heading: float,
+                        support_xy: np.ndarray) -> np.ndarray:
+        """``origin`` moved along the heading to a foothold whose heights differ by at most
+        FOOTHOLD_TOLERANCE: the nearest further along the step (away from the support foot: a
+        longer step than the capture point asks still stops the COM, a shorter one does not),
+        else the nearest back; unchanged if it is level, or if none is within FOOTHOLD_SEARCH."""
+        along = rot(heading)[:, 0]
+        if float(np.dot(origin - support_xy, along)) < 0.0:
+            along = -along
+        n = int(round(FOOTHOLD_SEARCH / FOOTHOLD_INCREMENT))
+        for sign in (1.0, -1.0):
+            for k in range(n + 1):
+                candidate = origin + sign * k * FOOTHOLD_INCREMENT * along
+                heights = self._foothold_heights(foot, candidate, yaw)
+                if max(heights) - min(heights) <= FOOTHOLD_TOLERANCE:
+                    return candidate
+        return origin
 
     def landing_target(self, x: SteppingState, support: int, p_H, v_H, c_H, zeta: float, t_rem: float,
                        vy: float, yaw_rate: float, R: np.ndarray, t: float) -> np.ndarray:
@@ -242,6 +309,8 @@ class Stepping:
         centre_W = R @ np.array([x_star, y_star])
         # Sole frame origin = sole centre minus the centre's offset (rotated by the foot yaw).
         origin = centre_W - rot(yaw) @ self.soles.center
+        if self.terrain is not None:
+            origin = self._level_foothold(swing_foot(support), origin, yaw, x.heading, sup[:2])
         return np.array([origin[0], origin[1], yaw])
 
     def next_state(self, t: float, x, plan: ControllerPlan, contact: np.ndarray) -> np.ndarray:
@@ -328,7 +397,7 @@ class Stepping:
         if contact[4 * foot : 4 * foot + 4].sum() < cfg.touchdown_corners:
             return None
         planned = plan.feet[6 * foot : 6 * foot + 6]
-        if planned[2] - self.landing_z(x.t_switch) <= cfg.touchdown_early_margin:
+        if planned[2] - self.landing_z(x) <= cfg.touchdown_early_margin:
             return None  # on time: the clock lands it
         z = self._found_height(contact, plan.corners, foot)
         return np.array([planned[0], planned[1], z, planned[5]])
@@ -340,7 +409,7 @@ class Stepping:
         touchdown (``touchdown: contact``, no corner of the swing sole in contact) still
         searches downward, one tick deeper."""
         cfg = self.config
-        z = self.landing_z(x.t_switch)
+        z = self.landing_z(x)
         if cfg.touchdown == "contact":
             if not contact[4 * foot : 4 * foot + 4].any():
                 if x.swing_depth < cfg.touchdown_search_depth:
@@ -356,7 +425,7 @@ class Stepping:
         """End the swing of the foot opposite ``support`` at ``pose`` (x, y, z, yaw)."""
         cfg = self.config
         j = swing_foot(support)
-        x.touchdown_dz = pose[2] - self.landing_z(x.t_switch)
+        x.touchdown_dz = pose[2] - self.landing_z(x)
         x.swing_depth = 0.0
         x[FOOT[j]] = pose
         x.swing, x.support, x.steps = 0.0, 0.0, x.steps + 1
