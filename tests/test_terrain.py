@@ -1,0 +1,201 @@
+"""Terrain (ours): from YAML into the plant, its heights, bad specs at the edge, the contact
+flags from the corners' forces, and the stepping's ground laws (refz over the feet, landings at
+the stance foot's height, level footholds on a known terrain)."""
+
+import math
+
+import numpy as np
+import pytest
+from pydrake.geometry import Box, Role
+from pydrake.systems.framework import DiagramBuilder
+
+from drake_limit_walk.experiments.cli import main
+from drake_limit_walk.experiments.scenario import ScenarioError, load_scenario
+from drake_limit_walk.robot.plant import AddMightyPlant
+from drake_limit_walk.robot.terrain import RoughFloor, TerrainConfig, TerrainMap, rough_board_heights
+from drake_limit_walk.walking.config import WalkingControllerConfig
+from drake_limit_walk.walking.input_design import design
+from drake_limit_walk.walking.soles import SoleGeometry
+from drake_limit_walk.walking.state import SteppingState
+from drake_limit_walk.walking.stepping import FOOTHOLD_TOLERANCE, Stepping
+
+
+def _world_boxes(scenario):
+    """(name, top height, centre, size) of every collision box on the world body of the plant."""
+    builder = DiagramBuilder()
+    handles = AddMightyPlant(builder, scenario.robot, terrain=scenario.terrain)
+    inspector = handles.scene_graph.model_inspector()
+    out = []
+    for gid in handles.plant.GetCollisionGeometriesForBody(handles.plant.world_body()):
+        shape = inspector.GetShape(gid)
+        assert isinstance(shape, Box)
+        X = inspector.GetPoseInFrame(gid)
+        top = X.translation()[2] + 0.5 * shape.height()  # (flat boxes: no rotation)
+        out.append((inspector.GetName(gid), top, X.translation(), (shape.width(), shape.depth(), shape.height())))
+    visual = [gid for gid in inspector.GetGeometries(inspector.world_frame_id(), Role.kIllustration)]
+    return out, len(visual)
+
+
+def test_stairs_from_yaml_into_the_plant():
+    """walk_stairs_down: the ground 4.5 cm down and three boxes (platform at 0, steps at -1.5 and
+    -3 cm) become four collision and four illustration boxes; each top is the YAML's to 1e-12 m,
+    and the height map agrees under each."""
+    scenario = load_scenario("walk_stairs_down")
+    boxes, n_visual = _world_boxes(scenario)
+    tops = {name.split("::")[-1]: top for name, top, _, _ in boxes}
+    assert set(tops) == {"ground", "terrain_box_0", "terrain_box_1", "terrain_box_2"}
+    assert n_visual == 4
+    expected = {"ground": -0.045, "terrain_box_0": 0.0, "terrain_box_1": -0.015, "terrain_box_2": -0.03}
+    for name, z in expected.items():
+        assert tops[name] == pytest.approx(z, abs=1e-12)
+    heights = TerrainMap(scenario.terrain)
+    for x, z in ((0.0, 0.0), (0.34, 0.0), (0.40, -0.015), (0.55, -0.03), (0.70, -0.045)):
+        assert heights.height_at(x, 0.0) == pytest.approx(z, abs=1e-12)
+
+
+def test_flat_floor_is_one_ground_box():
+    boxes, n_visual = _world_boxes(load_scenario("walk_forward"))
+    assert [(n.split("::")[-1], t) for n, t, _, _ in boxes] == [("ground", 0.0)] and n_visual == 1
+
+
+def test_rough_floor_is_seeded_and_cut_into_the_ground():
+    """walk_rough: 20 x 6 boards of 10 cm, their tops the seed's draw in +/-1 cm (the same draw
+    twice, another for seed 1), and four ground strips around them: 124 boxes in the plant."""
+    scenario = load_scenario("walk_rough")
+    r = scenario.terrain.rough
+    heights = rough_board_heights(r)
+    assert heights.shape == (20, 6)
+    assert np.array_equal(heights, rough_board_heights(r))
+    assert not np.array_equal(heights, rough_board_heights(RoughFloor(**{**vars(r), "seed": 1})))
+    assert np.abs(heights).max() <= r.height_range and np.ptp(heights) > r.height_range  # spread over both signs
+    boxes, n_visual = _world_boxes(scenario)
+    assert len(boxes) == 124 and n_visual == 124
+    tops = {n.split("::")[-1]: t for n, t, _, _ in boxes}
+    assert tops["rough_board_3_2"] == pytest.approx(heights[3, 2], abs=1e-12)
+    assert all(tops[f"ground_{s}"] == 0.0 for s in ("back", "front", "left", "right"))
+    # The board under (x, y) is the map's height there; the start stays on the floor.
+    m = TerrainMap(scenario.terrain)
+    assert m.height_at(0.15 + 0.35, -0.3 + 0.25) == pytest.approx(heights[3, 2], abs=1e-12)
+    assert m.height_at(0.0, 0.0) == 0.0
+
+
+def test_a_slope_box_rises_at_its_pitch():
+    """walk_slope's first ramp: pitch -0.05236 rad (3 deg), so the top face rises tan(3 deg) per
+    metre from z = 0 at x = 0.3 m (to 0.1 mm: the box is placed to 4 decimals)."""
+    m = TerrainMap(load_scenario("walk_slope").terrain)
+    for x in (0.35, 0.45, 0.55):
+        assert m.height_at(x, 0.0) == pytest.approx((x - 0.3) * math.tan(0.05236), abs=1e-4)
+    assert m.height_at(0.7, 0.2) == pytest.approx(0.0157, abs=1e-4)  # the landing
+
+
+@pytest.mark.parametrize("override,message", [
+    ("terrain.boxes=[{size: [0.2, -0.1, 0.02]}]", "terrain.boxes[0].size=[0.2, -0.1, 0.02] must be positive"),
+    ("terrain.boxes=[{centre: [0.4, 0.0]}]", "terrain.boxes[0].centre=[0.4, 0.0] must be 3 finite numbers"),
+    ("terrain.boxes=[{pitch: 0.5}]", "terrain.boxes[0].pitch=0.5 must be within +/-0.349 rad"),
+    ("terrain.boxes=[{centre: [0.05, 0.0, 0.01]}]", "the ground under the robot's start"),
+    ("terrain.boxes=[{height: 0.02}]", "unknown key 'terrain.boxes[0].height'"),
+    ("terrain.rough.board_size=0.01", "terrain.rough.board_size=0.01 must be 0 (none) or in [0.02, 0.5] m"),
+    ("terrain.rough={board_size: 0.02, length: 9.0, width: 9.0}", "at most 2000"),
+    ("terrain.ground_z=0.1", "terrain.ground_z=0.1 must be in [-0.2, 0] m"),
+])
+def test_bad_terrain_exits_2_with_one_line(override, message, capsys):
+    with pytest.raises(SystemExit) as info:
+        raise SystemExit(main(["run", "walk_step_up", "--set", override]))
+    assert info.value.code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and message in err[0], err
+
+
+def test_terrain_needs_force_sensing_and_the_physics_robot():
+    with pytest.raises(ScenarioError, match="terrain needs robot.contact_sensing=force"):
+        load_scenario("walk_step_up", ["robot.contact_sensing=height"])
+    with pytest.raises(ScenarioError, match="the ideal robot .* has no contact"):
+        load_scenario("walk_step_up", ["walking.robot=ideal"])
+    with pytest.raises(ScenarioError, match="contact_sensing='force' needs contact forces"):
+        load_scenario("walk_forward", ["walking.robot=ideal", "robot.contact_sensing=force"])
+
+
+# --- The stepping's ground laws (Drake-free) ---------------------------------------------------
+
+SOLES = SoleGeometry.from_corner_offsets([np.array([[0.0564, s * 0.036, 0.0] for s in (1, -1)]
+                                                   + [[-0.0426, s * 0.036, 0.0] for s in (1, -1)])] * 2)
+
+
+def _swinging(support: int, left_z: float, right_z: float, target_x: float) -> SteppingState:
+    x = SteppingState.Zero()
+    x.left_y, x.right_y = 0.042, -0.042
+    x.left_z, x.right_z = left_z, right_z
+    x.support, x.swing, x.t_switch = float(support), 1.0, 1.0
+    x.target_x, x.target_y = target_x, -0.042 if support == 1 else 0.042
+    return x
+
+
+def test_a_landing_is_planned_at_the_stance_foot_height():
+    """Not told the terrain, the swing lands where the support foot stands: 2 cm down after a
+    step down (the right foot swings from -0.02 while the left stands at -0.02); the flat floor
+    is z = 0 to the bit."""
+    stepping = Stepping(WalkingControllerConfig(), 0.005, SOLES)
+    assert stepping.landing_z(_swinging(+1, -0.02, 0.0, 0.1)) == -0.02
+    assert stepping.landing_z(_swinging(-1, 0.0, -0.02, 0.1)) == -0.02
+    assert stepping.landing_z(_swinging(+1, 0.0, 0.0, 0.1)) == 0.0
+
+
+def test_refz_is_measured_over_the_stored_feet():
+    """com_height_reference "feet": with both feet stored 2 cm down, the vertical law asks the
+    force it asks over z = 0 with refz 2 cm lower (exactly); "world" ignores the feet."""
+    x = _swinging(0, -0.02, -0.02, 0.0)
+    x.swing = 0.0
+    corners = np.array([[px, py, -0.02] for py in (0.078, 0.006, -0.006, -0.078) for px in (0.0564, -0.0426)])
+    contact = np.ones(8)
+    p, v = np.array([0.0, 0.0, 0.27]), np.zeros(3)
+    # (The height error unsaturated, so that the force grows with it.)
+    feet = design(WalkingControllerConfig(max_height_error=0), 5.5, 9.81, x[:], np.array([0, 0, 0, 0.30]),
+                  p, v, corners, contact)
+    world = design(WalkingControllerConfig(com_height_reference="world", max_height_error=0), 5.5, 9.81, x[:],
+                   np.array([0, 0, 0, 0.28]), p, v, corners, contact)
+    assert feet.fz == pytest.approx(world.fz, rel=1e-12)
+    also_world = design(WalkingControllerConfig(com_height_reference="world", max_height_error=0), 5.5, 9.81,
+                        x[:], np.array([0, 0, 0, 0.30]), p, v, corners, contact)
+    assert also_world.fz > feet.fz  # (0.30 over z = 0 is 2 cm higher than 0.30 over the feet)
+
+
+def _step_down_terrain() -> TerrainMap:
+    return TerrainMap(TerrainConfig(ground_z=-0.02, boxes=[
+        load_scenario("walk_step_down").terrain.boxes[0]]))  # the platform ends at x = 0.35
+
+
+def test_a_known_edge_moves_the_landing_to_a_level_foothold():
+    """Told the terrain, a landing target whose sole would straddle the platform's edge at
+    x = 0.35 moves forward (away from the support foot) to the first level foothold: the heel's
+    margin past the edge, so its corners differ by at most FOOTHOLD_TOLERANCE, and it is planned
+    at the lower floor."""
+    terrain = _step_down_terrain()
+    stepping = Stepping(WalkingControllerConfig(), 0.005, SOLES, terrain)
+    origin = np.array([0.34, -0.042])
+    heights = stepping._foothold_heights(1, origin, 0.0)
+    assert max(heights) - min(heights) == pytest.approx(0.02)  # straddles
+    moved = stepping._level_foothold(1, origin, 0.0, 0.0, np.array([0.29, 0.042]))
+    heights = stepping._foothold_heights(1, moved, 0.0)
+    assert max(heights) - min(heights) <= FOOTHOLD_TOLERANCE
+    assert moved[0] > 0.35 + 0.0426 and moved[0] - origin[0] <= 0.10 and moved[1] == origin[1]
+    x = _swinging(+1, 0.0, 0.0, moved[0])
+    assert stepping.landing_z(x) == pytest.approx(-0.02)
+    # Unknown, the same target is planned at the support foot's height.
+    assert Stepping(WalkingControllerConfig(), 0.005, SOLES).landing_z(x) == 0.0
+
+
+def test_a_known_step_up_swing_rises_before_its_apex():
+    """Told the terrain, a swing up a 2 cm step is at the step's height plus the swing height by
+    mid-swing (the toes clear the edge whatever its place), then descends step_height only."""
+    terrain = TerrainMap(TerrainConfig(boxes=[load_scenario("walk_step_up").terrain.boxes[0]]))
+    cfg = WalkingControllerConfig()
+    stepping = Stepping(cfg, 0.005, SOLES, terrain)
+    x = _swinging(+1, 0.0, 0.0, 0.40)  # lands on the step (x >= 0.35)
+    zs = {}
+    for phase in (0.25, 0.5, 0.75, 1.0):
+        x.phase = phase
+        zs[phase] = stepping.targets(1.2, x[:]).feet[6 + 2]
+    assert zs[0.5] == pytest.approx(0.02 + cfg.step_height)
+    assert zs[0.25] == pytest.approx(0.5 * (0.02 + cfg.step_height))
+    assert zs[0.75] == pytest.approx(0.02 + 0.5 * cfg.step_height)
+    assert zs[1.0] == pytest.approx(0.02)
