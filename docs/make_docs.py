@@ -38,6 +38,8 @@ table; the page's per-cell tables in docs/data are rewritten from it too):
   mitigation form, behind each integrator; rewrites data/abrupt_*.md and their cells in data/abrupt_*.csv;
 - ``floor_contact`` (docs/abrupt_changes.md): a floor off the plan under both readings of S and
   of the swing's end;
+- ``terrain_builtins``, ``rough_seeds``, ``terrain`` (docs/terrain.md): the terrain built-ins told
+  or not told the terrain, walk_rough over 20 seeds, the step sweep;
 - ``feet_stress_runs`` (docs/feet_stress.md): the outcome and worst landing tilt per feet task;
   rewrites data/feet_stress.md (its sweep run with ``--keep-runs`` for the touchdown logs).
 - ``balance_pushes`` (docs/balance.md): the pushes at refz 0.30 with S of the corners or the
@@ -282,6 +284,58 @@ def floor_contact_table(table: pd.DataFrame) -> str:
         lines.append(f"| {r}{default}{paper} | {k} | {a:g} | " + " | ".join(cells) + " |")
     walked = int((~table["fell"].astype(bool)).sum())
     lines += ["", f"Walked: {walked} of {len(table)}."]
+    return "\n".join(lines)
+
+
+def _walk_or_fall(row) -> str:
+    return f"falls {row['fall_time_s']:.2f} s" if row["fell"] else f"walks {_fmt(row['forward_tracking_ratio'], '.2f')}"
+
+
+def terrain_builtins_table(table: pd.DataFrame) -> str:
+    """The terrain built-ins, not told / told the terrain: the outcome, the steps taken."""
+    lines = ["| scenario | what it asks | not told (default) | told (`terrain.known: true`) |", "|---|---|---|---|"]
+    for name in dict.fromkeys(table["scenario"]):
+        rows = {bool(r["terrain.known"]): r for _, r in table[table["scenario"] == name].iterrows()}
+        described = load_scenario_description(name)
+        cells = [f"{_walk_or_fall(rows[k])}, {int(rows[k]['steps_taken'])} steps" for k in (False, True)]
+        lines.append(f"| `{name}` | {described} | " + " | ".join(cells) + " |")
+    walked = int((~table["fell"].astype(bool)).sum())
+    lines += ["", f"Walked: {walked} of {len(table)}."]
+    return "\n".join(lines)
+
+
+def load_scenario_description(name: str) -> str:
+    from drake_limit_walk.experiments.scenario import load_scenario
+
+    return load_scenario(name).description
+
+
+def rough_seeds_table(table: pd.DataFrame) -> str:
+    """walk_rough over seeds: how many walk the 20 s, and when the others fall."""
+    rows = table.sort_values("terrain.rough.seed")
+    fell = rows[rows["fell"].astype(bool)]
+    times = ", ".join(f"{t:.2f}" for t in sorted(fell["fall_time_s"]))
+    lines = ["| seeds | walk 20 s | fall | fall times [s] (sorted) | steps before the fall (median) |",
+             "|---|---|---|---|---|",
+             f"| {len(rows)} | {len(rows) - len(fell)} | {len(fell)} | {times or '–'} | "
+             f"{_fmt(fell['steps_taken'].median() if len(fell) else None, '.0f')} |"]
+    return "\n".join(lines)
+
+
+def terrain_table(table: pd.DataFrame) -> str:
+    """The step sweep: per method x refz x vx (rows), the step height (columns)."""
+    vx, refz = "walking.schedule[0].vx", "walking.schedule[0].refz"
+    steps = sorted(table["step_cm"].unique(), key=lambda v: float(v))
+    head = ["method", "refz [m]", "vx [m/s]"] + [f"{float(h):+g} cm" if float(h) else "0 (flat)" for h in steps]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for (m, z, v), group in table.groupby(["method", refz, vx], sort=False):
+        cells = [_walk_or_fall(group[group["step_cm"] == h].iloc[0]) for h in steps]
+        lines.append(f"| {m} | {z:.2f} | {v:.2f} | " + " | ".join(cells) + " |")
+    for m, group in table.groupby("method", sort=False):
+        walked = int((~group["fell"].astype(bool)).sum())
+        flat = group[group["step_cm"].astype(float) == 0.0]
+        lines.append(f"\n{m}: {walked} of {len(group)} walk; on the flat floor (0) "
+                     f"{int((~flat['fell'].astype(bool)).sum())} of {len(flat)}.")
     return "\n".join(lines)
 
 
@@ -556,6 +610,9 @@ TABLES = {
         "abrupt_floors", ["landing_height", "setting", "integrator", "mitigation"], ["landing_height", "setting"])),
     "feet_stress_runs": ("feet_stress.md", feet_stress_table),
     "floor_contact": ("abrupt_changes.md", floor_contact_table),
+    "terrain_builtins": ("terrain.md", terrain_builtins_table),
+    "rough_seeds": ("terrain.md", rough_seeds_table),
+    "terrain": ("terrain.md", terrain_table),
     "pushes": ("sweeps.md", pushes_table),
     "pushes_limit": ("sweeps.md", pushes_table),
     ("pushes_limit", "README"): ("../README.md", pushes_readme_table),

@@ -1,6 +1,6 @@
 """`Scenario`: everything one run needs, as one dataclass (the builders' input).
 
-A scenario gathers the robot (plant, contact), the servo, the walking loop's blocks (one config
+A scenario gathers the robot (plant, contact), the ground (`terrain`), the servo, the walking loop's blocks (one config
 each, `WalkingConfig`) and what to record. `validate()` rejects an out-of-range value with one
 message naming the field, the value and what is allowed. Loading one from YAML (built-ins, files,
 ``--set`` overrides, presets) is `experiments.scenario.load_scenario`'s job, above the builders.

@@ -199,3 +199,42 @@ def test_a_known_step_up_swing_rises_before_its_apex():
     assert zs[0.25] == pytest.approx(0.5 * (0.02 + cfg.step_height))
     assert zs[0.75] == pytest.approx(0.02 + 0.5 * cfg.step_height)
     assert zs[1.0] == pytest.approx(0.02)
+
+
+def test_a_known_step_down_swing_keeps_clear_of_the_edge():
+    """Told the terrain, a swing from the platform (x = 0.29 m) to the lower floor (x = 0.40 m,
+    2 cm down) stays above the platform while any of its sole is over it: at phase 0.8 the
+    profile alone would be 8 mm below the platform's top (the sole over its edge), the planned
+    sole is above it; at touchdown it is at the lower floor."""
+    terrain = _step_down_terrain()
+    cfg = WalkingControllerConfig()
+    stepping = Stepping(cfg, 0.005, SOLES, terrain)
+    x = _swinging(+1, 0.0, 0.0, 0.40)
+    x.swing0_x, x.swing0_y = 0.29, -0.042
+    x.phase = 0.8
+    feet = stepping.targets(1.2, x[:]).feet
+    sole_x = feet[6]
+    assert sole_x - 0.0426 - 0.003 < 0.35  # the heel (and its margin) still over the platform
+    assert feet[8] >= 0.0
+    without = Stepping(cfg, 0.005, SOLES)  # (the same swing, not told: planned to its stance height)
+    assert without.targets(1.2, x[:]).feet[8] == pytest.approx(cfg.step_height * (1 - math.cos(1.6 * math.pi)) / 2)
+    x.phase = 1.0
+    assert stepping.targets(1.2, x[:]).feet[8] == pytest.approx(-0.02)
+
+
+def test_the_replay_draws_the_terrain():
+    """The replay's Meshcat scene has each terrain box (the stairs' three) and the ground."""
+    from drake_limit_walk.experiments.replay import make_replay_html
+    from drake_limit_walk.experiments.runner import make_meshcat
+    from drake_limit_walk.ik.posture import SolveStandingPosture
+    from drake_limit_walk.robot.plant import MakeMightyPlant
+
+    scenario = load_scenario("walk_stairs_down")
+    q0 = SolveStandingPosture(MakeMightyPlant(scenario.robot), scenario.initial_com_height)
+    meshcat = make_meshcat()
+    html = make_replay_html(scenario.robot, np.array([0.0, 0.1]), np.vstack([q0, q0]), fps=10,
+                            meshcat=meshcat, terrain=scenario.terrain)
+    assert html.startswith("<!DOCTYPE html>") or "<html" in html[:200]
+    for name in ("ground", "terrain_box_0", "terrain_box_1", "terrain_box_2"):
+        assert meshcat.HasPath(f"/drake/visualizer/{name}_visual"), name
+    assert not meshcat.HasPath("/drake/visualizer/terrain_box_3_visual")

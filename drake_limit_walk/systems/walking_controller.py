@@ -81,6 +81,10 @@ class WalkingController(LeafSystem):
         foot_contact_weights: per-foot weight factors (stance 1, swing ``swing_foot_weight``).
         stepping_state: `SteppingOutput`: [support side, swing, phase, steps, heading, c_x, c_y,
             walking].
+
+    ``terrain``: a height map (an object with ``height_at(x, y)``, e.g. `robot.terrain.TerrainMap`)
+    when the controller is told the ground (the scenario's ``terrain.known``); None (default): it
+    finds the ground with its feet.
     """
 
     def __init__(self, plant: MultibodyPlant, config: WalkingControllerConfig | None = None, *,

@@ -30,7 +30,8 @@ the last touchdown found it; z = 0 on the flat floor). Told the terrain (a `terr
 and moves a landing target that would straddle an edge (its corners more than
 ``FOOTHOLD_TOLERANCE`` apart in height) along the heading to the nearest foothold that does
 not (``FOOTHOLD_SEARCH`` either way); the swing then rises to the higher of the two heights
-before its apex and descends to the lower after it, ``step_height`` above both.
+before its apex and descends to the lower after it, ``step_height`` above both, and never
+lower than ``FOOTHOLD_CLEARANCE`` above the ground under it (an edge it passes over).
 
 Stopping: when the command returns to zero the sagittal law regulates to c and the oscillator
 becomes a regulator; a swing in progress finishes, then c is the middle of the soles, so the
@@ -129,6 +130,9 @@ FOOTHOLD_INCREMENT = 0.005
 # corner spheres' 2 mm radius and 1 mm more: a step across an edge spans the sole's 0.099 m and
 # twice the margin, which max_step_length's 0.10 m nearly allows).
 FOOTHOLD_MARGIN = 0.003
+# Known terrain: the swing sole stays this far (times the swing's height fraction, so 0 at
+# touchdown) above the highest ground under it on its way [m] (ours).
+FOOTHOLD_CLEARANCE = 0.005
 
 
 class Stepping:
@@ -183,6 +187,9 @@ class Stepping:
                 else:
                     base = z_land + max(z0 - z_land, 0.0) * fz_frac
                 z = cfg.step_height * fz_frac + base
+                # Never through the terrain under the sole on its way (an edge it passes over).
+                under = max(self._foothold_heights(j, xy, yaw))
+                z = max(z, under + FOOTHOLD_CLEARANCE * fz_frac)
             z -= x.swing_depth  # the late touchdown's search below the plan
             poses[j] = [xy[0], xy[1], z, 0.0, 0.0, yaw]
         weights = np.zeros(2)
