@@ -39,7 +39,8 @@ def test_ramp_is_a_raised_cosine():
 
 def test_swing_foot_height_follows_the_phase(walk):
     """During every swing the swing sole's target height is step_height (1 - cos 2 pi phi) / 2
-    of the logged phase (to 1e-12), and both soles are on the floor otherwise."""
+    of the logged phase, and both soles are on the floor otherwise (to 1e-9 m: the swing runs
+    from its lift-off height to the stance foot's, the standing posture's FK heights, ~1e-11 m)."""
     L = walk.logs
     feet = L["foot_targets"].reshape(-1, 2, 6)
     st = L["stepping_state"]
@@ -48,7 +49,7 @@ def test_swing_foot_height_follows_the_phase(walk):
     assert swinging.any()
     for k in np.flatnonzero(swinging):
         j = 0 if st[k, 0] == -1 else 1
-        assert feet[k, j, 2] == pytest.approx(h * swing_profile(st[k, 2])[1], abs=1e-12)
+        assert feet[k, j, 2] == pytest.approx(h * swing_profile(st[k, 2])[1], abs=1e-9)
         assert abs(feet[k, 1 - j, 2]) < 1e-9  # the initial soles come from FK (~1e-12)
     assert np.abs(feet[~swinging, :, 2]).max() < 1e-9
 
