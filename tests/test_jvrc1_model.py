@@ -78,3 +78,59 @@ def test_the_generator_reproduces_the_committed_model(tmp_path):
     for path in files:
         rel = path.relative_to(tmp_path)
         assert filecmp.cmp(path, committed / rel, shallow=False), f"{rel} differs: regenerate the model"
+
+
+@pytest.mark.physics
+def test_it_stands_on_its_corner_spheres_under_the_plants_pd():
+    """In MultibodyPlant with contact (the package's point contact and friction, a discrete
+    1 ms plant, contact inside the robot filtered) and the plant's PD holding the zero posture
+    (ours: kp 2000 N m/rad, kd 50 N m s/rad, the URDF's effort limits; no controller), JVRC-1
+    stands 1 s on its feet: only the eight corner spheres touch the ground, they carry its
+    weight m g = 612 N (to 2 %), and the torso tilts under 2 deg."""
+    from pydrake.geometry import Box, CollisionFilterDeclaration, GeometrySet
+    from pydrake.math import RigidTransform
+    from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction, MultibodyPlantConfig
+    from pydrake.multibody.tree import PdControllerGains
+    from pydrake.systems.analysis import Simulator
+    from pydrake.systems.primitives import ConstantVectorSource
+
+    builder = DiagramBuilder()
+    plant, scene_graph = AddMultibodyPlant(MultibodyPlantConfig(
+        time_step=1e-3, discrete_contact_approximation="lagged", contact_model="point"), builder)
+    (instance,) = Parser(plant).AddModels(str(MODEL))
+    plant.RegisterCollisionGeometry(plant.world_body(), RigidTransform([0, 0, -0.5]), Box(10, 10, 1), "ground",
+                                    CoulombFriction(1.0, 1.0))
+    for a in plant.GetJointActuatorIndices():
+        plant.get_joint_actuator(a).set_controller_gains(PdControllerGains(p=2000.0, d=50.0))
+    plant.Finalize()
+    # Contact inside the robot filtered (the bounding boxes of adjacent links overlap), as the
+    # package's "none" self-collision.
+    robot = GeometrySet([g for b in plant.GetBodyIndices(instance)
+                         for g in plant.GetCollisionGeometriesForBody(plant.get_body(b))])
+    scene_graph.collision_filter_manager().Apply(CollisionFilterDeclaration().ExcludeWithin(robot))
+    n = plant.num_actuated_dofs()
+    desired = builder.AddSystem(ConstantVectorSource(np.zeros(2 * n)))
+    builder.Connect(desired.get_output_port(), plant.get_desired_state_input_port(instance))
+    diagram = builder.Build()
+    context = diagram.CreateDefaultContext()
+    pc = plant.GetMyMutableContextFromRoot(context)
+    sole_z = plant.GetFrameByName("left_sole").CalcPoseInWorld(pc).translation()[2]
+    base = plant.GetBodyByName("base_link")
+    plant.SetFreeBodyPose(pc, base, RigidTransform([0, 0, -sole_z]))
+    simulator = Simulator(diagram, context)
+    simulator.AdvanceTo(1.0)
+    results = plant.get_contact_results_output_port().Eval(pc)
+    inspector = scene_graph.model_inspector()
+    on_spheres = other = 0.0
+    for i in range(results.num_point_pair_contacts()):
+        info = results.point_pair_contact_info(i)
+        names = {inspector.GetName(g).split("::")[-1] for g in (info.point_pair().id_A, info.point_pair().id_B)}
+        fn = abs(float(np.dot(info.contact_force(), info.point_pair().nhat_BA_W)))
+        if any(name.endswith("_sphere") for name in names):
+            on_spheres += fn
+        else:
+            other += fn
+    assert other == 0.0
+    assert on_spheres == pytest.approx(62.4 * 9.81, rel=0.02)
+    R = plant.EvalBodyPoseInWorld(pc, base).rotation().matrix()
+    assert np.degrees(np.arccos(np.clip(R[2, 2], -1, 1))) < 2.0
