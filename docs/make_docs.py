@@ -339,6 +339,37 @@ def terrain_table(table: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
+def lead_comparison(base: str, second: str | None):
+    """One grid re-run with ``swing_horizontal_lead`` 0.1, against the same grid as last measured
+    (``base`` in docs/data, its revision named): the counts (docs/sweeps.md's, or walk/stand per
+    method for the envelope) and the largest change of the tracking ratios."""
+    def render(table: pd.DataFrame) -> str:
+        before = load(base)
+        revision = json.loads(_meta(base).read_text(encoding="utf-8"))["revision"]
+        axes = [c for c in table.columns if c.startswith("walking.schedule") or c in ("refz", "vx", "method")]
+        axes = [c for c in axes if c in before.columns]
+        m = before.merge(table, on=axes, suffixes=("_0", "_lead"))
+        cols = ["forward_tracking_ratio"] + ([second] if second else [])
+        # (The change over the moving commands that walk both times: a fallen run's ratio is noise.)
+        both = m[~m["fell_0"].astype(bool) & ~m["fell_lead"].astype(bool)]
+        if "vx" in both:
+            both = both[both["vx"] != 0]
+        change = ", ".join(f"{c.split('_')[0]} {_fmt((both[f'{c}_lead'] - both[f'{c}_0']).abs().max(), '.3f')}"
+                           for c in cols)
+        def counts(t):
+            if second:
+                return direction_counts(t, second)
+            return "; ".join(f"{k}: {int((~g['fell'].astype(bool)).sum())} of {len(g)} walk or stand"
+                             for k, g in t.groupby("method", sort=False))
+        return "\n".join([
+            "| swing_horizontal_lead | outcome |", "|---|---|",
+            f"| 0 (the default, at {revision}) | {counts(before)} |",
+            f"| 0.1 | {counts(table)} |",
+            "", f"Largest change of a tracking ratio, same command, over the {len(both)} runs that did not fall "
+                f"either time (a standing command has no ratio): {change}."])
+    return render
+
+
 def builtins_table(table: pd.DataFrame) -> str:
     """Every built-in scenario at its defaults: what it asks (its YAML's description), the outcome
     and the numbers a reader checks first."""
@@ -610,6 +641,10 @@ TABLES = {
         "abrupt_floors", ["landing_height", "setting", "integrator", "mitigation"], ["landing_height", "setting"])),
     "feet_stress_runs": ("feet_stress.md", feet_stress_table),
     "floor_contact": ("abrupt_changes.md", floor_contact_table),
+    "directions_lead": ("abrupt_changes.md", lead_comparison("directions", "sideward_tracking_ratio")),
+    "directions_turn_lead": ("abrupt_changes.md", lead_comparison("directions_turn", "yaw_tracking_ratio")),
+    "crouched_lead": ("abrupt_changes.md", lead_comparison("crouched", "yaw_tracking_ratio")),
+    "envelope_lead": ("abrupt_changes.md", lead_comparison("envelope", None)),
     "terrain_builtins": ("terrain.md", terrain_builtins_table),
     "rough_seeds": ("terrain.md", rough_seeds_table),
     "terrain": ("terrain.md", terrain_table),
