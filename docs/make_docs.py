@@ -346,7 +346,8 @@ def lead_comparison(base: str, second: str | None):
     def render(table: pd.DataFrame) -> str:
         before = load(base)
         revision = json.loads(_meta(base).read_text(encoding="utf-8"))["revision"]
-        axes = [c for c in table.columns if c.startswith("walking.schedule") or c in ("refz", "vx", "method")]
+        axes = [c for c in table.columns
+                if c.startswith("walking.schedule") or c in ("refz", "vx", "method", "scenario")]
         axes = [c for c in axes if c in before.columns]
         m = before.merge(table, on=axes, suffixes=("_0", "_lead"))
         cols = ["forward_tracking_ratio"] + ([second] if second else [])
@@ -359,6 +360,10 @@ def lead_comparison(base: str, second: str | None):
         def counts(t):
             if second:
                 return direction_counts(t, second)
+            if "method" not in t:
+                fell = t[t["fell"].astype(bool)]
+                falls = ", ".join(f"{r['scenario']} {r['fall_time_s']:.2f} s" for _, r in fell.iterrows())
+                return f"{len(t) - len(fell)} of {len(t)} walk or stand; falls: {falls or 'none'}"
             return "; ".join(f"{k}: {int((~g['fell'].astype(bool)).sum())} of {len(g)} walk or stand"
                              for k, g in t.groupby("method", sort=False))
         return "\n".join([
@@ -645,6 +650,7 @@ TABLES = {
     "directions_turn_lead": ("abrupt_changes.md", lead_comparison("directions_turn", "yaw_tracking_ratio")),
     "crouched_lead": ("abrupt_changes.md", lead_comparison("crouched", "yaw_tracking_ratio")),
     "envelope_lead": ("abrupt_changes.md", lead_comparison("envelope", None)),
+    "builtins_lead": ("abrupt_changes.md", lead_comparison("builtins_runs", None)),
     "terrain_builtins": ("terrain.md", terrain_builtins_table),
     "rough_seeds": ("terrain.md", rough_seeds_table),
     "terrain": ("terrain.md", terrain_table),
