@@ -38,8 +38,9 @@ table; the page's per-cell tables in docs/data are rewritten from it too):
   mitigation form, behind each integrator; rewrites data/abrupt_*.md and their cells in data/abrupt_*.csv;
 - ``floor_contact`` (docs/abrupt_changes.md): a floor off the plan under both readings of S and
   of the swing's end;
-- ``terrain_builtins``, ``rough_seeds``, ``terrain`` (docs/terrain.md): the terrain built-ins told
-  or not told the terrain, walk_rough over 20 seeds, the step sweep;
+- ``terrain_builtins``, ``rough_seeds``, ``rough_heights``, ``terrain`` (docs/terrain.md): the
+  terrain built-ins told or not told the terrain, walk_rough over 20 seeds and over board
+  heights, the step sweep;
 - ``feet_stress_runs`` (docs/feet_stress.md): the outcome and worst landing tilt per feet task;
   rewrites data/feet_stress.md (its sweep run with ``--keep-runs`` for the touchdown logs).
 - ``balance_pushes`` (docs/balance.md): the pushes at refz 0.30 with S of the corners or the
@@ -319,6 +320,17 @@ def rough_seeds_table(table: pd.DataFrame) -> str:
              "|---|---|---|---|---|",
              f"| {len(rows)} | {len(rows) - len(fell)} | {len(fell)} | {times or '–'} | "
              f"{_fmt(fell['steps_taken'].median() if len(fell) else None, '.0f')} |"]
+    return "\n".join(lines)
+
+
+def rough_heights_table(table: pd.DataFrame) -> str:
+    """walk_rough per board height range: how many seeds walk the 20 s, when the others fall."""
+    h = "terrain.rough.height_range"
+    lines = ["| boards within | seeds | walk 20 s | fall times [s] (sorted) |", "|---|---|---|---|"]
+    for value, group in table.groupby(h, sort=True):
+        fell = group[group["fell"].astype(bool)]
+        times = ", ".join(f"{t:.2f}" for t in sorted(fell["fall_time_s"]))
+        lines.append(f"| ±{value * 1e3:g} mm | {len(group)} | {len(group) - len(fell)} | {times or '–'} |")
     return "\n".join(lines)
 
 
@@ -653,6 +665,7 @@ TABLES = {
     "builtins_lead": ("abrupt_changes.md", lead_comparison("builtins_runs", None)),
     "terrain_builtins": ("terrain.md", terrain_builtins_table),
     "rough_seeds": ("terrain.md", rough_seeds_table),
+    "rough_heights": ("terrain.md", rough_heights_table),
     "terrain": ("terrain.md", terrain_table),
     "pushes": ("sweeps.md", pushes_table),
     "pushes_limit": ("sweeps.md", pushes_table),
