@@ -25,7 +25,7 @@ from pydrake.math import RigidTransform
 from drake_limit_walk.ik.oracle import SolveIkNlp
 from drake_limit_walk.ik.posture import SolveStandingPosture, default_sole_poses, support_center
 from drake_limit_walk.ik.solver import IkConfig, IkTargets, PrioritizedIkSolver
-from drake_limit_walk.robot.plant import MakeMightyPlant
+from drake_limit_walk.robot.plant import MakeRobotPlant
 
 DT = 0.005
 
@@ -105,7 +105,7 @@ def main(argv=None) -> None:
     parser.add_argument("--repeats", type=int, default=3,
                         help="interleaved rounds of every solver (the fastest per tick is kept)")
     args = parser.parse_args(argv)
-    plant = MakeMightyPlant()
+    plant = MakeRobotPlant()
     q0 = SolveStandingPosture(plant, 0.27)
     sequence = target_sequence(plant)
     rows = []

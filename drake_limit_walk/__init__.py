@@ -13,7 +13,8 @@ from drake_limit_walk.experiments.sweep import DaskEngine, LocalEngine, load_swe
 from drake_limit_walk.hold_diagram import MakeHoldDiagram
 from drake_limit_walk.ik.posture import FindComHeightLimits, SetStandingState, SolveStandingPosture
 from drake_limit_walk.ik.solver import IkConfig, IkTargets, PrioritizedIkSolver
-from drake_limit_walk.robot.plant import AddMightyPlant, MakeMightyPlant, RobotConfig
+from drake_limit_walk.robot.description import RobotDescription, load_robot_description, robot_description
+from drake_limit_walk.robot.plant import AddMightyPlant, AddRobotPlant, MakeMightyPlant, MakeRobotPlant, RobotConfig
 from drake_limit_walk.robot_diagrams import MakeIdealRobot, MakePhysicsRobot
 from drake_limit_walk.scenario import Scenario, WalkingConfig
 from drake_limit_walk.systems.com_state_estimator import ComStateEstimator
@@ -42,6 +43,7 @@ from drake_limit_walk.walking_diagram import MakeWalkingDiagram
 
 __all__ = [
     "AddMightyPlant",
+    "AddRobotPlant",
     "BuiltDiagram",
     "ComStateEstimator",
     "CommandSchedule",
@@ -60,6 +62,7 @@ __all__ = [
     "MakeHoldDiagram",
     "MakeIdealRobot",
     "MakeMightyPlant",
+    "MakeRobotPlant",
     "MakePhysicsRobot",
     "MakeWalkingDiagram",
     "PrioritizedIK",
@@ -67,6 +70,7 @@ __all__ = [
     "ReferenceComIntegrator",
     "ReferenceComIntegratorConfig",
     "RobotConfig",
+    "RobotDescription",
     "Scenario",
     "SetStandingState",
     "SoleCornerEstimator",
@@ -80,8 +84,10 @@ __all__ = [
     "WalkingConfig",
     "WalkingController",
     "WalkingControllerConfig",
+    "load_robot_description",
     "load_scenario",
     "load_sweep",
     "run_scenario",
+    "robot_description",
     "run_sweep",
 ]

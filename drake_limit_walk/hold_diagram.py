@@ -1,4 +1,4 @@
-"""`MakeHoldDiagram(scenario, meshcat=None)`: mighty in physics, the servo holding a posture.
+"""`MakeHoldDiagram(scenario, meshcat=None)`: the robot in physics, the servo holding a posture.
 
 The foundation's "stand" run, and the cost floor of the walking benchmark: the physics robot of
 `MakePhysicsRobot` (same plant, contact, servo and estimators as the walking loop) with a constant
@@ -13,7 +13,7 @@ from pydrake.systems.primitives import ConstantVectorSource
 
 from drake_limit_walk.built_diagram import AddLoggers, BuiltDiagram, joint_positions_from_q
 from drake_limit_walk.ik.posture import SolveStandingPosture
-from drake_limit_walk.robot.plant import MakeMightyPlant
+from drake_limit_walk.robot.plant import MakeRobotPlant
 from drake_limit_walk.robot_diagrams import AddDisturbances, MakePhysicsRobot
 from drake_limit_walk.scenario import Scenario
 
@@ -25,13 +25,13 @@ ROBOT_LOGS = {"state": "state", "com_position": "measured_com_position",
 
 
 def MakeHoldDiagram(scenario: Scenario, meshcat: Meshcat | None = None) -> BuiltDiagram:
-    """mighty + servo holding the initial standing posture (no walking controller).
+    """The robot + servo holding the initial standing posture (no walking controller).
 
     Args:
         scenario: the run's settings (robot, servo gains, initial COM height, logging).
         meshcat: optional Meshcat to draw in (the caller creates it; localhost by default).
     """
-    q0 = SolveStandingPosture(MakeMightyPlant(scenario.robot), scenario.initial_com_height)
+    q0 = SolveStandingPosture(MakeRobotPlant(scenario.robot), scenario.initial_com_height)
     builder = DiagramBuilder()
     robot = builder.AddSystem(MakePhysicsRobot(
         scenario.robot, scenario.servo, q0, meshcat=meshcat,
@@ -46,5 +46,5 @@ def MakeHoldDiagram(scenario: Scenario, meshcat: Meshcat | None = None) -> Built
         logged["push_force"] = push_force
     loggers = AddLoggers(builder, logged, scenario.record.log_period)
     diagram = builder.Build()
-    diagram.set_name("mighty_hold")
+    diagram.set_name(f"{scenario.robot.name}_hold")
     return BuiltDiagram(diagram, plant, loggers, q0, scenario.robot)

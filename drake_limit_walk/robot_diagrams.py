@@ -33,7 +33,7 @@ from pydrake.geometry import Meshcat
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import Diagram, DiagramBuilder, OutputPort
 
-from drake_limit_walk.robot.plant import AddMightyPlant, RobotConfig
+from drake_limit_walk.robot.plant import AddRobotPlant, RobotConfig
 from drake_limit_walk.robot.terrain import TerrainConfig
 from drake_limit_walk.systems.com_state_estimator import ComStateEstimator
 from drake_limit_walk.systems.contact_monitor import ContactMonitor
@@ -67,7 +67,7 @@ def MakePhysicsRobot(robot: RobotConfig, servo: JointServoConfig, q0: np.ndarray
                      meshcat: Meshcat | None = None,
                      visualizer_publish_period: float = 1.0 / 30,
                      terrain: TerrainConfig | None = None) -> Diagram:
-    """mighty in MultibodyPlant with contact, the `JointServo` and the estimators.
+    """The robot in MultibodyPlant with contact, the `JointServo` and the estimators.
 
     With ``servo.implementation == "plant"`` the servo feeds the plant's desired-state input
     (the plant's own PD controllers, configured before Finalize); with ``"python"`` it computes
@@ -83,7 +83,7 @@ def MakePhysicsRobot(robot: RobotConfig, servo: JointServoConfig, q0: np.ndarray
     """
     builder = DiagramBuilder()
     pd = servo.implementation == "plant"
-    handles = AddMightyPlant(
+    handles = AddRobotPlant(
         builder, robot, meshcat=meshcat, visualizer_publish_period=visualizer_publish_period,
         before_finalize=(lambda p, instance: ConfigurePlantPd(p, instance, servo)) if pd else None,
         terrain=terrain)

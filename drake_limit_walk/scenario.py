@@ -15,7 +15,7 @@ from drake_limit_walk.ik.config import IkConfig
 from drake_limit_walk.robot.plant import RobotConfig
 from drake_limit_walk.robot.terrain import TerrainConfig
 from drake_limit_walk.systems.command_limiter import CommandLimiterConfig
-from drake_limit_walk.systems.command_schedule import CommandSegment, validate_schedule
+from drake_limit_walk.systems.command_schedule import REFZ_RANGE, CommandSegment, validate_schedule
 from drake_limit_walk.systems.disturbance_source import Disturbance
 from drake_limit_walk.systems.joint_servo import JointServoConfig
 from drake_limit_walk.systems.reference_com_integrator import ReferenceComIntegratorConfig
@@ -82,7 +82,9 @@ class WalkingConfig:
     # The command: piecewise-constant segments (start [s], vx, vy [m/s], yaw_rate [rad/s], refz [m]).
     schedule: list[CommandSegment] = dc.field(default_factory=lambda: [CommandSegment()])
 
-    def validate(self) -> None:
+    def validate(self, refz_range: tuple[float, float] = REFZ_RANGE) -> None:
+        """Raises ScenarioError naming the field, the value and what is allowed (``refz_range``:
+        the robot's typo bounds on refz, its description's ``com_height_bounds.refz``) [m]."""
         if not np.isfinite(self.period) or not 0.001 <= self.period <= 0.02:
             raise ScenarioError(f"walking.period={self.period!r} must be in [0.001, 0.02] s")
         if not np.isfinite(self.gravity) or not 9.0 <= self.gravity <= 10.5:
@@ -103,7 +105,7 @@ class WalkingConfig:
             except ValueError as e:
                 raise ScenarioError(f"walking.{e}") from e
         try:
-            validate_schedule(self.schedule, "walking.schedule")
+            validate_schedule(self.schedule, "walking.schedule", refz_range)
         except ValueError as e:
             raise ScenarioError(str(e)) from e
 
@@ -164,9 +166,12 @@ class Scenario:
                                     "floor to be z = 0")
         if not np.isfinite(self.duration) or self.duration <= 0:
             raise ScenarioError(f"duration={self.duration!r} must be a positive number of seconds")
-        if not np.isfinite(self.initial_com_height) or not 0.1 < self.initial_com_height < 0.4:
+        bounds = self.robot.robot_description().com_height_bounds
+        lo, hi = bounds.initial
+        if not np.isfinite(self.initial_com_height) or not lo < self.initial_com_height < hi:
             raise ScenarioError(
-                f"initial_com_height={self.initial_com_height!r} must be in (0.1, 0.4) m"
+                f"initial_com_height={self.initial_com_height!r} must be in ({lo:g}, {hi:g}) m"
+                f" for robot {self.robot.name!r}"
             )
         if self.controller not in CONTROLLERS:
             raise ScenarioError(f"controller={self.controller!r} is not one of {CONTROLLERS}")
@@ -174,7 +179,7 @@ class Scenario:
             raise ScenarioError("robot.contact_sensing='force' needs contact forces; the ideal robot (walking.robot="
                                 "'ideal') has none: set robot.contact_sensing=height")
         # (A segment starting after the end is allowed: shortened runs never reach it.)
-        self.walking.validate()
+        self.walking.validate(tuple(bounds.refz))
         r = self.record
         if not np.isfinite(r.log_period) or r.log_period <= 0:
             raise ScenarioError(f"record.log_period={r.log_period!r} must be positive")

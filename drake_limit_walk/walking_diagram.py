@@ -44,7 +44,7 @@ from drake_limit_walk.built_diagram import AddLoggers, BuiltDiagram, joint_posit
 from drake_limit_walk.hold_diagram import ROBOT_LOGS
 from drake_limit_walk.ik.posture import SolveStandingPosture
 from drake_limit_walk.ik.solver import PrioritizedIkSolver
-from drake_limit_walk.robot.plant import MakeMightyPlant, actuated_joint_names
+from drake_limit_walk.robot.plant import MakeRobotPlant, actuated_joint_names
 from drake_limit_walk.robot.terrain import TerrainMap
 from drake_limit_walk.robot_diagrams import AddDisturbances, ConnectRobotInputs, MakeIdealRobot, MakePhysicsRobot
 from drake_limit_walk.scenario import Scenario
@@ -180,7 +180,8 @@ def _AddControlBlocks(builder: DiagramBuilder, scenario: Scenario, kin_plant: Mu
     def add(name, ours, stage=0.0):
         _AddBlock(builder, name, ours, blocks, at[stage])
 
-    add("command_schedule", lambda: CommandSchedule(w.schedule))
+    refz_range = tuple(scenario.robot.robot_description().com_height_bounds.refz)
+    add("command_schedule", lambda: CommandSchedule(w.schedule, refz_range=refz_range))
     if w.command_limits.enabled:
         add("command_limiter", lambda: CommandLimiter(w.command_limits, period=dt, offset=0.0))
         for message in reach_messages(w.schedule, w.command_limits):
@@ -307,7 +308,7 @@ def MakeWalkingDiagram(scenario: Scenario, meshcat: Meshcat | None = None, *,
     _CheckBlocks(blocks)
     w = scenario.walking
     builder = DiagramBuilder()
-    kin_plant = MakeMightyPlant(scenario.robot)  # kinematics for the IK and the controller
+    kin_plant = MakeRobotPlant(scenario.robot)  # kinematics for the IK and the controller
     q0, mass, com0, feet0 = _InitialConditions(kin_plant, scenario)
     if w.robot == "physics":
         robot = builder.AddSystem(MakePhysicsRobot(

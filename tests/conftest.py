@@ -16,9 +16,9 @@ SHARED_ZTK = REPO.parent / "shared" / "robots" / "mighty" / "mighty.ztk"
 @pytest.fixture(scope="session")
 def plant():
     """A stand-alone finalized mighty plant (kinematics only)."""
-    from drake_limit_walk.robot.plant import MakeMightyPlant
+    from drake_limit_walk.robot.plant import MakeRobotPlant
 
-    return MakeMightyPlant()
+    return MakeRobotPlant()
 
 
 @pytest.fixture(scope="session")
@@ -33,9 +33,9 @@ def com_height_limits(plant):
 def kin():
     """(plant, standing posture at COM 0.27 m): the small blocks' common set-up."""
     from drake_limit_walk.ik.posture import SolveStandingPosture
-    from drake_limit_walk.robot.plant import MakeMightyPlant
+    from drake_limit_walk.robot.plant import MakeRobotPlant
 
-    plant = MakeMightyPlant()
+    plant = MakeRobotPlant()
     return plant, SolveStandingPosture(plant, 0.27)
 
 

@@ -73,11 +73,11 @@ def test_the_sideward_reach_is_not_the_legs_kinematic_reach(sideward):
     from pydrake.math import RigidTransform
 
     from drake_limit_walk.ik.posture import FindComHeightLimits
-    from drake_limit_walk.robot.plant import MakeMightyPlant
+    from drake_limit_walk.robot.plant import MakeRobotPlant
 
     feet = sideward.logs["foot_targets"].reshape(-1, 2, 6)
     widest = float(np.max(feet[:, 0, 1] - feet[:, 1, 1]))  # heading 0: y is lateral
     assert 0.12 < widest < 0.16  # measured 0.137 m (sole frames; their centres share the offset)
     soles = {"left": RigidTransform([0, 0.15, 0]), "right": RigidTransform([0, -0.15, 0])}
-    _, (z_max, _) = FindComHeightLimits(MakeMightyPlant(), sole_poses=soles)
+    _, (z_max, _) = FindComHeightLimits(MakeRobotPlant(), sole_poses=soles)
     assert z_max > 0.28  # refz 0.30 asks for what the legs give at 0.084 m too (0.293)

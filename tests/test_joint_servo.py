@@ -7,7 +7,7 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource, LogVectorOutput
 
 from drake_limit_walk.robot.plant import (
-    AddMightyPlant,
+    AddRobotPlant,
     RobotConfig,
     actuated_joint_names,
     nominal_joint_positions,
@@ -109,7 +109,7 @@ def test_knee_step_response_on_a_hanging_robot():
     leave room for integration details, not for a different behaviour.
     """
     builder = DiagramBuilder()
-    robot = AddMightyPlant(builder, RobotConfig(welded_base_height=0.6))
+    robot = AddRobotPlant(builder, RobotConfig(welded_base_height=0.6))
     plant = robot.plant
     names = actuated_joint_names(plant)
     i = names.index("left_knee_flexion_joint")
@@ -157,7 +157,7 @@ def test_plant_pd_servo_keeps_the_step_response():
     for implementation in ("python", "plant"):
         config = JointServoConfig(implementation=implementation)
         builder = DiagramBuilder()
-        robot = AddMightyPlant(
+        robot = AddRobotPlant(
             builder, RobotConfig(welded_base_height=0.6),
             before_finalize=(lambda p, inst: ConfigurePlantPd(p, inst, config))
             if implementation == "plant" else None)

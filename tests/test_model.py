@@ -7,14 +7,11 @@ import pytest
 from conftest import REPO, SHARED_ZTK
 from pydrake.math import RigidTransform
 
-from drake_limit_walk.robot.plant import (
-    ROOT_BODY,
-    SIDES,
-    corner_frame_names,
-    leg_joint_names,
-    sole_frame_name,
-)
+from drake_limit_walk.robot.description import SIDES, description_by_name
 from drake_limit_walk.robot.ztk import ZtkError, load_ztk
+
+MIGHTY = description_by_name("mighty")
+ROOT_BODY = MIGHTY.root_body
 
 
 def _zero_posture(plant):
@@ -34,7 +31,7 @@ def test_com_height_at_zero_posture(plant):
     """COM is 0.2929 m above the soles at zero joint angles (within 1 mm)."""
     context = _zero_posture(plant)
     com = plant.CalcCenterOfMassPositionInWorld(context)
-    soles_z = [plant.GetFrameByName(sole_frame_name(s)).CalcPoseInWorld(context).translation()[2] for s in SIDES]
+    soles_z = [plant.GetFrameByName(MIGHTY.sole_frame_name(s)).CalcPoseInWorld(context).translation()[2] for s in SIDES]
     assert np.allclose(soles_z, 0.0, atol=1e-9)
     assert com[2] == pytest.approx(0.2929, abs=1e-3)
 
@@ -60,10 +57,10 @@ def test_sole_frames_and_corners(plant):
     """Soles at y = +-0.042 on z = 0; four corners per sole, 0.099 x 0.072 m, on the sole plane."""
     context = _zero_posture(plant)
     for side, y in (("left", 0.042), ("right", -0.042)):
-        X = plant.GetFrameByName(sole_frame_name(side)).CalcPoseInWorld(context)
+        X = plant.GetFrameByName(MIGHTY.sole_frame_name(side)).CalcPoseInWorld(context)
         assert X.translation()[1] == pytest.approx(y, abs=1e-9)
         corners = np.array(
-            [plant.GetFrameByName(n).CalcPoseInWorld(context).translation() for n in corner_frame_names(side)]
+            [plant.GetFrameByName(n).CalcPoseInWorld(context).translation() for n in MIGHTY.corner_frame_names(side)]
         )
         assert np.allclose(corners[:, 2], 0.0, atol=1e-9)
         assert np.ptp(corners[:, 0]) == pytest.approx(0.099, abs=1e-6)
@@ -106,7 +103,7 @@ def test_leg_joint_axis_signs(plant, side, joint, body, direction):
 def test_ankle_flexion_tips_toe_up_and_yaw_turns_toe_inward(plant, side):
     """Ankle flexion +: the toe rises; knee rotation (thigh yaw) +: the left toe turns to +y... mirrored."""
     context = _zero_posture(plant)
-    toe = plant.GetFrameByName(corner_frame_names(side)[0])
+    toe = plant.GetFrameByName(MIGHTY.corner_frame_names(side)[0])
     z0 = toe.CalcPoseInWorld(context).translation()
     plant.GetJointByName(f"{side}_ankle_flexion_joint").set_angle(context, 0.1)
     z1 = toe.CalcPoseInWorld(context).translation()
@@ -123,7 +120,7 @@ def test_ankle_flexion_tips_toe_up_and_yaw_turns_toe_inward(plant, side):
 def test_leg_chain_order(plant):
     """Each leg's joints are, from the torso: hip pitch, roll, yaw, knee, ankle pitch, roll."""
     for side in SIDES:
-        names = leg_joint_names(side)
+        names = MIGHTY.leg_joint_names(side)
         for parent_joint, child_joint in zip(names, names[1:]):
             child_body = plant.GetJointByName(child_joint).parent_body()
             assert child_body.name() == plant.GetJointByName(parent_joint).child_body().name()

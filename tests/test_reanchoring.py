@@ -11,7 +11,7 @@ import math
 import numpy as np
 import pytest
 
-from drake_limit_walk.robot.plant import MakeMightyPlant
+from drake_limit_walk.robot.plant import MakeRobotPlant
 from drake_limit_walk.systems.walking_controller import WalkingController
 from drake_limit_walk.walking import SteppingState, WalkingControllerConfig
 
@@ -21,7 +21,7 @@ FEET = np.array([[0.0, 0.042, 0.0, 0.0, 0.0, 0.0], [0.0, -0.042, 0.0, 0.0, 0.0, 
 
 @pytest.fixture(scope="module")
 def plant():
-    return MakeMightyPlant()
+    return MakeRobotPlant()
 
 
 def controller(plant, reanchor_time=0.5):

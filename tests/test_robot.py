@@ -6,12 +6,12 @@ from pydrake.systems.framework import DiagramBuilder
 
 from drake_limit_walk.experiments.scenario import ScenarioError, load_scenario_text
 from drake_limit_walk.ik.posture import SolveStandingPosture
-from drake_limit_walk.robot.plant import AddMightyPlant, MakeMightyPlant, RobotConfig
+from drake_limit_walk.robot.plant import AddRobotPlant, MakeRobotPlant, RobotConfig
 
 
 def test_builds_with_ground_and_filters():
     builder = DiagramBuilder()
-    robot = AddMightyPlant(builder)
+    robot = AddRobotPlant(builder)
     assert robot.plant.is_finalized()
     assert robot.plant.time_step() == pytest.approx(1e-3)
     assert robot.visualizer is None
@@ -19,21 +19,21 @@ def test_builds_with_ground_and_filters():
 
 def test_fixed_arms_option_welds_eight_joints():
     """arms: fixed welds the 8 arm joints: 12 actuators and 7 + 12 positions remain."""
-    plant = MakeMightyPlant(RobotConfig(arms="fixed"))
+    plant = MakeRobotPlant(RobotConfig(arms="fixed"))
     assert plant.num_actuators() == 12
     assert plant.num_positions() == 19
 
 
 def test_missing_model_file_is_one_clear_error(tmp_path):
     with pytest.raises(FileNotFoundError, match="robot model file .* does not exist"):
-        MakeMightyPlant(RobotConfig(model_file=str(tmp_path / "missing.sdf")))
+        MakeRobotPlant(RobotConfig(model_file=str(tmp_path / "missing.sdf")))
 
 
 def test_malformed_model_file_is_one_clear_error(tmp_path):
     bad = tmp_path / "bad.sdf"
     bad.write_text("<sdf version='1.9'><model name='m'><link name='body'>")
     with pytest.raises(ValueError, match="could not be parsed"):
-        MakeMightyPlant(RobotConfig(model_file=str(bad)))
+        MakeRobotPlant(RobotConfig(model_file=str(bad)))
 
 
 def test_negative_time_step_is_one_clear_error():
@@ -71,7 +71,7 @@ def test_com_height_workspace(com_height_limits):
     assert z_min > 0.20
     # The model facts: the highest is the stretched leg (0.2929 m at zero posture, within 1 mm).
     assert z_max == pytest.approx(0.2929, abs=1e-3)
-    plant = MakeMightyPlant()
+    plant = MakeRobotPlant()
     context = plant.CreateDefaultContext()
     plant.SetPositions(context, q_max)
     knee_max = plant.GetJointByName("left_knee_flexion_joint").get_angle(context)

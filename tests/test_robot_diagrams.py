@@ -7,7 +7,7 @@ import pytest
 from drake_limit_walk.experiments.scenario import load_scenario
 from drake_limit_walk.hold_diagram import MakeHoldDiagram
 from drake_limit_walk.ik.posture import SolveStandingPosture
-from drake_limit_walk.robot.plant import MakeMightyPlant, RobotConfig
+from drake_limit_walk.robot.plant import MakeRobotPlant, RobotConfig
 from drake_limit_walk.robot_diagrams import MEASURED_OUTPUTS, MakeIdealRobot, MakePhysicsRobot
 from drake_limit_walk.systems.joint_servo import JointServoConfig
 from drake_limit_walk.walking_diagram import MakeWalkingDiagram
@@ -22,7 +22,7 @@ def _ports(system, kind):
 @pytest.mark.physics
 def test_both_robots_export_the_measured_ports():
     """Same outputs (state, measured COM, sole corners); inputs as each robot needs them."""
-    plant = MakeMightyPlant()
+    plant = MakeRobotPlant()
     q0 = SolveStandingPosture(plant, 0.27)
     physics = MakePhysicsRobot(RobotConfig(), JointServoConfig(), q0)
     ideal = MakeIdealRobot(plant, q0, period=0.005, offset=0.0, contact_height=1e-3)

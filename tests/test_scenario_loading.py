@@ -14,9 +14,9 @@ def test_every_public_name_imports():
     """Each name of the package's __all__ resolves."""
     for name in drake_limit_walk.__all__:
         assert getattr(drake_limit_walk, name) is not None, name
-    old = {"AddMightyPlant", "CommandSchedule", "CommandSegment", "ComStateEstimator",
+    old = {"AddRobotPlant", "CommandSchedule", "CommandSegment", "ComStateEstimator",
            "ContactMonitor", "FindComHeightLimits", "IdealRobot", "IkConfig", "IkTargets",
-           "JointServo", "JointServoConfig", "MakeHoldDiagram", "MakeMightyPlant",
+           "JointServo", "JointServoConfig", "MakeHoldDiagram", "MakeRobotPlant",
            "MakeWalkingDiagram", "PrioritizedIK", "PrioritizedIkSolver", "ReferenceComIntegrator",
            "RobotConfig", "Scenario", "SetStandingState", "SoleCornerEstimator",
            "SolveStandingPosture", "TaskWeightScheduler", "TorsoStabilizer",

@@ -6,7 +6,7 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 
 from drake_limit_walk.experiments.leg_clearance import leg_distance_series
-from drake_limit_walk.robot.plant import ROOT_BODY, AddMightyPlant, MakeMightyPlant, RobotConfig
+from drake_limit_walk.robot.plant import AddRobotPlant, MakeRobotPlant, RobotConfig
 from drake_limit_walk.systems.contact_monitor import ContactMonitor
 
 # Sole corner spheres at y = +-0.036 m in the sole frame, radius 2 mm; the sole frames 0.084 m
@@ -18,13 +18,13 @@ def _crossed_legs_in_the_air(mode: str):
     """The robot 1 m above the ground, the right hip abducted 0.3 rad inward (the right leg
     through the left); the monitor's three outputs."""
     builder = DiagramBuilder()
-    h = AddMightyPlant(builder, RobotConfig(self_collision=mode))
+    h = AddRobotPlant(builder, RobotConfig(self_collision=mode))
     monitor = builder.AddSystem(ContactMonitor(h.plant, h.scene_graph, h.model_instance))
     builder.Connect(h.plant.get_contact_results_output_port(), monitor.GetInputPort("contact_results"))
     diagram = builder.Build()
     context = diagram.CreateDefaultContext()
     pc = h.plant.GetMyMutableContextFromRoot(context)
-    h.plant.SetFreeBodyPose(pc, h.plant.GetBodyByName(ROOT_BODY), RigidTransform([0.0, 0.0, 1.0]))
+    h.plant.SetFreeBodyPose(pc, h.plant.GetBodyByName(h.description.root_body), RigidTransform([0.0, 0.0, 1.0]))
     h.plant.GetJointByName("right_hip_abduction_joint").set_angle(pc, -0.3)
     x = h.plant.GetPositionsAndVelocities(pc)
     # The discrete plant reports the contact of its last step: take one 1 ms step.
@@ -51,6 +51,6 @@ def test_crossed_legs_collide_with_legs_on_and_pass_through_with_it_off():
 def test_the_clearance_at_the_zero_posture_is_the_soles_gap():
     """8 mm between the inner sole spheres at the zero posture, from the model's numbers (1e-9:
     the geometry is exact)."""
-    plant = MakeMightyPlant(RobotConfig())
+    plant = MakeRobotPlant(RobotConfig())
     x = plant.GetPositionsAndVelocities(plant.CreateDefaultContext())
     assert leg_distance_series(RobotConfig(), x[None, :])[0] == pytest.approx(ZERO_POSTURE_GAP, abs=1e-9)

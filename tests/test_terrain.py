@@ -11,7 +11,7 @@ from pydrake.systems.framework import DiagramBuilder
 
 from drake_limit_walk.experiments.cli import main
 from drake_limit_walk.experiments.scenario import ScenarioError, load_scenario
-from drake_limit_walk.robot.plant import AddMightyPlant
+from drake_limit_walk.robot.plant import AddRobotPlant
 from drake_limit_walk.robot.terrain import RoughFloor, TerrainConfig, TerrainMap, rough_board_heights
 from drake_limit_walk.walking.config import WalkingControllerConfig
 from drake_limit_walk.walking.input_design import design
@@ -23,7 +23,7 @@ from drake_limit_walk.walking.stepping import FOOTHOLD_TOLERANCE, Stepping
 def _world_boxes(scenario):
     """(name, top height, centre, size) of every collision box on the world body of the plant."""
     builder = DiagramBuilder()
-    handles = AddMightyPlant(builder, scenario.robot, terrain=scenario.terrain)
+    handles = AddRobotPlant(builder, scenario.robot, terrain=scenario.terrain)
     inspector = handles.scene_graph.model_inspector()
     out = []
     for gid in handles.plant.GetCollisionGeometriesForBody(handles.plant.world_body()):
@@ -227,10 +227,10 @@ def test_the_replay_draws_the_terrain():
     from drake_limit_walk.experiments.replay import make_replay_html
     from drake_limit_walk.experiments.runner import make_meshcat
     from drake_limit_walk.ik.posture import SolveStandingPosture
-    from drake_limit_walk.robot.plant import MakeMightyPlant
+    from drake_limit_walk.robot.plant import MakeRobotPlant
 
     scenario = load_scenario("walk_stairs_down")
-    q0 = SolveStandingPosture(MakeMightyPlant(scenario.robot), scenario.initial_com_height)
+    q0 = SolveStandingPosture(MakeRobotPlant(scenario.robot), scenario.initial_com_height)
     meshcat = make_meshcat()
     html = make_replay_html(scenario.robot, np.array([0.0, 0.1]), np.vstack([q0, q0]), fps=10,
                             meshcat=meshcat, terrain=scenario.terrain)

@@ -6,7 +6,7 @@ import pytest
 
 from drake_limit_walk.experiments.runner import run_scenario
 from drake_limit_walk.experiments.scenario import load_scenario
-from drake_limit_walk.robot.plant import corner_frame_names
+from drake_limit_walk.robot.description import robot_description
 
 pytestmark = pytest.mark.physics
 
@@ -17,7 +17,7 @@ def _corner_heights(result, k: int, side: str) -> np.ndarray:
     context = plant.CreateDefaultContext()
     plant.SetPositions(context, result.logs["state"][k, : plant.num_positions()])
     return np.array([plant.GetFrameByName(n).CalcPoseInWorld(context).translation()[2]
-                     for n in corner_frame_names(side)])
+                     for n in robot_description(plant).corner_frame_names(side)])
 
 
 def _touchdowns(result) -> list[int]:

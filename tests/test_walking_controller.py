@@ -9,7 +9,7 @@ import pytest
 
 from drake_limit_walk.experiments.runner import run_scenario
 from drake_limit_walk.experiments.scenario import load_scenario
-from drake_limit_walk.robot.plant import MakeMightyPlant
+from drake_limit_walk.robot.plant import MakeRobotPlant
 from drake_limit_walk.systems.walking_controller import WalkingController
 from drake_limit_walk.walking import SteppingState, ramp, swing_profile
 
@@ -98,7 +98,7 @@ FEET = np.array([[0.0, 0.042, 0.0, 0.0, 0.0, 0.0], [0.0, -0.042, 0.0, 0.0, 0.0, 
 
 def _controller_and_corners():
     """A controller standing on FEET, and the 8 sole corners of that stance (on the floor)."""
-    dut = WalkingController(MakeMightyPlant(), mass=5.5, period=0.005,
+    dut = WalkingController(MakeRobotPlant(), mass=5.5, period=0.005,
                             initial_foot_poses=FEET.reshape(-1))
     corners = np.zeros((8, 3))
     for i in range(2):

@@ -210,11 +210,11 @@ def _figures(args) -> int:
         return code
     from drake_limit_walk.experiments.figures import SETTINGS, claims_markdown, make_figures
     from drake_limit_walk.ik.posture import FindComHeightLimits
-    from drake_limit_walk.robot.plant import MakeMightyPlant
+    from drake_limit_walk.robot.plant import MakeRobotPlant
 
     settings = SETTINGS if args.setting == "both" else (args.setting,)
     try:
-        (z_min, _), _ = FindComHeightLimits(MakeMightyPlant())
+        (z_min, _), _ = FindComHeightLimits(MakeRobotPlant())  # mighty: the figures are the paper's
         result = make_figures(out, short=args.short, z_min_standing=z_min, settings=settings)
     except Exception as e:
         sys.stderr.write(f"{PROG}: figures failed: {type(e).__name__}: {e}\n")

@@ -13,19 +13,20 @@ from __future__ import annotations
 import numpy as np
 from pydrake.systems.framework import DiagramBuilder
 
-from drake_limit_walk.robot.plant import SIDES, AddMightyPlant, RobotConfig, leg_geometries
+from drake_limit_walk.robot.plant import SIDES, AddRobotPlant, RobotConfig, leg_geometries
 
 
 def leg_distance_series(robot: RobotConfig, states: np.ndarray) -> np.ndarray:
     """Smallest left-right leg geometry distance at each row of ``states`` ([q; v] rows) [m]."""
     builder = DiagramBuilder()
-    handles = AddMightyPlant(builder, robot)
+    handles = AddRobotPlant(builder, robot)
     diagram = builder.Build()
     plant, scene_graph = handles.plant, handles.scene_graph
     context = diagram.CreateDefaultContext()
     plant_context = plant.GetMyMutableContextFromRoot(context)
     sg_context = scene_graph.GetMyContextFromRoot(context)
-    left, right = (leg_geometries(plant, scene_graph, handles.model_instance, side) for side in SIDES)
+    left, right = (leg_geometries(plant, scene_graph, handles.model_instance, side, handles.description)
+                   for side in SIDES)
     pairs = [(a, b) for a in left for b in right]
     nq = plant.num_positions()
     out = np.empty(len(states))

@@ -12,7 +12,7 @@ import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
 
 from drake_limit_walk.math.com_zmp import convex_hull, polygon_margin
-from drake_limit_walk.robot.plant import ROOT_BODY, SIDES
+from drake_limit_walk.robot.description import SIDES, robot_description
 from drake_limit_walk.systems.command_limiter import AXES as LIMITED_AXES
 from drake_limit_walk.systems.command_limiter import CLIPPED, RAMPING
 from drake_limit_walk.systems.contact_monitor import corner_order
@@ -104,9 +104,10 @@ def derived_series(plant: MultibodyPlant, logs: dict[str, np.ndarray]) -> dict[s
     velocity is its finite difference of IK solutions)."""
     context = plant.CreateDefaultContext()
     nq = plant.num_positions()
-    corners = [plant.GetFrameByName(n) for n in corner_order()]
-    body = plant.GetBodyByName(ROOT_BODY)
-    knees = [plant.GetJointByName(f"{s}_knee_flexion_joint") for s in SIDES]
+    corners = [plant.GetFrameByName(n) for n in corner_order(plant)]
+    robot = robot_description(plant)
+    body = plant.GetBodyByName(robot.root_body)
+    knees = [plant.GetJointByName(robot.knee_joint_name(s)) for s in SIDES]
     actuated = [plant.get_joint_actuator(a).joint().velocity_start() for a in plant.GetJointActuatorIndices()]
     n = len(logs["t"])
     corner_p = np.zeros((n, 8, 3))

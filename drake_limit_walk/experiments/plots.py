@@ -9,7 +9,7 @@ if matplotlib.get_backend().lower() not in ("agg", "module://matplotlib_inline.b
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from drake_limit_walk.systems.contact_monitor import corner_order  # noqa: E402
+from drake_limit_walk.systems.contact_monitor import CORNER_LABELS  # noqa: E402
 
 
 def plot_com_and_corners(logs: dict[str, np.ndarray], series: dict[str, np.ndarray], title: str = ""):
@@ -20,8 +20,8 @@ def plot_com_and_corners(logs: dict[str, np.ndarray], series: dict[str, np.ndarr
     ax0.set_ylabel("COM height [mm]")
     ax0.legend(loc="best")
     ax0.grid(True, alpha=0.3)
-    for i, name in enumerate(corner_order()):
-        ax1.plot(t, series["corner_heights"][:, i] * 1000, label=name.replace("_sole_corner_", " "))
+    for i, name in enumerate(CORNER_LABELS):
+        ax1.plot(t, series["corner_heights"][:, i] * 1000, label=name)
     ax1.set_ylabel("sole corner height [mm]")
     ax1.set_xlabel("time [s]")
     ax1.legend(loc="best", ncol=4, fontsize=7)

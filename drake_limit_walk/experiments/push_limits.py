@@ -24,7 +24,7 @@ import numpy as np
 
 from drake_limit_walk.ik.posture import SolveStandingPosture
 from drake_limit_walk.math import com_zmp
-from drake_limit_walk.robot.plant import MakeMightyPlant
+from drake_limit_walk.robot.plant import MakeRobotPlant, RobotConfig
 from drake_limit_walk.systems.contact_monitor import corner_order
 
 DIRECTIONS = {0.0: "forward", 90.0: "left", 180.0: "backward", 270.0: "right"}
@@ -47,15 +47,17 @@ def edge_distance(point: np.ndarray, hull: np.ndarray, direction: np.ndarray) ->
     return best
 
 
-def ankle_push_limits(com_height: float = 0.29, g: float = com_zmp.GRAVITY) -> list[dict]:
-    """Per support and direction: d [m], dv_max [m/s] and the impulse J_max [N s]."""
-    plant = MakeMightyPlant()
+def ankle_push_limits(com_height: float = 0.29, g: float = com_zmp.GRAVITY,
+                      robot: RobotConfig | None = None) -> list[dict]:
+    """Per support and direction: d [m], dv_max [m/s] and the impulse J_max [N s] (``robot``:
+    default mighty)."""
+    plant = MakeRobotPlant(robot)
     q = SolveStandingPosture(plant, com_height)
     context = plant.CreateDefaultContext()
     plant.SetPositions(context, q)
     mass = plant.CalcTotalMass(context)
     com = plant.CalcCenterOfMassPositionInWorld(context)
-    corners = np.array([plant.GetFrameByName(n).CalcPoseInWorld(context).translation() for n in corner_order()])
+    corners = np.array([plant.GetFrameByName(n).CalcPoseInWorld(context).translation() for n in corner_order(plant)])
     omega = math.sqrt(g / (com[2] - corners[:, 2].mean()))
     rows = []
     for support, pts, centre in (("both soles", corners[:, :2], com[:2]),

@@ -12,7 +12,7 @@ import numpy as np
 from pydrake.geometry import Meshcat, MeshcatVisualizer, MeshcatVisualizerParams, Role
 from pydrake.systems.framework import DiagramBuilder
 
-from drake_limit_walk.robot.plant import AddMightyPlant, RobotConfig
+from drake_limit_walk.robot.plant import AddRobotPlant, RobotConfig
 from drake_limit_walk.robot.terrain import TerrainConfig
 
 
@@ -29,7 +29,7 @@ def make_replay_html(robot_config: RobotConfig, t: np.ndarray, q: np.ndarray, *,
         terrain: the ground the run had (None: the flat floor).
     """
     builder = DiagramBuilder()
-    robot = AddMightyPlant(builder, robot_config, terrain=terrain)
+    robot = AddRobotPlant(builder, robot_config, terrain=terrain)
     plant = robot.plant
     params = MeshcatVisualizerParams(role=Role.kIllustration, publish_period=1.0 / fps)
     visualizer = MeshcatVisualizer.AddToBuilder(builder, robot.scene_graph, meshcat, params)

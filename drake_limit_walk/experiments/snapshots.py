@@ -28,7 +28,7 @@ from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.sensors import CameraInfo, RgbdSensor
 
-from drake_limit_walk.robot.plant import AddMightyPlant, RobotConfig
+from drake_limit_walk.robot.plant import AddRobotPlant, RobotConfig
 
 
 def look_at(eye: np.ndarray, target: np.ndarray) -> RigidTransform:
@@ -51,7 +51,7 @@ LINE_STEP, LINE_RANGE = 0.1, 3.0
 
 
 def _add_floor_lines(plant, instance) -> None:
-    """Visual-only lines across the floor (no collision), for `AddMightyPlant`'s before_finalize."""
+    """Visual-only lines across the floor (no collision), for `AddRobotPlant`'s before_finalize."""
     world = plant.world_body()
     for i, x in enumerate(np.arange(-LINE_RANGE, LINE_RANGE + 1e-9, LINE_STEP)):
         major = abs(x / 0.5 - round(x / 0.5)) < 1e-6
@@ -68,7 +68,7 @@ def render_frames(robot_config: RobotConfig, qs: list[np.ndarray], *, width: int
         raise ValueError(f"view={view!r} is not one of {sorted(VIEWS)}")
     eye, target = (np.array(v) for v in VIEWS[view])
     builder = DiagramBuilder()
-    robot = AddMightyPlant(builder, robot_config, before_finalize=_add_floor_lines)
+    robot = AddRobotPlant(builder, robot_config, before_finalize=_add_floor_lines)
     plant, scene_graph = robot.plant, robot.scene_graph
     lights = [
         LightParameter(type="directional", frame="world", direction=[0.3, 0.6, -1.0], intensity=0.9),

@@ -22,7 +22,7 @@ from pydrake.multibody.plant import MultibodyPlant
 
 from drake_limit_walk.experiments.metrics import corner_contact_flags
 from drake_limit_walk.math.com_zmp import convex_hull, polygon_area
-from drake_limit_walk.robot.plant import SIDES, sole_frame_name
+from drake_limit_walk.robot.description import SIDES, robot_description
 from drake_limit_walk.systems.contact_monitor import corner_order
 from drake_limit_walk.walking.state import SteppingOutput
 
@@ -42,8 +42,9 @@ def touchdown_log(plant: MultibodyPlant, logs: dict[str, np.ndarray]) -> list[di
         return []
     context = plant.CreateDefaultContext()
     nq = plant.num_positions()
-    corners = [plant.GetFrameByName(n) for n in corner_order()]
-    soles = [plant.GetFrameByName(sole_frame_name(side)) for side in SIDES]
+    corners = [plant.GetFrameByName(n) for n in corner_order(plant)]
+    robot = robot_description(plant)
+    soles = [plant.GetFrameByName(robot.sole_frame_name(side)) for side in SIDES]
     contact = corner_contact_flags(logs)
     com, yaw = logs["com_position"], logs["stepping_state"][:, SteppingOutput.heading]
     rows = []

@@ -21,7 +21,7 @@ from pydrake.solvers import Solve
 
 from drake_limit_walk.ik.posture import AddFeetArmsAndCom
 from drake_limit_walk.ik.solver import IkTargets
-from drake_limit_walk.robot.plant import ROOT_BODY, SIDES, leg_joint_names
+from drake_limit_walk.robot.description import SIDES, robot_description
 
 
 def _base_problem(plant: MultibodyPlant, targets: IkTargets, q_fixed: np.ndarray):
@@ -58,7 +58,7 @@ def SolveNearestFeasibleCom(
     context = plant.CreateDefaultContext()
     for guess in guesses:
         ik, prog, q, com = _base_problem(plant, targets, q0)
-        body = plant.GetBodyByName(ROOT_BODY).body_frame()
+        body = plant.GetBodyByName(robot_description(plant).root_body).body_frame()
         ik.AddOrientationConstraint(
             plant.world_frame(), targets.torso, body, RotationMatrix(), torso_tolerance
         )
@@ -100,12 +100,13 @@ def SolveIkNlp(
         (q, wall time [s], success).
     """
     ik, prog, q, com = _base_problem(plant, targets, q0)
-    body = plant.GetBodyByName(ROOT_BODY).body_frame()
+    robot = robot_description(plant)
+    body = plant.GetBodyByName(robot.root_body).body_frame()
     ik.AddOrientationCost(
         plant.world_frame(), targets.torso, body, RotationMatrix(), cost_scale * torso_weight
     )
     prog.AddQuadraticErrorCost(cost_scale * com_weight * np.eye(3), targets.com, com)
-    leg_index = [plant.GetJointByName(n).position_start() for s in SIDES for n in leg_joint_names(s)]
+    leg_index = [plant.GetJointByName(n).position_start() for s in SIDES for n in robot.leg_joint_names(s)]
     nominal = np.zeros(12) if q_nominal_legs is None else q_nominal_legs
     prog.AddQuadraticErrorCost(cost_scale * posture_weight * np.eye(12), nominal, q[leg_index])
     prog.SetInitialGuess(q, q0)

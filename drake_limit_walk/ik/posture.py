@@ -1,11 +1,12 @@
-"""Standing postures and the COM-height workspace of mighty, by Drake's `InverseKinematics`.
+"""Standing postures and the COM-height workspace of a robot, by Drake's `InverseKinematics`.
 
 These are *offline* helpers (a nonlinear program per call, solved by SNOPT from the wheel): the
 initial state of a simulation, and the oracle the tests compare the package's own IK against.
 
 The standing geometry used everywhere: sole frames flat on z = 0 at x = 0 and y = ±d/2
-(d = 0.084 m, the model's foot spacing), the torso ("body") upright, the arms at the nominal
-posture (zero).
+(d: the model's foot spacing, `foot_spacing`; mighty's 0.084 m), the torso (the description's
+root body) upright, the arms at the nominal posture (zero). The solvers start from the
+description's ``standing_seed``.
 """
 
 from __future__ import annotations
@@ -19,14 +20,25 @@ from pydrake.multibody.plant import MultibodyPlant
 from pydrake.solvers import Solve
 from pydrake.systems.framework import Context
 
-from drake_limit_walk.robot.plant import (
-    FOOT_SPACING,
-    ROOT_BODY,
-    SIDES,
-    corner_frame_names,
-    leg_joint_names,
-    sole_frame_name,
-)
+from drake_limit_walk.robot.description import SIDES, robot_description
+
+# mighty's foot spacing [m] (`foot_spacing` of its plant), `default_sole_poses`' default.
+FOOT_SPACING = 0.084
+
+
+def foot_spacing(plant: MultibodyPlant) -> float:
+    """The lateral distance between the two sole frames in the model's zero posture [m], to the
+    nanometre (the model files' precision; the frames' float sum is off in the last bits)."""
+    robot = robot_description(plant)
+    context = plant.CreateDefaultContext()
+    left, right = (plant.GetFrameByName(robot.sole_frame_name(s)).CalcPoseInWorld(context).translation()[1]
+                   for s in SIDES)
+    return round(float(left - right), 9)
+
+
+def standing_sole_poses(plant: MultibodyPlant) -> dict[str, RigidTransform]:
+    """`default_sole_poses` at the plant's own foot spacing."""
+    return default_sole_poses(foot_spacing(plant))
 
 
 def default_sole_poses(foot_spacing: float = FOOT_SPACING) -> dict[str, RigidTransform]:
@@ -40,10 +52,11 @@ def default_sole_poses(foot_spacing: float = FOOT_SPACING) -> dict[str, RigidTra
 def sole_corner_points(plant: MultibodyPlant, sole_poses: dict[str, RigidTransform]) -> np.ndarray:
     """World positions (8, 3) of the sole corners for the given sole poses [m]."""
     context = plant.CreateDefaultContext()
+    robot = robot_description(plant)
     points = []
     for side in SIDES:
-        sole = plant.GetFrameByName(sole_frame_name(side))
-        for name in corner_frame_names(side):
+        sole = plant.GetFrameByName(robot.sole_frame_name(side))
+        for name in robot.corner_frame_names(side):
             X_SC = plant.GetFrameByName(name).CalcPose(context, sole)
             points.append(sole_poses[side].multiply(X_SC.translation()))
     return np.array(points)
@@ -71,16 +84,17 @@ def AddFeetArmsAndCom(ik: InverseKinematics, plant: MultibodyPlant,
     """
     world = plant.world_frame()
     context = plant.CreateDefaultContext()
+    robot = robot_description(plant)
     for side in SIDES:
         X = sole_poses[side]
-        sole = plant.GetFrameByName(sole_frame_name(side))
-        for name in corner_frame_names(side)[:3]:
+        sole = plant.GetFrameByName(robot.sole_frame_name(side))
+        for name in robot.corner_frame_names(side)[:3]:
             p_SC = plant.GetFrameByName(name).CalcPose(context, sole).translation()
             p_WC = X.multiply(p_SC)
             ik.AddPositionConstraint(sole, p_SC, world, p_WC, p_WC)
     q = ik.q()
     prog = ik.get_mutable_prog()
-    leg = {n for s in SIDES for n in leg_joint_names(s)}
+    leg = {n for s in SIDES for n in robot.leg_joint_names(s)}
     for j in plant.GetJointIndices():
         joint = plant.get_joint(j)
         if joint.num_positions() == 1 and joint.name() not in leg:
@@ -108,7 +122,7 @@ def _standing_problem(
 ) -> _Problem:
     ik = InverseKinematics(plant, with_joint_limits=True)
     q, com = AddFeetArmsAndCom(ik, plant, sole_poses, None)
-    body = plant.GetBodyByName(ROOT_BODY).body_frame()
+    body = plant.GetBodyByName(robot_description(plant).root_body).body_frame()
     ik.AddOrientationConstraint(
         plant.world_frame(), RotationMatrix(), body, RotationMatrix(), max(torso_tolerance, 1e-4)
     )
@@ -116,14 +130,17 @@ def _standing_problem(
 
 
 def _initial_guess(plant: MultibodyPlant, knee: float, base_height: float) -> np.ndarray:
-    """A bent-knee guess: hip and ankle pitch each half the knee angle (torso upright)."""
+    """A bent-knee guess, the description's ``standing_seed`` (mighty: hip and ankle pitch each
+    half the knee angle), torso upright at ``base_height``."""
     context = plant.CreateDefaultContext()
+    robot = robot_description(plant)
+    seed = robot.standing_seed
     for side in SIDES:
-        names = leg_joint_names(side)
-        plant.GetJointByName(names[0]).set_angle(context, knee / 2)
-        plant.GetJointByName(names[3]).set_angle(context, knee)
-        plant.GetJointByName(names[4]).set_angle(context, knee / 2)
-    plant.SetFreeBodyPose(context, plant.GetBodyByName(ROOT_BODY), RigidTransform([0, 0, base_height]))
+        leg = robot.side(side).leg
+        plant.GetJointByName(leg.hip_pitch).set_angle(context, seed.hip_pitch * knee)
+        plant.GetJointByName(leg.knee).set_angle(context, seed.knee * knee)
+        plant.GetJointByName(leg.ankle_pitch).set_angle(context, seed.ankle_pitch * knee)
+    plant.SetFreeBodyPose(context, plant.GetBodyByName(robot.root_body), RigidTransform([0, 0, base_height]))
     return plant.GetPositions(context)
 
 
@@ -137,24 +154,25 @@ def SolveStandingPosture(
     """Joint positions (full plant q) standing with soles flat and the COM at ``com_height``.
 
     Args:
-        plant: a finalized mighty plant.
+        plant: a finalized plant of a described robot (`robot.description`).
         com_height: COM height above the soles [m].
         com_xy: COM x, y in the world [m]; default the centre of the support polygon.
-        sole_poses: world poses of the sole frames; default `default_sole_poses()`.
+        sole_poses: world poses of the sole frames; default `standing_sole_poses(plant)`.
 
     Raises:
         ValueError: the height cannot be reached with the soles flat and the torso upright.
     """
     if not np.isfinite(com_height) or com_height <= 0:
         raise ValueError(f"com_height={com_height!r} must be a positive height in metres")
-    sole_poses = sole_poses or default_sole_poses()
+    sole_poses = sole_poses or standing_sole_poses(plant)
     if com_xy is None:
         com_xy = support_center(plant, sole_poses)[:2]
     problem = _standing_problem(plant, sole_poses, torso_tolerance=1e-4)
     prog = problem.ik.get_mutable_prog()
     target = np.array([com_xy[0], com_xy[1], com_height])
     prog.AddBoundingBoxConstraint(target, target, problem.com)
-    guess = _initial_guess(plant, knee=0.8, base_height=com_height + 0.06)
+    seed = robot_description(plant).standing_seed
+    guess = _initial_guess(plant, knee=0.8, base_height=com_height + seed.base_above_com)
     prog.AddQuadraticErrorCost(1e-3 * np.eye(len(guess)), guess, problem.q)
     prog.SetInitialGuess(problem.q, guess)
     prog.SetInitialGuess(problem.com, target)
@@ -187,7 +205,8 @@ def FindComHeightLimits(
     Returns:
         ((z_min, q_at_min), (z_max, q_at_max)) [m], full plant positions.
     """
-    sole_poses = sole_poses or default_sole_poses()
+    sole_poses = sole_poses or standing_sole_poses(plant)
+    seed = robot_description(plant).standing_seed
     out = []
     for sign in (+1.0, -1.0):  # +1: minimise z, -1: maximise z
         best: tuple[float, np.ndarray] | None = None
@@ -204,10 +223,11 @@ def FindComHeightLimits(
                 prog.AddBoundingBoxConstraint(
                     [lo[0], lo[1], -np.inf], [hi[0], hi[1], np.inf], problem.com
                 )
-            guess = _initial_guess(plant, knee=knee, base_height=0.30)
+            guess = _initial_guess(plant, knee=knee, base_height=seed.base_height)
             prog.SetInitialGuess(problem.q, guess)
             prog.SetInitialGuess(
-                problem.com, [0.03, 0.0, 0.25] if com_xy is None else [com_xy[0], com_xy[1], 0.25]
+                problem.com, [seed.com_x, 0.0, seed.com_height] if com_xy is None
+                else [com_xy[0], com_xy[1], seed.com_height]
             )
             result = Solve(prog)
             if not result.is_success():

@@ -81,7 +81,7 @@ from drake_limit_walk.ik.tasks import (
     TorsoTask,
 )
 from drake_limit_walk.math.rotation import quat_exp, quat_multiply, rotation_error
-from drake_limit_walk.robot.plant import ROOT_BODY, SIDES, leg_joint_names
+from drake_limit_walk.robot.description import SIDES, robot_description
 
 __all__ = [
     "FOOT_TASK_MODES",
@@ -117,7 +117,7 @@ class IkResult:
 
 
 class PrioritizedIkSolver:
-    """LM prioritized IK on a mighty plant (see the module docstring).
+    """LM prioritized IK on a described robot's plant (see the module docstring).
 
     The solver keeps one kinematics object (``kinematics``: the compiled tree or Drake's
     functions on a scratch context, `IkConfig.kinematics`); every evaluation overwrites all of
@@ -135,12 +135,13 @@ class PrioritizedIkSolver:
         self.plant = plant
         self._context = plant.CreateDefaultContext()
         self.nq, self.nv = plant.num_positions(), plant.num_velocities()
-        body = plant.GetBodyByName(ROOT_BODY)
+        robot = robot_description(plant)
+        body = plant.GetBodyByName(robot.root_body)
         if not body.is_floating_base_body():
             raise ValueError("the IK needs a floating torso (robot.welded_base_height must be null)")
         self._qb = body.floating_positions_start()  # quaternion wxyz then position
         vb = body.floating_velocities_start_in_v()  # angular then translational
-        leg_joints = [plant.GetJointByName(n) for s in SIDES for n in leg_joint_names(s)]
+        leg_joints = [plant.GetJointByName(n) for s in SIDES for n in robot.leg_joint_names(s)]
         self.leg_joint_names = [j.name() for j in leg_joints]
         self._leg_q = np.array([j.position_start() for j in leg_joints])
         leg_v = np.array([j.velocity_start() for j in leg_joints])

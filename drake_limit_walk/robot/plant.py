@@ -1,15 +1,19 @@
-"""The paper's robot, mighty, in a Drake `MultibodyPlant` with contact.
+"""A humanoid (the paper's mighty by default) in a Drake `MultibodyPlant` with contact.
 
-`AddMightyPlant(builder, config, meshcat=None)` adds the plant, its `SceneGraph`, the ground and
-(optionally) a Meshcat visualizer to a `DiagramBuilder`, and returns `MightyHandles` with the
-plant, the model instance and the names the rest of the package uses.
+`AddRobotPlant(builder, config, meshcat=None)` adds the plant, its `SceneGraph`, the ground and
+(optionally) a Meshcat visualizer to a `DiagramBuilder`, and returns `RobotHandles` with the
+plant, the model instance and the robot's `RobotDescription` (``robot.yaml`` beside its model:
+the names of its legs, soles and corners, which the rest of the package looks up with
+`robot_description(plant)`). `MakeRobotPlant(config)` is the stand-alone plant for kinematics.
+``AddMightyPlant`` / ``MakeMightyPlant`` / ``MightyHandles`` are the earlier names of the same.
 
-Decisions (see also ``docs/robot.md``):
+Decisions (see also ``docs/robot.md`` and ``docs/robots.md``):
 
-- **Arms**: the default model keeps all eight arm joints actuated; the `JointServo` holds them at
-  the nominal (zero) posture, so their motors and their inertia act as on the real robot.
-  ``arms: "fixed"`` loads ``mighty_fixed_arms.sdf``, which welds them at the same posture (8 fewer
-  degrees of freedom, the same mass distribution).
+- **Arms**: the default model keeps the arm joints actuated; the servo holds them at the
+  nominal (zero) posture, so their motors and their inertia act as on the real robot.
+  ``arms: "fixed"`` loads the description's ``fixed_arms_model`` (mighty's
+  ``mighty_fixed_arms.sdf`` welds them at the same posture: 8 fewer degrees of freedom, the
+  same mass distribution).
 - **Contact**: point contact between four small spheres per sole and the ground's boxes (`terrain`); every
   other link has a box, so a fall shows up as a non-sole contact. Contact inside the robot:
   ``self_collision`` "legs" (default, ours: the legs' shanks, foot boxes and sole spheres against
@@ -19,7 +23,6 @@ Decisions (see also ``docs/robot.md``):
 
 
 import dataclasses as dc
-import os
 import typing
 from pathlib import Path
 
@@ -48,56 +51,17 @@ from pydrake.multibody.plant import (
 from pydrake.multibody.tree import ModelInstanceIndex
 from pydrake.systems.framework import DiagramBuilder
 
-from drake_limit_walk.robot.terrain import TerrainConfig, terrain_boxes
-
-SIDES = ("left", "right")
-LEG_JOINTS = (
-    "hip_flexion",
-    "hip_abduction",
-    "knee_rotation",
-    "knee_flexion",
-    "ankle_flexion",
-    "ankle_abduction",
+from drake_limit_walk.robot.description import (  # noqa: F401 (re-exported: the sides and corners by role)
+    CORNERS,
+    SIDES,
+    RobotDescription,
+    RobotDescriptionError,
+    description_by_name,
+    load_robot_description,
+    models_dir,
+    robot_description,
 )
-ARM_JOINTS = ("shoulder_flexion", "shoulder_abduction", "elbow_rotation", "elbow_flexion")
-CORNERS = ("fl", "fr", "bl", "br")
-ROOT_BODY = "body"
-# Lateral distance between the two sole frames in the model's zero posture [m].
-FOOT_SPACING = 0.084
-
-
-def leg_joint_names(side: str) -> list[str]:
-    """Names of a leg's six joints in chain order (hip pitch, roll, yaw, knee, ankle pitch, roll)."""
-    return [f"{side}_{j}_joint" for j in LEG_JOINTS]
-
-
-def arm_joint_names(side: str) -> list[str]:
-    return [f"{side}_{j}_joint" for j in ARM_JOINTS]
-
-
-def sole_frame_name(side: str) -> str:
-    return f"{side}_sole"
-
-
-def corner_frame_names(side: str) -> list[str]:
-    """The four sole-corner frames of one foot: front-left, front-right, back-left, back-right."""
-    return [f"{side}_sole_corner_{c}" for c in CORNERS]
-
-
-def models_dir() -> Path:
-    """Folder holding the generated models (``models/`` of the repository, or an override).
-
-    ``DRAKE_LIMIT_WALK_MODELS`` overrides it; otherwise the copy installed beside the package
-    (a wheel) or the repository's ``models/`` (an editable install) is used.
-    """
-    env = os.environ.get("DRAKE_LIMIT_WALK_MODELS")
-    if env:
-        return Path(env)
-    here = Path(__file__).resolve().parents[1]  # the drake_limit_walk package folder
-    for candidate in (here / "models", here.parent / "models"):
-        if (candidate / "mighty" / "mighty.sdf").is_file():
-            return candidate
-    return here.parent / "models"
+from drake_limit_walk.robot.terrain import TerrainConfig, terrain_boxes
 
 
 @dc.dataclass
@@ -124,7 +88,13 @@ def _default_plant_config() -> MultibodyPlantConfig:
 class RobotConfig:
     """How the robot is built. Loaded from YAML as part of a scenario."""
 
-    # SDF file of the robot; empty means the bundled ``models/mighty`` model.
+    # The robot: a bundled one (a folder of ``models/`` with a ``robot.yaml``: "mighty", the
+    # paper's robot, or "jvrc1"), or the ``name`` of the description in ``description``.
+    name: str = "mighty"
+    # A user's robot description (a ``robot.yaml``, or the folder holding one; see
+    # docs/robots.md); empty: the bundled robot ``name``.
+    description: str = ""
+    # Model file (SDF or URDF) overriding the description's; empty: the description's.
     model_file: str = ""
     # "servoed": arm joints actuated, held at the nominal posture by the servo (default);
     # "fixed": the arm joints are welded at the same posture.
@@ -150,10 +120,24 @@ class RobotConfig:
     # 1 % of the robot's weight).
     contact_force: float = 0.5
 
+    def robot_description(self) -> RobotDescription:
+        """The robot's description (`robot.description`), loaded and validated."""
+        if self.description:
+            d = load_robot_description(self.description)
+            if d.name != self.name:
+                raise RobotDescriptionError(
+                    f"robot.name={self.name!r} but the description {self.description!r} describes {d.name!r}: "
+                    f"set robot.name={d.name}")
+            return d
+        return description_by_name(self.name)
+
     def validate(self) -> None:
         """Raises ValueError naming the field and what is allowed."""
+        description = self.robot_description()
         if self.arms not in ("servoed", "fixed"):
             raise ValueError(f"robot.arms={self.arms!r} is not one of 'servoed', 'fixed'")
+        if not self.model_file:
+            description.model_file(self.arms)  # (raises if the robot has no fixed-arms model)
         if self.self_collision not in SELF_COLLISION_MODES:
             raise ValueError(f"robot.self_collision={self.self_collision!r} is not one of {SELF_COLLISION_MODES}")
         if self.contact_sensing not in CONTACT_SENSING_MODES:
@@ -197,43 +181,40 @@ class RobotConfig:
     def resolved_model_file(self) -> Path:
         if self.model_file:
             return Path(self.model_file)
-        name = "mighty.sdf" if self.arms == "servoed" else "mighty_fixed_arms.sdf"
-        return models_dir() / "mighty" / name
+        return self.robot_description().model_file(self.arms)
 
 
 SELF_COLLISION_MODES = ("none", "legs")
 CONTACT_SENSING_MODES = ("height", "force")
-# The collision geometries of a leg that `RobotConfig.self_collision` "legs" lets collide with
-# the other leg's (name suffixes after "<side>_"): the shank, the foot box and the sole spheres.
-LEG_GEOMETRY_NAMES = ("shin_box", "foot_box", "sole_corner_fl_sphere", "sole_corner_fr_sphere",
-                      "sole_corner_bl_sphere", "sole_corner_br_sphere")
-
-
 def leg_geometries(plant: MultibodyPlant, scene_graph: SceneGraph, instance: ModelInstanceIndex,
-                   side: str) -> list:
-    """The collision geometry ids of one leg (`LEG_GEOMETRY_NAMES`)."""
+                   side: str, description: RobotDescription) -> list:
+    """The collision geometry ids of one leg (the description's ``leg_collision``: for mighty the
+    shank, the foot box and the sole spheres)."""
     inspector = scene_graph.model_inspector()
-    wanted = {f"{side}_{name}" for name in LEG_GEOMETRY_NAMES}
+    wanted = set(description.leg_collision_names(side))
     ids = [gid for b in plant.GetBodyIndices(instance) for gid in plant.GetCollisionGeometriesForBody(plant.get_body(b))
            if inspector.GetName(gid).split("::")[-1] in wanted]
     if len(ids) != len(wanted):
-        raise ValueError(f"the robot model must have the {side} leg's collision geometries {sorted(wanted)}")
+        raise RobotDescriptionError(f"{side}.leg_collision: the robot model must have the collision geometries "
+                                    f"{sorted(wanted)}")
     return ids
 
 
 @dc.dataclass
-class MightyHandles:
-    """What `AddMightyPlant` returns."""
+class RobotHandles:
+    """What `AddRobotPlant` returns."""
 
     plant: MultibodyPlant
     scene_graph: SceneGraph
     model_instance: ModelInstanceIndex
     visualizer: MeshcatVisualizer | None
     config: RobotConfig
+    description: RobotDescription
 
 
-def load_model(plant: MultibodyPlant, model_file: Path) -> ModelInstanceIndex:
-    """Parses the robot SDF into ``plant`` with a clear error if it is missing or malformed."""
+def load_model(plant: MultibodyPlant, model_file: Path, description: RobotDescription) -> ModelInstanceIndex:
+    """Parses the robot model into ``plant`` with a clear error if it is missing, malformed or not
+    the robot ``description`` describes."""
     if not model_file.is_file():
         raise FileNotFoundError(
             f"robot model file {str(model_file)!r} does not exist "
@@ -247,8 +228,13 @@ def load_model(plant: MultibodyPlant, model_file: Path) -> ModelInstanceIndex:
         (instance,) = parser.AddModels(str(model_file))
     except Exception as e:  # Drake raises RuntimeError/SyntaxError with the parser's text
         raise ValueError(f"robot model file {str(model_file)!r} could not be parsed: {e}") from e
-    if not plant.HasBodyNamed(ROOT_BODY, instance):
-        raise ValueError(f"robot model file {str(model_file)!r} has no body named {ROOT_BODY!r}")
+    if plant.GetModelInstanceName(instance) != description.name:
+        raise RobotDescriptionError(
+            f"robot model file {str(model_file)!r} holds the model {plant.GetModelInstanceName(instance)!r}, "
+            f"not {description.name!r} (the description's name)")
+    if not plant.HasBodyNamed(description.root_body, instance):
+        raise RobotDescriptionError(
+            f"robot model file {str(model_file)!r} has no body named {description.root_body!r} (root_body)")
     return instance
 
 
@@ -268,7 +254,7 @@ def _assign_contact_properties(
             scene_graph.AssignRole(plant.get_source_id(), gid, props, RoleAssign.kReplace)
 
 
-def AddMightyPlant(
+def AddRobotPlant(
     builder: DiagramBuilder,
     config: RobotConfig | None = None,
     *,
@@ -276,8 +262,8 @@ def AddMightyPlant(
     visualizer_publish_period: float = 1.0 / 32,
     before_finalize: typing.Callable[[MultibodyPlant, ModelInstanceIndex], None] | None = None,
     terrain: TerrainConfig | None = None,
-) -> MightyHandles:
-    """Adds mighty + ground to ``builder`` (plant and scene graph named "plant", "scene_graph").
+) -> RobotHandles:
+    """Adds the robot + ground to ``builder`` (plant and scene graph named "plant", "scene_graph").
 
     Args:
         builder: the diagram builder.
@@ -290,12 +276,13 @@ def AddMightyPlant(
             each registered as collision and illustration geometry named as in `terrain_boxes`.
 
     Returns:
-        MightyHandles with the finalized plant.
+        RobotHandles with the finalized plant.
     """
     config = config or RobotConfig()
     config.validate()
+    description = config.robot_description()
     plant, scene_graph = AddMultibodyPlant(config.plant, builder)
-    instance = load_model(plant, config.resolved_model_file())
+    instance = load_model(plant, config.resolved_model_file(), description)
     _assign_contact_properties(plant, scene_graph, instance, config.contact)
 
     # Ground: boxes (rather than a HalfSpace: Drake warns that half-spaces do not support
@@ -327,34 +314,43 @@ def AddMightyPlant(
     )
     declaration = CollisionFilterDeclaration().ExcludeWithin(robot_geometries)
     if config.self_collision == "legs":
-        left, right = (GeometrySet(leg_geometries(plant, scene_graph, instance, side)) for side in SIDES)
+        left, right = (GeometrySet(leg_geometries(plant, scene_graph, instance, side, description)) for side in SIDES)
         declaration.AllowBetween(left, right)
     scene_graph.collision_filter_manager().Apply(declaration)
 
     if config.welded_base_height is not None:
         plant.WeldFrames(
             plant.world_frame(),
-            plant.GetBodyByName(ROOT_BODY, instance).body_frame(),
+            plant.GetBodyByName(description.root_body, instance).body_frame(),
             RigidTransform([0.0, 0.0, config.welded_base_height]),
         )
     if before_finalize is not None:
         before_finalize(plant, instance)
     plant.Finalize()
+    description.check_model(plant, config.arms)
     visualizer = None
     if meshcat is not None:
         params = MeshcatVisualizerParams(role=Role.kIllustration, publish_period=visualizer_publish_period)
         visualizer = MeshcatVisualizer.AddToBuilder(builder, scene_graph, meshcat, params)
-    return MightyHandles(plant, scene_graph, instance, visualizer, config)
+    return RobotHandles(plant, scene_graph, instance, visualizer, config, description)
 
 
-def MakeMightyPlant(config: RobotConfig | None = None) -> MultibodyPlant:
+def MakeRobotPlant(config: RobotConfig | None = None) -> MultibodyPlant:
     """A stand-alone finalized plant (no scene graph) for kinematics: IK, tests, benchmarks."""
     config = config or RobotConfig()
     config.validate()
+    description = config.robot_description()
     plant = MultibodyPlant(config.plant.time_step)
-    load_model(plant, config.resolved_model_file())
+    load_model(plant, config.resolved_model_file(), description)
     plant.Finalize()
+    description.check_model(plant, config.arms)
     return plant
+
+
+# The earlier names (mighty was the only robot).
+AddMightyPlant = AddRobotPlant
+MakeMightyPlant = MakeRobotPlant
+MightyHandles = RobotHandles
 
 
 def actuated_joint_names(plant: MultibodyPlant) -> list[str]:

@@ -5,7 +5,7 @@ optional ``rough`` floor: a grid of square boards whose tops are drawn uniformly
 [-height_range, +height_range] from ``seed``. This module is Drake-free: it validates the
 config, turns it into the boxes the plant registers (`terrain_boxes`) and answers the height of
 the ground at a point (`TerrainMap.height_at`), e.g. for the metrics and the tests.
-`robot.plant.AddMightyPlant` registers the boxes as collision and visual geometry, so Meshcat
+`robot.plant.AddRobotPlant` registers the boxes as collision and visual geometry, so Meshcat
 and the replay draw them.
 
 The floor is the top face of a 20 m ground box, at ``ground_z`` (0 by default; lower for a

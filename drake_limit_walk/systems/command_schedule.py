@@ -16,7 +16,7 @@ from pydrake.systems.framework import BasicVector, Context, LeafSystem
 MAX_SPEED_X = 0.5
 MAX_SPEED_Y = 0.3
 MAX_YAW_RATE = 2.0
-REFZ_RANGE = (0.05, 0.6)
+REFZ_RANGE = (0.05, 0.6)  # (mighty's: a robot's own is its description's com_height_bounds.refz)
 
 
 @dc.dataclass
@@ -35,8 +35,10 @@ class CommandSegment:
     refz: float = 0.30
 
 
-def validate_schedule(schedule: list[CommandSegment], where: str = "schedule") -> None:
-    """Raises ValueError naming the segment, the field and what is allowed."""
+def validate_schedule(schedule: list[CommandSegment], where: str = "schedule",
+                      refz_range: tuple[float, float] = REFZ_RANGE) -> None:
+    """Raises ValueError naming the segment, the field and what is allowed (``refz_range``: the
+    robot's typo bounds on refz [m]; default mighty's, `REFZ_RANGE`)."""
     if not schedule:
         raise ValueError(f"{where} is empty: give at least one segment (start: 0)")
     for i, seg in enumerate(schedule):
@@ -46,8 +48,8 @@ def validate_schedule(schedule: list[CommandSegment], where: str = "schedule") -
                 raise ValueError(f"{where}[{i}].{name}={value!r} must be a finite number")
         if seg.refz <= 0:
             raise ValueError(f"{where}[{i}].refz={seg.refz!r} must be positive [m]")
-        if not REFZ_RANGE[0] <= seg.refz <= REFZ_RANGE[1]:
-            raise ValueError(f"{where}[{i}].refz={seg.refz!r} must be in {list(REFZ_RANGE)} m")
+        if not refz_range[0] <= seg.refz <= refz_range[1]:
+            raise ValueError(f"{where}[{i}].refz={seg.refz!r} must be in {list(refz_range)} m")
         for name, bound in (("vx", MAX_SPEED_X), ("vy", MAX_SPEED_Y), ("yaw_rate", MAX_YAW_RATE)):
             value = getattr(seg, name)
             if abs(value) > bound:
@@ -69,9 +71,10 @@ class CommandSchedule(LeafSystem):
         walking_command: [vx, vy, yaw_rate, refz] at the current time.
     """
 
-    def __init__(self, schedule: list[CommandSegment]):
+    def __init__(self, schedule: list[CommandSegment], *, refz_range: tuple[float, float] = REFZ_RANGE):
+        """``refz_range``: the robot's typo bounds on refz [m] (`validate_schedule`)."""
         super().__init__()
-        validate_schedule(schedule)
+        validate_schedule(schedule, refz_range=refz_range)
         self._starts = np.array([s.start for s in schedule])
         self._values = np.array([[s.vx, s.vy, s.yaw_rate, s.refz] for s in schedule])
         self.DeclareVectorOutputPort("walking_command", 4, self._calc, {self.time_ticket()})

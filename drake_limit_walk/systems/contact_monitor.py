@@ -19,12 +19,18 @@ from pydrake.multibody.plant import ContactResults, MultibodyPlant
 from pydrake.multibody.tree import ModelInstanceIndex
 from pydrake.systems.framework import BasicVector, Context, LeafSystem, ValueProducer
 
-from drake_limit_walk.robot.plant import SIDES, corner_frame_names
+from drake_limit_walk.robot.description import CORNERS, SIDES, robot_description
 
 
-def corner_order() -> list[str]:
-    """Corner names in the order of `sole_corner_normal_forces`: left fl fr bl br, right ..."""
-    return [name for side in SIDES for name in corner_frame_names(side)]
+def corner_order(plant: MultibodyPlant) -> list[str]:
+    """The robot's corner frame names in the order of `sole_corner_normal_forces`: left fl fr bl
+    br, right fl fr bl br (`CORNER_LABELS`)."""
+    robot = robot_description(plant)
+    return [name for side in SIDES for name in robot.corner_frame_names(side)]
+
+
+# The corners by role, in `corner_order`'s order (plot labels).
+CORNER_LABELS = [f"{side} {c}" for side in SIDES for c in CORNERS]
 
 
 class ContactMonitor(LeafSystem):
@@ -34,7 +40,7 @@ class ContactMonitor(LeafSystem):
         contact_results: the plant's ContactResults (point contact).
     Output ports:
         sole_corner_normal_forces: normal force on each of the 8 corner spheres [N], in
-            `corner_order()`.
+            `corner_order(plant)`.
         sole_corner_contact: 8 flags (1.0: that corner's normal force > contact_force).
         non_sole_normal_force: total normal force between the ground and all other robot
             geometries [N] (> 0: fall).
@@ -49,7 +55,8 @@ class ContactMonitor(LeafSystem):
             raise ValueError(f"contact_force={contact_force!r} must be a positive force [N]")
         self.contact_force = contact_force
         inspector = scene_graph.model_inspector()
-        corner_index = {f"{name}_sphere": i for i, name in enumerate(corner_order())}
+        # (A corner's contact sphere is named after its frame: ``<corner frame>_sphere``.)
+        corner_index = {f"{name}_sphere": i for i, name in enumerate(corner_order(plant))}
         # Geometry id -> corner index (0..7) or -1 for any other robot geometry.
         self._slot: dict = {}
         for b in plant.GetBodyIndices(instance):

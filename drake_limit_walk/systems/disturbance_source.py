@@ -24,7 +24,7 @@ from pydrake.multibody.math import SpatialForce
 from pydrake.multibody.plant import ExternallyAppliedSpatialForce, MultibodyPlant
 from pydrake.systems.framework import Context, LeafSystem
 
-from drake_limit_walk.robot.plant import ROOT_BODY
+from drake_limit_walk.robot.description import robot_description
 
 DISTURBANCE_FRAMES = ("world", "heading")
 
@@ -37,8 +37,9 @@ class Disturbance:
     start: float = 1.0
     # How long the force acts [s].
     duration: float = 0.1
-    # Body it acts on (a body of the robot model).
-    body: str = ROOT_BODY
+    # Body it acts on (a body of the robot model); empty: the robot's root body (its torso, the
+    # description's ``root_body``).
+    body: str = ""
     # Force [N]: [x, y, z] in `frame`. Or, for a horizontal push, leave it zero and give
     # `magnitude` and `direction_deg` (the form a sweep's axes take).
     force: list[float] = dc.field(default_factory=lambda: [0.0, 0.0, 0.0])
@@ -115,14 +116,16 @@ class DisturbanceSource(LeafSystem):
         super().__init__()
         self._plant = plant
         self._plant_context = plant.CreateDefaultContext()
-        self._root = plant.GetBodyByName(ROOT_BODY)
+        root = robot_description(plant).root_body
+        self._root = plant.GetBodyByName(root)
         self._pushes = []
         for i, d in enumerate(disturbances):
             d.validate(f"disturbances[{i}]")
-            if not plant.HasBodyNamed(d.body):
+            body = d.body or root
+            if not plant.HasBodyNamed(body):
                 raise ValueError(f"disturbances[{i}].body={d.body!r} is not a body of the robot; "
-                                 f"e.g. {ROOT_BODY!r}")
-            self._pushes.append((d, plant.GetBodyByName(d.body).index()))
+                                 f"e.g. {root!r}")
+            self._pushes.append((d, plant.GetBodyByName(body).index()))
         self._state = self.DeclareVectorInputPort("state", plant.num_multibody_states())
         self.DeclareAbstractOutputPort(
             "applied_spatial_forces", lambda: AbstractValue.Make([ExternallyAppliedSpatialForce()]),

@@ -46,7 +46,7 @@ Ports by implementation:
   out actuation (to the plant's actuation input).
 
 `ConfigurePlantPd` sets the plant's gains and damping (before ``Finalize``; `MakePhysicsRobot`
-passes it to `AddMightyPlant`). `desired_joint_velocities` may be left unconnected (zero).
+passes it to `AddRobotPlant`). `desired_joint_velocities` may be left unconnected (zero).
 """
 
 
@@ -207,7 +207,7 @@ def ConfigurePlantPd(plant: MultibodyPlant, instance: ModelInstanceIndex,
                      config: JointServoConfig) -> None:
     """Gives every actuator of ``instance`` the PD gains (kp, kd − b) and its joint the damping b.
 
-    Call before ``plant.Finalize()`` (e.g. as `AddMightyPlant`'s ``before_finalize``). With
+    Call before ``plant.Finalize()`` (e.g. as `AddRobotPlant`'s ``before_finalize``). With
     ``config.motor_limits`` False the effort limits are lifted and b = 0.
     """
     config.validate()

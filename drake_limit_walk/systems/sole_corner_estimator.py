@@ -24,7 +24,7 @@ class SoleCornerEstimator(LeafSystem):
     Input ports:
         measured_state: plant state [q; v].
     Output ports:
-        sole_corner_positions: 8 corners x (x, y, z) [m], in `contact_monitor.corner_order()`.
+        sole_corner_positions: 8 corners x (x, y, z) [m], in `contact_monitor.corner_order(plant)`.
         sole_corner_contact: 8 flags (1.0: height < contact_height).
     """
 
@@ -34,7 +34,7 @@ class SoleCornerEstimator(LeafSystem):
             raise ValueError(f"contact_height={contact_height!r} must be positive [m]")
         self._plant = plant
         self.contact_height = contact_height
-        self._frames = [plant.GetFrameByName(n) for n in corner_order()]
+        self._frames = [plant.GetFrameByName(n) for n in corner_order(plant)]
         self._state = self.DeclareVectorInputPort(
             "measured_state", plant.num_positions() + plant.num_velocities())
         self._plant_context = self.DeclareCacheEntry(

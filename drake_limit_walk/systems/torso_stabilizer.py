@@ -39,7 +39,7 @@ from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import Context, LeafSystem
 
 from drake_limit_walk.math.rotation import rotation_error
-from drake_limit_walk.robot.plant import ROOT_BODY, SIDES
+from drake_limit_walk.robot.description import SIDES, robot_description
 from drake_limit_walk.walking.state import SteppingOutput
 
 
@@ -89,10 +89,11 @@ class TorsoStabilizer(LeafSystem):
         n = len(names)
         self._pitch = [names.index(f"{s}_ankle_flexion_joint") for s in SIDES]
         self._roll = [names.index(f"{s}_ankle_abduction_joint") for s in SIDES]
-        body = plant.GetBodyByName(ROOT_BODY)
+        root = robot_description(plant).root_body
+        body = plant.GetBodyByName(root)
         self._qb = body.floating_positions_start()
         self._vb = plant.num_positions() + body.floating_velocities_start_in_v()
-        self._qb_ik = ik_plant.GetBodyByName(ROOT_BODY).floating_positions_start()
+        self._qb_ik = ik_plant.GetBodyByName(root).floating_positions_start()
         self._q_d = self.DeclareVectorInputPort("desired_joint_positions", n)
         self._q_ik = self.DeclareVectorInputPort("ik_positions", ik_plant.num_positions())
         self._state = self.DeclareVectorInputPort(

@@ -33,7 +33,7 @@ from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import Context, DiscreteValues, LeafSystem, ValueProducer
 
 from drake_limit_walk.math import com_zmp
-from drake_limit_walk.robot.plant import SIDES, corner_frame_names, sole_frame_name
+from drake_limit_walk.robot.description import SIDES, robot_description
 from drake_limit_walk.walking import input_design
 from drake_limit_walk.walking.config import WalkingControllerConfig
 from drake_limit_walk.walking.input_design import InputDesign
@@ -54,11 +54,12 @@ __all__ = ["ControllerPlan", "InputDesign", "PlanTargets", "SteppingOutput", "St
 def sole_geometry(plant: MultibodyPlant) -> SoleGeometry:
     """Each foot's corner offsets in its sole frame, read from the robot model."""
     context = plant.CreateDefaultContext()
+    robot = robot_description(plant)
     offsets = []
     for side in SIDES:
-        sole = plant.GetFrameByName(sole_frame_name(side))
+        sole = plant.GetFrameByName(robot.sole_frame_name(side))
         offsets.append(np.array([plant.GetFrameByName(n).CalcPose(context, sole).translation()
-                                 for n in corner_frame_names(side)]))
+                                 for n in robot.corner_frame_names(side)]))
     return SoleGeometry.from_corner_offsets(offsets)
 
 
@@ -68,7 +69,7 @@ class WalkingController(LeafSystem):
     Input ports:
         walking_command: [vx, vy, yaw_rate, refz] (heading frame) [m/s, m/s, rad/s, m].
         actual_com_position, actual_com_velocity: the COM state the laws feed back [m, m/s].
-        sole_corner_positions: the robot's 8 sole corners (x, y, z), `corner_order()` [m].
+        sole_corner_positions: the robot's 8 sole corners (x, y, z), `corner_order(plant)` [m].
         sole_corner_contact: 8 contact flags.
     Output ports:
         zmp: designed ZMP projected into S [m] (world; z = ground).

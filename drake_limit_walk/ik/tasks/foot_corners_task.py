@@ -13,19 +13,20 @@ import numpy as np
 from drake_limit_walk.ik.config import IkTargets
 from drake_limit_walk.ik.tasks.task import Task
 from drake_limit_walk.math.rotation import rotation_error
-from drake_limit_walk.robot.plant import corner_frame_names, sole_frame_name
+from drake_limit_walk.robot.description import robot_description
 
 _SIDE_TASK = {"left": "left_foot", "right": "right_foot"}
 
 
 def sole_geometry(plant, side: str):
     """(sole frame, its body, the four corners in the sole frame as 3 x 4) of one foot."""
-    sole = plant.GetFrameByName(sole_frame_name(side))
+    robot = robot_description(plant)
+    sole = plant.GetFrameByName(robot.sole_frame_name(side))
     if not sole.GetFixedPoseInBodyFrame().IsExactlyIdentity():
         raise ValueError(f"frame {sole.name()!r} must coincide with its body's frame")
     default = plant.CreateDefaultContext()
     p_SC = np.array([plant.GetFrameByName(n).CalcPose(default, sole).translation()
-                     for n in corner_frame_names(side)]).T
+                     for n in robot.corner_frame_names(side)]).T
     return sole, sole.body(), p_SC
 
 

@@ -12,7 +12,7 @@ import numpy as np
 from drake_limit_walk.ik.config import IkTargets
 from drake_limit_walk.ik.tasks.task import Task
 from drake_limit_walk.math.rotation import rotation_error
-from drake_limit_walk.robot.plant import ROOT_BODY
+from drake_limit_walk.robot.description import robot_description
 
 
 class TorsoTask(Task):
@@ -22,7 +22,7 @@ class TorsoTask(Task):
 
     def __init__(self, plant, kinematics, columns):
         super().__init__(plant, kinematics, columns)
-        self.body = plant.GetBodyByName(ROOT_BODY)
+        self.body = plant.GetBodyByName(robot_description(plant).root_body)
         self._body = kinematics.body(self.body)
         self._spatial = np.zeros((6, len(columns)))
         self._R_target = np.eye(3)
