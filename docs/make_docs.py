@@ -557,6 +557,32 @@ def pushes_readme_table(limit: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
+def pushes_lead_table(lead: pd.DataFrame) -> str:
+    """``pushes_limit`` re-run with ``swing_horizontal_lead`` 0.1, against the defaults' run: per
+    method, the recovered pushes and the largest recovered in every direction and phase."""
+    base = load("pushes_limit")
+    revision = json.loads(_meta("pushes_limit").read_text(encoding="utf-8"))["revision"]
+    head = ["swing_horizontal_lead", "recovered (proposed)", "every direction and phase up to",
+            "largest recovered with every smaller one, at 4.0 / 4.1 / 4.2 s, each 0° 90° 180° 270° [N] (proposed)", "conventional"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for label, table in ((f"0 (the default, at {revision})", base), ("0.1", lead)):
+        row = [label]
+        for method in ("proposed", "conventional"):
+            t = table[table["method"] == method]
+            per_start = [[_largest_recovered(t[(t[PUSH_START] == st) & (t[PUSH_DIRECTION] == d)], PUSH_MAGNITUDE)
+                          for d in sorted(t[PUSH_DIRECTION].unique())] for st in sorted(t[PUSH_START].unique())]
+            largest = [c for cells in per_start for c in cells]
+            worst = min(((0.0 if c == "–" else float(c)) for c in largest), default=0.0)
+            n = f"{int(t['push_recovered'].eq(1).sum())} of {len(t)}"
+            if method == "proposed":
+                row += [n, f"{worst:g} N ({worst * 0.1:g} N s)" if worst else "–",
+                        " / ".join(" ".join(cells) for cells in per_start)]
+            else:
+                row.append(n)
+        lines.append("| " + " | ".join(row) + " |")
+    return "\n".join(lines)
+
+
 def pushes_against_ankles_table(limit: pd.DataFrame) -> str:
     """Per direction: the ankle-only bound (the kept ``ankle_push_limits``: one sole, both soles)
     beside the largest 0.1 s push [N s] recovered with every smaller one, over the three phases
@@ -663,6 +689,7 @@ TABLES = {
     "crouched_lead": ("abrupt_changes.md", lead_comparison("crouched", "yaw_tracking_ratio")),
     "envelope_lead": ("abrupt_changes.md", lead_comparison("envelope", None)),
     "builtins_lead": ("abrupt_changes.md", lead_comparison("builtins_runs", None)),
+    "pushes_limit_lead": ("abrupt_changes.md", pushes_lead_table),
     "terrain_builtins": ("terrain.md", terrain_builtins_table),
     "rough_seeds": ("terrain.md", rough_seeds_table),
     "rough_heights": ("terrain.md", rough_heights_table),
