@@ -563,7 +563,8 @@ def pushes_lead_table(lead: pd.DataFrame) -> str:
     base = load("pushes_limit")
     revision = json.loads(_meta("pushes_limit").read_text(encoding="utf-8"))["revision"]
     head = ["swing_horizontal_lead", "recovered (proposed)", "every direction and phase up to",
-            "largest recovered with every smaller one, at 4.0 / 4.1 / 4.2 s, each 0° 90° 180° 270° [N] (proposed)", "conventional"]
+            "largest recovered with every smaller one, at 4.0 / 4.1 / 4.2 s, each 0° 90° 180° 270° [N] (proposed)",
+            "conventional"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for label, table in ((f"0 (the default, at {revision})", base), ("0.1", lead)):
         row = [label]

@@ -108,7 +108,8 @@ def test_a_bad_description_is_refused_at_load_naming_the_field(tmp_path, old, ne
 @pytest.mark.parametrize("overrides,message", [
     (["robot.name=atlas"], "robot.name='atlas' is not one of the bundled robots ['jvrc1', 'mighty']"),
     (["robot.description=/no/such/robot.yaml"], "robot description '/no/such/robot.yaml' does not exist"),
-    (["robot.name=jvrc1", "robot.arms=fixed"], "robot 'jvrc1' has no fixed-arms model"),
+    (["robot.name=jvrc1", "robot.arms=fixed", "initial_com_height=0.8"], "robot 'jvrc1' has no fixed-arms model"),
+    (["robot.name=jvrc1"], "initial_com_height=0.27 must be in (0.3, 1.2) m for robot 'jvrc1'"),
 ])
 def test_a_bad_robot_in_a_scenario_exits_2_with_one_line(overrides, message, capsys):
     """At the command line a bad robot is a usage error: exit 2, one line naming it."""
@@ -136,3 +137,71 @@ def test_the_mighty_blocks_read_the_same_names_as_before():
         assert d.sole_frame_name(side) == f"{side}_sole"
         assert d.corner_frame_names(side) == [f"{side}_sole_corner_{c}" for c in ("fl", "fr", "bl", "br")]
     assert np.isclose(d.standing_seed.base_above_com, 0.06)
+
+
+def _jvrc1_scenario(tmp_path, text: str) -> Path:
+    path = tmp_path / "jvrc1.yaml"
+    path.write_text("controller: walking\nrobot: {name: jvrc1}\n" + text, encoding="utf-8")
+    return path
+
+
+def test_a_scenario_naming_jvrc1_gets_its_sizes_under_its_own_fields(tmp_path):
+    """The robot's scenario_defaults go under the file: its initial COM height and height-error
+    saturation apply, a field the file sets wins, and the paper preset's setting wins too."""
+    from drake_limit_walk.experiments.scenario import load_scenario
+
+    s = load_scenario(str(_jvrc1_scenario(tmp_path, "walking: {controller: {step_height: 0.05}}\n")))
+    assert s.initial_com_height == 0.81
+    assert s.walking.controller.max_height_error == 0.03
+    assert s.walking.controller.foot_distance == 0.192
+    assert s.walking.controller.step_height == 0.05  # the file's own
+    paper = load_scenario(str(_jvrc1_scenario(tmp_path, "preset: paper\n")))
+    assert paper.walking.controller.max_height_error == 0  # the paper's law, as for mighty
+    assert paper.initial_com_height == 0.81
+
+
+def test_set_robot_name_puts_that_robots_sizes_under_the_file(tmp_path):
+    """--set robot.name=jvrc1 on a file that names no robot loads as if the file named it; a
+    mighty-sized field of the file is then refused in JVRC-1's bounds."""
+    from drake_limit_walk.experiments.scenario import ScenarioError, load_scenario
+
+    plain = tmp_path / "plain.yaml"
+    plain.write_text("controller: walking\nwalking: {schedule: [{start: 0, vx: 0.1, refz: 0.5}]}\n",
+                     encoding="utf-8")
+    s = load_scenario(str(plain), ["robot.name=jvrc1"])
+    assert (s.robot.name, s.initial_com_height, s.walking.controller.max_height_error) == ("jvrc1", 0.81, 0.03)
+    mighty = load_scenario(str(plain))
+    assert (mighty.initial_com_height, mighty.walking.controller.max_height_error) == (0.27, 0.01)
+    with pytest.raises(ScenarioError, match=r"initial_com_height=0.27 must be in \(0.3, 1.2\) m for robot 'jvrc1'"):
+        load_scenario("walk_forward", ["robot.name=jvrc1"])
+
+
+def _jvrc1_kinematic(tmp_path, mode: str, vx: float, refz: float, duration: float):
+    from drake_limit_walk.experiments.runner import run_scenario
+    from drake_limit_walk.experiments.scenario import load_scenario
+
+    path = _jvrc1_scenario(tmp_path, f"duration: {duration}\nwalking:\n  robot: ideal\n"
+                                     f"  integrator: {{mode: {mode}}}\n  ik: {{foot_task: corners}}\n"
+                                     f"  schedule: [{{start: 0, vx: {vx}, refz: {refz}}}]\n")
+    return run_scenario(load_scenario(str(path)), out_dir=None)
+
+
+def test_jvrc1_stands_at_its_limit_on_the_kinematic_robot_without_wind_up(tmp_path):
+    """refz 0.95 m, above JVRC-1's 0.883 m reach, standing 3 s on the kinematic robot: the
+    bounded integrator holds the gap within 5 mm (measured 1.6 mm) with the COM within 1 cm of
+    the reach; the naive one winds up past 0.1 m, 20 times that bound (measured 0.35 m at 3 s,
+    6.6 m at 8 s)."""
+    bounded = _jvrc1_kinematic(tmp_path, "bounded", 0.0, 0.95, 3.0).metrics
+    naive = _jvrc1_kinematic(tmp_path, "naive", 0.0, 0.95, 3.0).metrics
+    assert bounded["fell"] is False and bounded["max_com_gap_m"] < 0.005
+    assert bounded["com_height_max_m"] > 0.873
+    assert naive["max_com_gap_m"] > 0.1
+
+
+def test_jvrc1_walks_below_its_reach_on_the_kinematic_robot(tmp_path):
+    """3 s of vx 0.17 m/s at refz 0.80 m (below reach) on the kinematic robot: no fall, at least
+    two steps, the COM carried 0.15 m or more forward (measured 2 steps, 0.32 m; the start is slow)."""
+    result = _jvrc1_kinematic(tmp_path, "bounded", 0.17, 0.80, 3.0)
+    m = result.metrics
+    assert m["fell"] is False and m["steps_taken"] >= 2
+    assert m["distance_x_m"] > 0.15

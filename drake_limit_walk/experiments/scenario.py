@@ -19,6 +19,7 @@ import yaml
 from pydrake.common.yaml import yaml_dump_typed, yaml_load_typed
 
 from drake_limit_walk.experiments.presets import PRESETS
+from drake_limit_walk.robot.plant import RobotConfig
 from drake_limit_walk.scenario import (  # noqa: F401 (the schema, re-exported where loading lives)
     ACTUAL_COM_MODES,
     CONTROLLERS,
@@ -81,8 +82,16 @@ def _schema_fields(schema: object) -> dict[str, object] | None:
     return None
 
 
-def load_scenario_text(text: str, *, source: str = "<string>") -> Scenario:
-    """Parses and validates scenario YAML text (fields not given keep their defaults)."""
+def load_scenario_text(text: str, *, source: str = "<string>", robot: RobotConfig | None = None,
+                       validate: bool = True) -> Scenario:
+    """Parses and validates scenario YAML text (fields not given keep their defaults).
+
+    The layers, each over the one before: the defaults, the robot's own ``scenario_defaults``
+    (its description's: a robot's sizes; mighty has none), the method preset, the text's fields.
+    ``robot``: the robot whose defaults to take (None: the one the text names). ``validate``
+    False leaves the validation to the caller (overrides still to come).
+    """
+    check = _validated if validate else (lambda scenario, where: scenario)
     try:
         raw = yaml.safe_load(text)
     except yaml.YAMLError as e:
@@ -97,11 +106,28 @@ def load_scenario_text(text: str, *, source: str = "<string>") -> Scenario:
     preset = (raw or {}).get("preset") or ""
     if preset and preset not in PRESETS:
         raise ScenarioError(f"{source}: preset={preset!r} is not one of {sorted(PRESETS)} (or '' for none)")
+    robot = robot or _load_typed(text, source).robot
+    defaults = _robot_defaults(robot, source)
     if not preset:
-        return _validated(_load_typed(text, source), source)
+        if defaults is None:
+            return check(_load_typed(text, source), source)
+        return check(_load_typed(text, source, defaults=defaults), source)
     # The preset first (its overrides on the defaults), then the file's own fields on top.
-    defaults = _apply(Scenario(), [f"preset={preset}"], source)
-    return _validated(_load_typed(text, source, defaults=defaults), source)
+    defaults = _apply(defaults or Scenario(), [f"preset={preset}"], source)
+    return check(_load_typed(text, source, defaults=defaults), source)
+
+
+def _robot_defaults(robot: RobotConfig, source: str) -> Scenario | None:
+    """The defaults with the robot's ``scenario_defaults`` applied (None: it has none)."""
+    try:
+        overrides = robot.robot_description().scenario_defaults
+    except ValueError as e:
+        raise ScenarioError(f"{source}: {e}") from e
+    if not overrides:
+        return None
+    base = Scenario()
+    base.robot.name, base.robot.description = robot.name, robot.description
+    return _apply(base, overrides, f"{source}: robot {robot.name!r}'s scenario_defaults")
 
 
 def _load_typed(text: str, where: str, defaults: Scenario | None = None) -> Scenario:
@@ -246,9 +272,15 @@ def load_scenario(name_or_path: str, overrides: list[str] | tuple[str, ...] = ()
         ScenarioError: unknown name, missing file, malformed YAML, unknown key or bad value.
     """
     path = _scenario_path(name_or_path)
-    scenario = load_scenario_text(path.read_text(encoding="utf-8"), source=str(name_or_path))
+    text = path.read_text(encoding="utf-8")
     if not overrides:
-        return scenario
+        return load_scenario_text(text, source=str(name_or_path))
+    # Validated once, with the overrides (which may choose the robot whose bounds apply).
+    scenario = load_scenario_text(text, source=str(name_or_path), validate=False)
+    robot = _apply(scenario, overrides, str(name_or_path)).robot
+    if (robot.name, robot.description) != (scenario.robot.name, scenario.robot.description):
+        # --set chose another robot: its defaults go under the file, as if the file named it.
+        scenario = load_scenario_text(text, source=str(name_or_path), robot=robot, validate=False)
     return apply_overrides(scenario, overrides, source=str(name_or_path))
 
 

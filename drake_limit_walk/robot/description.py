@@ -18,7 +18,9 @@ controller, the IK and the metrics use by their role, so no block names a robot:
 - ``standing_seed``: the bent-knee guess the standing-posture solver starts from, as factors of
   the knee angle for the hip and ankle pitch (their signs are the model's axis conventions);
 - ``com_height_bounds``: the COM heights a scenario may ask for (``initial_com_height``,
-  ``refz``): bounds that catch a typo, in the robot's size.
+  ``refz``): bounds that catch a typo, in the robot's size;
+- ``scenario_defaults`` (ours): the robot's sizes where the package's defaults are mighty's, as
+  ``KEY=VALUE`` overrides under any scenario that names the robot.
 
 Everything else is derived from the model when a plant is built (`DescribedRobot`): the foot
 spacing (the sole frames' lateral distance in the model's zero posture), the mass; the COM-height
@@ -120,6 +122,10 @@ class RobotDescription:
     right: SideDescription = dc.field(default_factory=SideDescription)
     standing_seed: StandingSeed = dc.field(default_factory=StandingSeed)
     com_height_bounds: ComHeightBounds = dc.field(default_factory=ComHeightBounds)
+    # The robot's own scenario defaults (ours), ``KEY=VALUE`` like ``--set``: its sizes where the
+    # package's defaults are mighty's. Applied under a scenario that names the robot (the
+    # method preset and the scenario's own fields go over them). Empty for mighty.
+    scenario_defaults: list[str] = dc.field(default_factory=list)
     folder: str = ""
 
     def side(self, side: str) -> SideDescription:
