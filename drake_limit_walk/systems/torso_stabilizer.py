@@ -16,11 +16,13 @@ closes that loop at the ankles, the classic ankle strategy, without touching the
 
     e      = rotation vector of R_torso,measured R_torso,plan^T, in the heading frame
     w      = measured torso angular velocity, in the heading frame
-    pitch: every stance foot's ankle_flexion  -= k_pitch e_y + d_pitch w_y
-    roll:  the single stance foot's ankle_abduction += (k_roll e_x + d_roll w_x) (left), -= (right)
+    pitch: every stance foot's ankle pitch  -= s_p (k_pitch e_y + d_pitch w_y)
+    roll:  the single stance foot's ankle roll -= s_r (k_roll e_x + d_roll w_x)
 
-(signs checked in the tests: with the sole fixed, +d of ankle flexion turns the torso by +d about
-+y; +d of the left ankle abduction turns it by -d about +x, of the right by +d). Roll is
+with s_p, s_r = ±1 each joint's axis sign, read from the model (`ankle_axis_signs`): with the
+sole fixed, +d of the joint turns the torso by s d about +y (pitch) or +x (roll). mighty: s_p = +1
+for both ankles (flexion +: the toe rises), s_r = -1 left, +1 right (checked in the tests);
+JVRC-1's pitch axes are the other way round (s_p = -1). Roll is
 corrected in single support only: with both feet down, rolling both ankles alone would fight
 the closed chain. Corrections are clipped to ``max_correction``.
 Disabled, it passes q_d through.
@@ -87,9 +89,11 @@ class TorsoStabilizer(LeafSystem):
         self.config.validate()
         names = [plant.get_joint_actuator(a).joint().name() for a in plant.GetJointActuatorIndices()]
         n = len(names)
-        self._pitch = [names.index(f"{s}_ankle_flexion_joint") for s in SIDES]
-        self._roll = [names.index(f"{s}_ankle_abduction_joint") for s in SIDES]
-        root = robot_description(plant).root_body
+        robot = robot_description(plant)
+        self._pitch = [names.index(robot.side(s).leg.ankle_pitch) for s in SIDES]
+        self._roll = [names.index(robot.side(s).leg.ankle_roll) for s in SIDES]
+        self._signs = ankle_axis_signs(plant)
+        root = robot.root_body
         body = plant.GetBodyByName(root)
         self._qb = body.floating_positions_start()
         self._vb = plant.num_positions() + body.floating_velocities_start_in_v()
@@ -135,9 +139,10 @@ class TorsoStabilizer(LeafSystem):
             stance = not swinging or support == side
             if not stance:
                 continue
-            out[i, 0] = np.clip(-pitch, -m, m)
+            s_pitch, s_roll = self._signs[i]
+            out[i, 0] = np.clip(-s_pitch * pitch, -m, m)
             if swinging:
-                out[i, 1] = np.clip(roll if side > 0 else -roll, -m, m)
+                out[i, 1] = np.clip(-s_roll * roll, -m, m)
         return out
 
     def _update(self, context: Context, discrete_state) -> None:
@@ -149,3 +154,23 @@ class TorsoStabilizer(LeafSystem):
             q_d[self._pitch[i]] += corr[i, 0]
             q_d[self._roll[i]] += corr[i, 1]
         discrete_state.set_value(self._out, q_d)
+
+
+def ankle_axis_signs(plant: MultibodyPlant) -> np.ndarray:
+    """Per foot (left, right): [s_p, s_r], the sign of the torso's turn about +y (ankle pitch)
+    and +x (ankle roll) when the joint moves +d with the sole fixed, at the model's zero posture."""
+    robot = robot_description(plant)
+    context = plant.CreateDefaultContext()
+    torso = plant.GetBodyByName(robot.root_body).body_frame()
+    signs = np.zeros((2, 2))
+    for i, side in enumerate(SIDES):
+        sole = plant.GetFrameByName(robot.sole_frame_name(side))
+        leg = robot.side(side).leg
+        for j, (joint, axis) in enumerate(((leg.ankle_pitch, 1), (leg.ankle_roll, 0))):
+            R0 = torso.CalcPose(context, sole).rotation().matrix()  # the torso seen from the sole
+            plant.GetJointByName(joint).set_angle(context, 1e-3)
+            R1 = torso.CalcPose(context, sole).rotation().matrix()
+            plant.GetJointByName(joint).set_angle(context, 0.0)
+            turn = rotation_error(R1, R0)  # the torso's turn, the sole fixed
+            signs[i, j] = 1.0 if turn[axis] > 0 else -1.0
+    return signs

@@ -40,8 +40,14 @@ com_height_bounds: {initial: [0.3, 1.2], refz: [0.15, 1.8]}
 # jvrc1). Froude scaling by the COM height at the zero posture, 0.881 / 0.293 m = 3.0: lengths
 # x 3, speeds x sqrt(3) = 1.73, times x 1.73, yaw rates / 1.73, yaw accelerations / 3, the
 # contact force threshold x 12 (1 % of the weight); the foot distance is the model's
-# (ik.posture.foot_spacing) and the minimum separation 12 mm less. docs/robots.md has the table.
+# (ik.posture.foot_spacing) and the minimum separation 12 mm less. The servo: the plant's own PD
+# (implicit in the discrete solver; this block's explicit PD at 1 ms is unstable on the light
+# finger joints at these gains), mighty's gains x 34 (kp: torque m g L, 11.3 x 3) and x 59 (kd:
+# torque x time); the URDF's effort and velocity limits stand in for a motor. docs/robots.md.
 scenario_defaults:
+- servo.implementation=plant
+- servo.kp=13600
+- servo.kd=236
 - initial_com_height=0.81
 - walking.controller.max_height_error=0.03
 - walking.controller.foot_distance=0.192
