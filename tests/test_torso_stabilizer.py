@@ -41,3 +41,20 @@ def test_stabilizer_signs_turn_the_torso_back(kin):
         # 0.2 % tolerance: the ankle axes are not exactly the torso axes in the bent posture.
         assert turn[axis] == pytest.approx(-err[axis], rel=5e-3)
         assert corr[1].tolist() == [0.0, 0.0]  # the swinging foot is left alone
+
+
+def test_the_ankle_signs_are_read_at_the_zero_posture_of_any_plant():
+    """The stabilizer's ankle signs (with the sole fixed, +d of the joint turns the torso by +-d)
+    are the model's, whatever the plant's default posture: mighty's documented pitch +1, roll -1
+    left and +1 right, on the kinematic plant and on the walking diagram's physics plant (whose
+    defaults are the standing posture); JVRC-1's pitch -1 and roll -1 on both sides."""
+    from drake_limit_walk.experiments.scenario import load_scenario
+    from drake_limit_walk.robot.plant import MakeRobotPlant, RobotConfig
+    from drake_limit_walk.systems.torso_stabilizer import ankle_axis_signs
+    from drake_limit_walk.walking_diagram import MakeWalkingDiagram
+
+    mighty, jvrc1 = [[1.0, -1.0], [1.0, 1.0]], [[-1.0, -1.0], [-1.0, -1.0]]
+    assert ankle_axis_signs(MakeRobotPlant()).tolist() == mighty
+    assert ankle_axis_signs(MakeWalkingDiagram(load_scenario("walk_forward")).plant).tolist() == mighty
+    assert ankle_axis_signs(MakeRobotPlant(RobotConfig(name="jvrc1"))).tolist() == jvrc1
+    assert ankle_axis_signs(MakeWalkingDiagram(load_scenario("jvrc1_walk")).plant).tolist() == jvrc1

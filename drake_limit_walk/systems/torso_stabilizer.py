@@ -161,6 +161,11 @@ def ankle_axis_signs(plant: MultibodyPlant) -> np.ndarray:
     and +x (ankle roll) when the joint moves +d with the sole fixed, at the model's zero posture."""
     robot = robot_description(plant)
     context = plant.CreateDefaultContext()
+    q = plant.GetPositions(context)  # the zero posture (a plant's defaults may be a posture)
+    for j in plant.GetJointIndices():
+        if plant.get_joint(j).num_positions() == 1:
+            q[plant.get_joint(j).position_start()] = 0.0
+    plant.SetPositions(context, q)
     torso = plant.GetBodyByName(robot.root_body).body_frame()
     signs = np.zeros((2, 2))
     for i, side in enumerate(SIDES):
