@@ -89,6 +89,18 @@ def test_compare_writes_a_table(tmp_path, capsys):
     assert proposed["max_com_gap_m"] < 0.002 < conventional["max_com_gap_m"]
 
 
+def test_compare_sets_the_robot_for_both_methods(tmp_path, capsys):
+    """compare --set robot.name=jvrc1 (issue 25): JVRC-1 standing above its reach, on the
+    kinematic robot for 2 s, proposed and conventional: the conventional method winds up (the
+    gap past 0.02 m and growing, measured 0.039 m at 2 s), the proposed one holds it within 5 mm
+    (measured 1.6 mm)."""
+    out = tmp_path / "cmp"
+    assert main(["compare", "jvrc1_stand_limit", "--duration", "2.0", "--out", str(out),
+                 "--set", "robot.name=jvrc1", "--set", "walking.robot=ideal"]) == 0
+    proposed, conventional = (r["metrics"] for r in json.loads((out / "comparison.json").read_text()))
+    assert proposed["max_com_gap_m"] < 0.005 and conventional["max_com_gap_m"] > 0.02
+
+
 def test_run_with_set_and_summary(tmp_path, capsys):
     out = tmp_path / "r"
     assert main(["run", "walk_forward", "--duration", "0.5", "--no-replay", "--out", str(out),

@@ -3,7 +3,7 @@
     drake-limit-walk list
     drake-limit-walk run NAME_OR_YAML [--out DIR] [--duration S] [--set KEY=VALUE ...]
                          [--no-replay] [--meshcat] [--meshcat-host HOST]
-    drake-limit-walk compare [SCENARIO ...] [--out DIR] [--duration S]
+    drake-limit-walk compare [SCENARIO ...] [--out DIR] [--duration S] [--set KEY=VALUE ...]
     drake-limit-walk figures [--out DIR] [--short] [--setting both|physics|paper]
     drake-limit-walk sweep SPEC [--out DIR] [--jobs N | --scheduler ADDRESS [--connect-timeout S]] [--quick]
                            [--timeout S] [--keep-runs] [--retry-failed] [--plot] [--no-progress]
@@ -70,6 +70,8 @@ def make_parser() -> argparse.ArgumentParser:
     cmp.add_argument("scenarios", nargs="*", help="walking scenarios (default: the five walks)")
     cmp.add_argument("--out", default="results/comparison", help="folder for comparison.md/.json")
     cmp.add_argument("--duration", type=_positive_float, default=None, help="override [s]")
+    cmp.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+                     help="override a field of every run, e.g. robot.name=jvrc1 (repeatable)")
     fig = sub.add_parser("figures", help="reproduce the paper's figures from fresh runs")
     fig.add_argument("--out", default="results/figures", help="folder for the figures")
     fig.add_argument("--short", action="store_true", help="shorter runs (for tests)")
@@ -186,7 +188,7 @@ def _compare(args) -> int:
     names = names or DEFAULT_SCENARIOS
     for name in names:
         try:
-            scenario = load_scenario(name)
+            scenario = load_scenario(name, args.overrides)
         except ScenarioError as e:
             return _error(str(e))
         if scenario.controller != "walking":
@@ -195,7 +197,7 @@ def _compare(args) -> int:
     if (code := _check_out(out)) is not None:
         return code
     try:
-        rows = run_comparison(names, out, duration=args.duration)
+        rows = run_comparison(names, out, duration=args.duration, overrides=args.overrides)
     except Exception as e:
         sys.stderr.write(f"{PROG}: compare failed: {type(e).__name__}: {e}\n")
         return 1

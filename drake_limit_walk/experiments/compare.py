@@ -55,13 +55,15 @@ def comparison_markdown(rows: list[dict]) -> str:
 
 
 def run_comparison(names: list[str], out_dir: str | Path | None, *, duration: float | None = None,
-                   progress: bool = False) -> list[dict]:
-    """Runs every scenario in both variants; writes comparison.md/.json to out_dir if given."""
+                   progress: bool = False, overrides: list[str] | tuple[str, ...] = ()) -> list[dict]:
+    """Runs every scenario in both variants; writes comparison.md/.json to out_dir if given.
+    ``overrides`` (``KEY=VALUE``, e.g. ``robot.name=jvrc1``) apply to every run, before the
+    variant's method settings."""
     rows = []
     for name in names:
-        for method, overrides in VARIANTS.items():
+        for method, variant in VARIANTS.items():
             extra = [f"duration={duration}"] if duration is not None else []
-            scenario = load_scenario(name, overrides + extra)
+            scenario = load_scenario(name, list(overrides) + variant + extra)
             if scenario.controller != "walking":
                 raise ValueError(f"scenario {name!r} has no walking controller to compare")
             m = dict(run_scenario(scenario, progress=progress).metrics)

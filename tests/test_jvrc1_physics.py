@@ -1,0 +1,35 @@
+"""JVRC-1 in MultibodyPlant with contact (issue 25, docs/robots.md): it stands at a referential
+height above its reach without wind-up, and walks below reach, with the package's controller
+unchanged (its sizes: models/jvrc1/robot.yaml's scenario_defaults)."""
+
+import pytest
+
+from drake_limit_walk.experiments.runner import run_scenario
+from drake_limit_walk.experiments.scenario import load_scenario
+
+pytestmark = pytest.mark.physics
+
+
+def _run(name: str, *overrides: str) -> dict:
+    return run_scenario(load_scenario(name, ["record.replay=false", *overrides]), progress=False).metrics
+
+
+def test_jvrc1_stands_above_its_reach_in_physics_where_the_naive_integrator_winds_up():
+    """jvrc1_stand_limit for 3 s (refz 0.95 m, reach 0.883 m): the bounded integrator keeps the
+    gap under 1 cm (measured 3.7 mm over 5 s) with the COM at its reach to 1.5 cm; the naive one
+    winds up past 0.1 m (measured 1.9 m at 5 s). Neither falls."""
+    bounded = _run("jvrc1_stand_limit", "duration=3.0")
+    naive = _run("jvrc1_stand_limit", "duration=3.0", "walking.integrator.mode=naive")
+    assert not bounded["fell"] and not naive["fell"]
+    assert bounded["max_com_gap_m"] < 0.01
+    assert bounded["com_height_max_m"] > 0.868
+    assert naive["max_com_gap_m"] > 0.1
+
+
+def test_jvrc1_walks_below_its_reach_in_physics():
+    """jvrc1_walk for 3 s (vx 0.17 m/s, refz 0.80 m): no fall, at least two steps, the COM
+    0.15 m or more forward (measured over 10 s: 0.98 of the command, 10 steps)."""
+    m = _run("jvrc1_walk", "duration=3.0")
+    assert not m["fell"]
+    assert m["steps_taken"] >= 2
+    assert m["distance_x_m"] > 0.15
