@@ -305,6 +305,28 @@ def terrain_builtins_table(table: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
+def jvrc1_table(table: pd.DataFrame) -> str:
+    """JVRC-1's built-ins x method: the outcome, the tracking ratio (forward, or yaw for the turn),
+    the largest gap, the stance knee's smallest angle (stretched: <= 3 deg)."""
+    methods = [("proposed", "proposed (physics)"), ("conventional", "conventional (physics)"),
+               ("paper", "paper setting (kinematic)")]
+    lines = ["| scenario | what it asks | " + " | ".join(label for _, label in methods) + " |",
+             "|---|---|" + "---|" * len(methods)]
+    for name in dict.fromkeys(table["scenario"]):
+        cells = []
+        for method, _ in methods:
+            (r,) = [row for _, row in table[(table["scenario"] == name) & (table["method"] == method)].iterrows()]
+            ratio = r["yaw_tracking_ratio"] if name.endswith("turn") else r["forward_tracking_ratio"]
+            outcome = (f"falls {r['fall_time_s']:.2f} s" if r["fell"]
+                       else ("stands" if pd.isna(ratio) else f"no fall, tracks {ratio:.2f}"))
+            knee = _fmt(r["stance_knee_min_deg"], ".1f")
+            cells.append(f"{outcome}; gap {r['max_com_gap_m'] * 1e3:.1f} mm; knee ≥ {knee}°")
+        asks = load_scenario_description(name).removeprefix("JVRC-1: ").split(", bounded")[0]
+        lines.append(f"| `{name}` | {asks} | "
+                     + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
 def load_scenario_description(name: str) -> str:
     from drake_limit_walk.experiments.scenario import load_scenario
 
@@ -692,6 +714,7 @@ TABLES = {
     "builtins_lead": ("abrupt_changes.md", lead_comparison("builtins_runs", None)),
     "pushes_limit_lead": ("abrupt_changes.md", pushes_lead_table),
     "terrain_builtins": ("terrain.md", terrain_builtins_table),
+    "jvrc1": ("robots.md", jvrc1_table),
     "rough_seeds": ("terrain.md", rough_seeds_table),
     "rough_heights": ("terrain.md", rough_heights_table),
     "terrain": ("terrain.md", terrain_table),
