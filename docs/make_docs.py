@@ -715,6 +715,7 @@ TABLES = {
     "pushes_limit_lead": ("abrupt_changes.md", pushes_lead_table),
     "terrain_builtins": ("terrain.md", terrain_builtins_table),
     "jvrc1": ("robots.md", jvrc1_table),
+    "envelope_jvrc1": ("robots.md", envelope_table),
     "rough_seeds": ("terrain.md", rough_seeds_table),
     "rough_heights": ("terrain.md", rough_heights_table),
     "terrain": ("terrain.md", terrain_table),
@@ -845,7 +846,7 @@ def import_sweep(name: str, folders: list[Path], revision: str | None = None) ->
     else:
         meta["runs"] = len(table)
         table.to_csv(DATA / f"{name}.csv", index=False)
-        if TABLES[name][0] in ("sweeps.md", "history.md"):  # the sweep engine's maps beside its table
+        if TABLES[name][0] in ("sweeps.md", "history.md", "robots.md"):  # the sweep engine's maps beside its table
             for png in sorted((folder / "maps").glob("*.png")):
                 if png.stem in ("fell", "recovered") or png.stem.endswith("tracking_ratio"):
                     shutil.copy(png, DOCS / "images" / "sweeps" / f"{name}_{png.name}")
