@@ -120,6 +120,15 @@ def test_a_bad_robot_in_a_scenario_exits_2_with_one_line(overrides, message, cap
     assert message in err[0]
 
 
+def test_a_bad_description_file_at_the_command_line_exits_2_naming_the_field(tmp_path, capsys):
+    """--set robot.description=FILE with a wrong joint name: exit 2, one line, the field named."""
+    path = _bad_copy(tmp_path, "knee: left_knee_flexion_joint", "knee: left_knee_flex_joint")
+    assert main(["run", "stand", "--set", f"robot.description={path}"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("drake-limit-walk: error: ")
+    assert "left.leg.knee='left_knee_flex_joint' is not a joint of the model" in err[0]
+
+
 def test_a_description_naming_another_robot_is_refused(tmp_path):
     """robot.description must describe robot.name (the model instance the blocks look up)."""
     with pytest.raises(RobotDescriptionError, match="robot.name='jvrc1' but the description"):
