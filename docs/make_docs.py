@@ -716,6 +716,7 @@ TABLES = {
     "terrain_builtins": ("terrain.md", terrain_builtins_table),
     "jvrc1": ("robots.md", jvrc1_table),
     "envelope_jvrc1": ("robots.md", envelope_table),
+    "jvrc1_stabilizer_d": ("robots.md", jvrc1_table),
     "rough_seeds": ("terrain.md", rough_seeds_table),
     "rough_heights": ("terrain.md", rough_heights_table),
     "terrain": ("terrain.md", terrain_table),
