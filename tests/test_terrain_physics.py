@@ -62,8 +62,9 @@ def test_told_the_step_the_landing_is_planned_on_the_lower_floor_but_the_sole_la
     """Told the terrain, the landing past the edge is planned at the lower floor (-0.02 m) with
     its whole sole beyond the edge. The sole, kept above the platform until its heel is past the
     edge, then drops 2 cm in the swing's last tenth, faster than the servo follows: 20 ms after
-    the planned touchdown its corners are still within 3 mm of the platform's height, not on the
-    floor below (measured: -1.6 .. +0.9 mm), the mechanism of the fall in docs/terrain.md."""
+    the planned touchdown its corners are still nearer the platform's height than the floor
+    below (within half the 2 cm drop of the platform; measured -1.6 .. +0.9 mm with drake 1.51,
+    -0.1 .. +3.5 mm with 1.58), the mechanism of the fall in docs/terrain.md."""
     result = run_scenario(load_scenario("walk_step_down", ["duration=4.2", "terrain.known=true"]),
                           replay=False, progress=False)
     L = result.logs
@@ -77,4 +78,4 @@ def test_told_the_step_the_landing_is_planned_on_the_lower_floor_but_the_sole_la
     assert feet[j, 2] == pytest.approx(-0.02, abs=1e-9)
     assert feet[j, 0] - 0.0426 > 0.35  # the heel past the edge
     z = _corner_heights(result, min(k + 4, len(L["t"]) - 1), ("left", "right")[j])
-    assert np.abs(z).max() < 0.003
+    assert np.abs(z).max() < 0.01
