@@ -5,7 +5,7 @@ import pytest
 from pydrake.common.eigen_geometry import AngleAxis, Quaternion
 from pydrake.math import RollPitchYaw, RotationMatrix
 
-from drake_limit_walk.math.rotation import quat_exp, quat_multiply, rotation_error
+from drake_limit_walk.math.rotation import quat_exp, quat_multiply, rotation_error, rpy_matrix
 
 RNG = np.random.default_rng(7)
 # Random rotation vectors, from tiny (the small-angle branch) to almost a half turn.
@@ -59,3 +59,11 @@ def test_rotation_error_near_a_half_turn():
     # +axis and -axis at pi are the same rotation.
     assert np.isclose(np.linalg.norm(e), theta, atol=1e-9)
     assert np.allclose(np.abs(e / np.linalg.norm(e)), np.abs(axis), atol=1e-6)
+
+
+@pytest.mark.parametrize("rpy", [(0.0, 0.0, 0.0), (0.3, -0.2, 1.1), (-2.0, 1.2, -3.0), (0.0, 0.35, 0.0)])
+def test_rpy_matrix_is_drakes_roll_pitch_yaw(rpy):
+    """rpy_matrix (the terrain's boxes, the JVRC-1 generator's origins) equals Drake's
+    RollPitchYaw(rpy).ToRotationMatrix() to 1e-15 (round-off)."""
+    assert np.allclose(rpy_matrix(rpy), RotationMatrix(RollPitchYaw(rpy)).matrix(), atol=1e-15, rtol=0)
+

@@ -1,4 +1,5 @@
-"""Rotation math shared by the IK and the torso stabilizer (no Drake objects in the hot loop).
+"""Rotation math shared by the IK, the torso stabilizer and the Drake-free robot and terrain
+code (no Drake objects in the hot loop).
 
 Quaternions are (w, x, y, z) arrays, Drake's order. Rotation vectors are axis x angle [rad].
 Each function is checked against Drake's `Quaternion`, `AngleAxis` and `RotationMatrix` in
@@ -31,6 +32,16 @@ def quat_multiply(a, b) -> np.ndarray:
         aw * by - ax * bz + ay * bw + az * bx,
         aw * bz + ax * by - ay * bx + az * bw,
     ])
+
+
+def rpy_matrix(rpy) -> np.ndarray:
+    """Rotation matrix of roll-pitch-yaw angles [rad], Drake's `RollPitchYaw` convention:
+    R = Rz(yaw) Ry(pitch) Rx(roll)."""
+    r, p, y = rpy
+    cr, sr, cp, sp, cy, sy = math.cos(r), math.sin(r), math.cos(p), math.sin(p), math.cos(y), math.sin(y)
+    return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+                     [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+                     [-sp, cp * sr, cp * cr]])
 
 
 def rotation_error(R_desired: np.ndarray, R: np.ndarray) -> np.ndarray:

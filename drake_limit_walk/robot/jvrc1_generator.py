@@ -29,12 +29,13 @@ Modelling decisions (ours):
 
 import argparse
 import hashlib
-import math
 import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
+
+from drake_limit_walk.math.rotation import rpy_matrix
 
 # Radius of the contact spheres at the sole corners [m].
 CORNER_SPHERE_RADIUS = 0.004
@@ -51,14 +52,6 @@ def _fmt(x: float) -> str:
 
 def _vec(v) -> str:
     return " ".join(_fmt(float(x)) for x in v)
-
-
-def _rotation(rpy) -> np.ndarray:
-    r, p, y = rpy
-    cr, sr, cp, sp, cy, sy = math.cos(r), math.sin(r), math.cos(p), math.sin(p), math.cos(y), math.sin(y)
-    return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-                     [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-                     [-sp, cp * sr, cp * cr]])
 
 
 def _origin(element) -> tuple[np.ndarray, np.ndarray]:
@@ -86,7 +79,7 @@ def _mesh_in_link(element, meshes: dict) -> np.ndarray:
     """The vertices of a visual/collision element's mesh in its link frame."""
     name = Path(element.find("geometry/mesh").get("filename")).stem
     xyz, rpy = _origin(element)
-    return meshes[name][0] @ _rotation(rpy).T + xyz
+    return meshes[name][0] @ rpy_matrix(rpy).T + xyz
 
 
 def _box(parent, name: str, centre, size) -> None:

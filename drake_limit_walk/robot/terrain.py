@@ -29,6 +29,8 @@ import math
 
 import numpy as np
 
+from drake_limit_walk.math.rotation import rpy_matrix
+
 # Ground box: side and thickness [m]; its top face is z = 0.
 GROUND_SIZE = 20.0
 GROUND_THICKNESS = 1.0
@@ -196,15 +198,6 @@ def terrain_boxes(config: TerrainConfig) -> list[BoxSpec]:
     return out
 
 
-def _rotation(rpy) -> np.ndarray:
-    """Drake's RollPitchYaw convention: R = Rz(yaw) Ry(pitch) Rx(roll)."""
-    r, p, y = rpy
-    cr, sr, cp, sp, cy, sy = math.cos(r), math.sin(r), math.cos(p), math.sin(p), math.cos(y), math.sin(y)
-    return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-                     [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-                     [-sp, cp * sr, cp * cr]])
-
-
 class TerrainMap:
     """The height of the ground under a point: the highest top face over it, the ground box's top
     elsewhere (a top face, not a side: a box tilted past vertical has none)."""
@@ -213,7 +206,7 @@ class TerrainMap:
         self._ground_z = float(config.ground_z)
         self._boxes = []
         for spec in terrain_boxes(config):
-            R = _rotation(spec.rpy)
+            R = rpy_matrix(spec.rpy)
             self._boxes.append((np.array(spec.centre), R, 0.5 * np.array(spec.size)))
 
     def _top(self, x: float, y: float) -> float | None:
