@@ -106,11 +106,14 @@ def load_scenario_text(text: str, *, source: str = "<string>", robot: RobotConfi
     preset = (raw or {}).get("preset") or ""
     if preset and preset not in PRESETS:
         raise ScenarioError(f"{source}: preset={preset!r} is not one of {sorted(PRESETS)} (or '' for none)")
-    robot = robot or _load_typed(text, source).robot
+    plain = None  # the text over the plain defaults: the scenario itself when nothing goes under it
+    if robot is None:
+        plain = _load_typed(text, source)
+        robot = plain.robot
     defaults = _robot_defaults(robot, source)
     if not preset:
         if defaults is None:
-            return check(_load_typed(text, source), source)
+            return check(plain if plain is not None else _load_typed(text, source), source)
         return check(_load_typed(text, source, defaults=defaults), source)
     # The preset first (its overrides on the defaults), then the file's own fields on top.
     defaults = _apply(defaults or Scenario(), [f"preset={preset}"], source)
@@ -277,11 +280,13 @@ def load_scenario(name_or_path: str, overrides: list[str] | tuple[str, ...] = ()
         return load_scenario_text(text, source=str(name_or_path))
     # Validated once, with the overrides (which may choose the robot whose bounds apply).
     scenario = load_scenario_text(text, source=str(name_or_path), validate=False)
-    robot = _apply(scenario, overrides, str(name_or_path)).robot
+    applied = _apply(scenario, overrides, str(name_or_path))
+    robot = applied.robot
     if (robot.name, robot.description) != (scenario.robot.name, scenario.robot.description):
         # --set chose another robot: its defaults go under the file, as if the file named it.
         scenario = load_scenario_text(text, source=str(name_or_path), robot=robot, validate=False)
-    return apply_overrides(scenario, overrides, source=str(name_or_path))
+        return apply_overrides(scenario, overrides, source=str(name_or_path))
+    return _validated(applied, f"{name_or_path} with --set {' '.join(overrides)}")
 
 
 def _scenario_path(name_or_path: str) -> Path:

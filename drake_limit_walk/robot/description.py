@@ -238,7 +238,8 @@ def models_dir() -> Path:
     return here.parent / "models"
 
 
-_LOADED: dict[str, RobotDescription] = {}
+_LOADED: dict[str, RobotDescription] = {}  # by name: what `robot_description(plant)` finds
+_READ: dict[tuple[str, int], RobotDescription] = {}  # by (file, modification time)
 
 
 def load_robot_description(path: str | Path) -> RobotDescription:
@@ -249,6 +250,10 @@ def load_robot_description(path: str | Path) -> RobotDescription:
         path = path / DESCRIPTION_FILE
     if not path.is_file():
         raise RobotDescriptionError(f"robot description {str(path)!r} does not exist")
+    key = (str(path.resolve()), path.stat().st_mtime_ns)  # read (and its model checked) once per version
+    if key in _READ:
+        _LOADED[_READ[key].name] = _READ[key]
+        return _READ[key]
     try:
         description = yaml_load_typed(schema=RobotDescription, filename=str(path))
     except Exception as e:  # Drake's parser: unknown key, wrong type
@@ -257,6 +262,7 @@ def load_robot_description(path: str | Path) -> RobotDescription:
     description.validate()
     _check_against_model(description)
     _LOADED[description.name] = description
+    _READ[key] = description
     return description
 
 

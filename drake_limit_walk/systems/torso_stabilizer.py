@@ -92,7 +92,7 @@ class TorsoStabilizer(LeafSystem):
         robot = robot_description(plant)
         self._pitch = [names.index(robot.side(s).leg.ankle_pitch) for s in SIDES]
         self._roll = [names.index(robot.side(s).leg.ankle_roll) for s in SIDES]
-        self._signs = ankle_axis_signs(plant)
+        self._signs = ankle_axis_signs(plant).tolist()  # [[s_p, s_r] per foot], Python floats for the tick
         root = robot.root_body
         body = plant.GetBodyByName(root)
         self._qb = body.floating_positions_start()
