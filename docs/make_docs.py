@@ -606,6 +606,35 @@ def pushes_lead_table(lead: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
+def pushes_recovery_table(recovery: pd.DataFrame) -> str:
+    """The recovery step (ours) against the defaults' runs (``pushes_limit`` at refz 0.30,
+    ``pushes`` at 0.25, proposed): per refz and gains, the recovered pushes and the largest push
+    recovered with every smaller one, per phase and direction (over the directions the setting
+    was run in)."""
+    refz = "walking.schedule[0].refz"
+    gains = ["walking.controller.recovery_step_sagittal_gain", "walking.controller.recovery_step_lateral_gain"]
+    names = {0: "fwd", 90: "left", 180: "back", 270: "right"}
+    head = ["refz [m]", "recovery step (sagittal, lateral gain)", "directions", "recovered",
+            "every direction and phase up to", "largest recovered with every smaller one, at 4.0 / 4.1 / 4.2 s [N]"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for z, default in ((0.30, load("pushes_limit")), (0.25, load("pushes"))):
+        default = default[default["method"] == "proposed"]
+        runs = [("off (the default)", default)]
+        at = recovery[(recovery[refz] - z).abs() < 1e-9]
+        for (g_x, g_y), t in sorted(at.groupby(gains), key=lambda item: (-item[0][1], item[0][0])):
+            runs.append((f"{g_x:g}, {g_y:g}", t))
+        for label, t in runs:
+            directions = sorted(t[PUSH_DIRECTION].unique())
+            per_start = [[_largest_recovered(t[(t[PUSH_START] == st) & (t[PUSH_DIRECTION] == d)], PUSH_MAGNITUDE)
+                          for d in directions] for st in sorted(t[PUSH_START].unique())]
+            worst = min((0.0 if c == "–" else float(c)) for cells in per_start for c in cells)
+            lines.append(f"| {z:.2f} | {label} | {', '.join(names[int(d)] for d in directions)} | "
+                         f"{int(t['push_recovered'].eq(1).sum())} of {len(t)} | "
+                         f"{f'{worst:g} N ({worst * 0.1:g} N s)' if worst else '–'} | "
+                         + " / ".join(" ".join(cells) for cells in per_start) + " |")
+    return "\n".join(lines)
+
+
 def pushes_against_ankles_table(limit: pd.DataFrame) -> str:
     """Per direction: the ankle-only bound (the kept ``ankle_push_limits``: one sole, both soles)
     beside the largest 0.1 s push [N s] recovered with every smaller one, over the three phases
@@ -728,6 +757,7 @@ TABLES = {
     "pushes_limit_corners": ("sweeps.md", pushes_table),
     "balance_pushes": ("balance.md", balance_pushes_table),
     "pushes_standing": ("balance.md", pushes_standing_table),
+    "pushes_recovery": ("balance.md", pushes_recovery_table),
     "directions": ("sweeps.md", direction_grid(VY, "sideward_tracking_ratio", "vy")),
     "directions_turn": ("sweeps.md", direction_grid(YAW, "yaw_tracking_ratio", "yaw rate")),
     "crouched": ("sweeps.md", direction_grid(YAW, "yaw_tracking_ratio", "yaw rate")),

@@ -98,6 +98,11 @@ class WalkingConfig:
         if self.balance.enabled and self.actual_com != "ik":
             raise ScenarioError("walking.balance.enabled needs walking.actual_com='ik' (it adds the measured "
                                 f"COM's deviation to the IK's), not {self.actual_com!r}")
+        for name in ("recovery_step_sagittal_gain", "recovery_step_lateral_gain"):
+            if getattr(self.controller, name) > 0 and not self.balance.enabled:
+                raise ScenarioError(f"walking.controller.{name}={getattr(self.controller, name)!r} needs "
+                                    "walking.balance.enabled=true (the recovery step reads the robot's "
+                                    "COM from the balance block)")
         for block in (self.integrator, self.mitigation, self.task_weights, self.ik,
                       self.controller, self.stabilizer, self.command_limits, self.balance):
             try:

@@ -216,7 +216,9 @@ def _ActualCom(builder: DiagramBuilder, scenario: Scenario, robot: Diagram) -> t
 def _ConnectControlLoop(builder: DiagramBuilder, scenario: Scenario, robot: Diagram) -> None:
     """Fig. 2's arrows, by port name. The "actual COM" is the IK's achieved one or the robot's
     measured one (``walking.actual_com``); the integrator, the mitigation, the weights and the
-    controller all read the same one (one feedback loop)."""
+    controller all read the same one (one feedback loop). With the balance block (ours) the
+    controller's laws read its balance COM instead (``walking.balance.input_design``), and its
+    recovery step reads it in any case."""
     s = builder.GetSubsystemByName
     ik, controller = s("prioritized_ik"), s("walking_controller")
     integrator, mitigation, weights = (s("reference_com_integrator"), s("velocity_mitigation"),
@@ -238,6 +240,11 @@ def _ConnectControlLoop(builder: DiagramBuilder, scenario: Scenario, robot: Diag
         for name in ("measured_com_position", "measured_com_velocity"):
             c(robot.GetOutputPort(name), balance.GetInputPort(name))
         balance_p, balance_v = (balance.GetOutputPort(f"balance_com_{k}") for k in ("position", "velocity"))
+        if controller.HasInputPort("recovery_com_position"):  # the recovery step's (optional) inputs
+            c(balance_p, controller.GetInputPort("recovery_com_position"))
+            c(balance_v, controller.GetInputPort("recovery_com_velocity"))
+        if not scenario.walking.balance.input_design:  # only the recovery step reads it
+            balance_p, balance_v = actual_p, actual_v
     c(balance_p, controller.GetInputPort("actual_com_position"))
     c(balance_v, controller.GetInputPort("actual_com_velocity"))
     for name in ("sole_corner_positions", "sole_corner_contact"):

@@ -9,7 +9,12 @@ from pydrake.systems.analysis import Simulator
 from drake_limit_walk.experiments.scenario import ScenarioError, load_scenario
 from drake_limit_walk.systems.balance_feedback import BalanceFeedback
 from drake_limit_walk.walking import SoleGeometry, Stepping, WalkingControllerConfig, design, initial_state
-from drake_limit_walk.walking.balance import BalanceFeedbackConfig, balance_com, next_slow_deviation
+from drake_limit_walk.walking.balance import (
+    BalanceFeedbackConfig,
+    balance_com,
+    capture_point_offset,
+    next_slow_deviation,
+)
 
 P_IK, V_IK = np.array([0.01, 0.0, 0.29]), np.array([0.1, 0.0, 0.0])
 
@@ -79,3 +84,39 @@ def test_balance_needs_the_ik_com_as_the_actual_one():
         load_scenario("walk_forward", ["walking.balance.enabled=true", "walking.actual_com=measured"])
     with pytest.raises(ScenarioError, match=r"balance.time_constant=0.0 must be a positive time"):
         load_scenario("walk_forward", ["walking.balance.time_constant=0"])
+
+
+def test_the_recovery_step_lands_at_the_measured_capture_point_within_the_landing_bounds():
+    """The recovery step (ours): the capture-point offset is (p_bal - p) + (v_bal - v) / zeta in
+    the heading frame; the landing moves by gain x that offset, and the usual bounds still hold:
+    a lateral offset towards the support foot stops at min_foot_separation (no crossing), a
+    sagittal one at max_step_length (the reach)."""
+    R = np.array([[0.0, -1.0], [1.0, 0.0]])  # heading 90 deg: world y is heading x
+    offset = capture_point_offset([0.0, 0.02, 0.3], [-0.1, 0.0, 0.0], np.zeros(3), np.zeros(3), 5.0, R)
+    np.testing.assert_allclose(offset, [0.02, 0.02], atol=1e-15)  # x_H = 0.02; y_H = -(-0.1 / 5)
+    offsets = np.array([[0.06, 0.038, 0.0], [0.06, -0.038, 0.0], [-0.04, 0.038, 0.0], [-0.04, -0.038, 0.0]])
+    soles = SoleGeometry.from_corner_offsets([offsets, offsets])
+    feet = np.array([[0.0, 0.042, 0.0, 0.0, 0.0, 0.0], [0.0, -0.042, 0.0, 0.0, 0.0, 0.0]])
+    cfg = WalkingControllerConfig(recovery_step_sagittal_gain=0.5, recovery_step_lateral_gain=1.0)
+    stepping = Stepping(cfg, 0.005, soles)
+    x = initial_state(feet, soles)
+    x.support, x.swing = 1.0, 1.0  # left support: the right foot swings
+    args = (np.array([0.01, 0.0]), np.zeros(2), np.array([0.01, 0.0]), 5.0, 0.2, 0.0, 0.0, np.eye(2), 1.0)
+    still = stepping.landing_target(x, 1, *args)
+    np.testing.assert_array_equal(stepping.landing_target(x, 1, *args, None), still)
+    out = stepping.landing_target(x, 1, *args, np.array([0.02, -0.03]))  # pushed right: step out
+    assert out[0] - still[0] == pytest.approx(0.5 * 0.02, abs=1e-12)
+    assert out[1] - still[1] == pytest.approx(-0.03, abs=1e-12)
+    sup_y = x.left_y + soles.center[1]
+    inward = stepping.landing_target(x, 1, *args, np.array([0.0, 0.2]))  # pushed left: no crossing
+    assert sup_y - (inward[1] + soles.center[1]) == pytest.approx(cfg.min_foot_separation, abs=1e-12)
+    far = stepping.landing_target(x, 1, *args, np.array([1.0, 0.0]))  # a huge offset: the reach
+    assert far[0] + soles.center[0] - (x.left_x + soles.center[0]) == pytest.approx(cfg.max_step_length, abs=1e-12)
+
+
+def test_the_recovery_step_needs_the_balance_block():
+    with pytest.raises(ScenarioError, match=r"recovery_step_lateral_gain=0.5 needs walking.balance.enabled=true"):
+        load_scenario("walk_forward", ["walking.controller.recovery_step_lateral_gain=0.5"])
+    with pytest.raises(ScenarioError, match=r"recovery_step_sagittal_gain=-0.1 must be >= 0"):
+        load_scenario("walk_forward", ["walking.balance.enabled=true",
+                                       "walking.controller.recovery_step_sagittal_gain=-0.1"])

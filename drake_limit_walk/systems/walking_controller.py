@@ -35,6 +35,7 @@ from pydrake.systems.framework import Context, DiscreteValues, LeafSystem, Value
 from drake_limit_walk.math import com_zmp
 from drake_limit_walk.robot.description import SIDES, robot_description
 from drake_limit_walk.walking import input_design
+from drake_limit_walk.walking.balance import capture_point_offset
 from drake_limit_walk.walking.config import WalkingControllerConfig
 from drake_limit_walk.walking.input_design import InputDesign
 from drake_limit_walk.walking.soles import SoleGeometry, measured_sole_pose
@@ -71,6 +72,9 @@ class WalkingController(LeafSystem):
         actual_com_position, actual_com_velocity: the COM state the laws feed back [m, m/s].
         sole_corner_positions: the robot's 8 sole corners (x, y, z), `corner_order(plant)` [m].
         sole_corner_contact: 8 contact flags.
+        recovery_com_position, recovery_com_velocity (optional): the robot's COM state the
+            recovery step reads (the balance block's) [m, m/s]; unconnected, or both recovery
+            gains 0: no recovery offset.
     Output ports:
         zmp: designed ZMP projected into S [m] (world; z = ground).
         designed_zmp: the ZMP of the laws before projection [m].
@@ -101,12 +105,15 @@ class WalkingController(LeafSystem):
         self.mass, self.period, self.gravity = mass, period, gravity
         self.soles = sole_geometry(plant)
         self.stepping = Stepping(self.config, period, self.soles, terrain)
+        self._recovery = self.config.recovery_step_sagittal_gain > 0 or self.config.recovery_step_lateral_gain > 0
         x0 = initial_state(initial_foot_poses, self.soles)
         self._command = self.DeclareVectorInputPort("walking_command", 4)
         self._p = self.DeclareVectorInputPort("actual_com_position", 3)
         self._v = self.DeclareVectorInputPort("actual_com_velocity", 3)
         self._corners = self.DeclareVectorInputPort("sole_corner_positions", 24)
         self._contact = self.DeclareVectorInputPort("sole_corner_contact", 8)
+        self._p_rec = self.DeclareVectorInputPort("recovery_com_position", 3)
+        self._v_rec = self.DeclareVectorInputPort("recovery_com_velocity", 3)
         self._state = self.DeclareDiscreteState(x0[:])
         self.DeclarePeriodicDiscreteUpdateEvent(period, offset, self._update)
         self.targets_cache = self.DeclareCacheEntry(
@@ -118,7 +125,8 @@ class WalkingController(LeafSystem):
             {self.all_input_ports_ticket(), self.all_state_ticket()})
         self.plan_cache = self.DeclareCacheEntry(
             "plan", ValueProducer(allocate=lambda: AbstractValue.Make(ControllerPlan()), calc=self._calc_plan),
-            {self.design_cache.ticket(), self.targets_cache.ticket(), self.time_ticket(), self.all_state_ticket()})
+            {self.design_cache.ticket(), self.targets_cache.ticket(), self.time_ticket(), self.all_state_ticket(),
+             self._p_rec.ticket(), self._v_rec.ticket()})
 
         def output(name, size, entry, field):
             def calc(context, out):
@@ -178,9 +186,14 @@ class WalkingController(LeafSystem):
         value.set_value(self.stepping.targets(context.get_time(), context.get_discrete_state(self._state).value()))
 
     def _calc_plan(self, context: Context, value: AbstractValue) -> None:
+        d = self.design_cache.Eval(context)
+        offset = None
+        if self._recovery and self._p_rec.HasValue(context):
+            offset = capture_point_offset(self._p_rec.Eval(context), self._v_rec.Eval(context),
+                                          self._p.Eval(context), self._v.Eval(context), d.zeta, d.R)
         value.set_value(self.stepping.plan_from(
             context.get_time(), context.get_discrete_state(self._state).value(),
-            self.design_cache.Eval(context), self.targets_cache.Eval(context)))
+            d, self.targets_cache.Eval(context), offset))
 
     def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
         x = context.get_discrete_state(self._state).value().copy()

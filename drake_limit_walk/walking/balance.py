@@ -15,6 +15,14 @@ its slow part removed:
 A push shows up in p_bal and v_bal at once and fades from p_bal over tau as the robot settles
 in its new posture; the servo's static error, slow, does not. The vertical rows are left to the
 IK's COM (the vertical law regulates the kinematic height; a push is horizontal).
+
+The recovery step (ours, `capture_point_offset`) reads the same balance COM for one thing only:
+how far the robot's capture point is from the one of the COM the laws read,
+
+    dxi = (p_bal - p) + (v_bal - v) / zeta                  (horizontal, heading frame)
+
+and the stepping moves the landing target by a gain times it (`walking.stepping`). With
+``input_design: false`` the laws keep the IK's COM and only the landing sees the robot.
 """
 
 import dataclasses as dc
@@ -35,6 +43,10 @@ class BalanceFeedbackConfig:
     # Gains on the fast deviation of the position and on the velocity deviation [-].
     position_gain: float = 1.0
     velocity_gain: float = 1.0
+    # What reads the balance COM: True, the input design and the stepping's estimates (the law
+    # above, in place of the IK's COM); False, only the recovery step
+    # (``walking.controller.recovery_step_*_gain``), the laws keep the IK's COM.
+    input_design: bool = True
 
     def validate(self) -> None:
         if not (math.isfinite(self.time_constant) and self.time_constant > 0):
@@ -56,3 +68,12 @@ def balance_com(cfg: BalanceFeedbackConfig, d_slow: np.ndarray, p_ik: np.ndarray
     d = np.asarray(p_measured) - p_ik
     return (p_ik + cfg.position_gain * HORIZONTAL * (d - d_slow),
             v_ik + cfg.velocity_gain * HORIZONTAL * (np.asarray(v_measured) - v_ik))
+
+
+def capture_point_offset(p_bal: np.ndarray, v_bal: np.ndarray, p: np.ndarray, v: np.ndarray,
+                         zeta: float, R: np.ndarray) -> np.ndarray:
+    """The capture point of (p_bal, v_bal) less that of (p, v), in the heading frame of the
+    rotation R (2 x 2, heading to world) [m]; zeta the COM-ZMP model's frequency [1/s]."""
+    dp = np.asarray(p_bal)[:2] - np.asarray(p)[:2]
+    dv = np.asarray(v_bal)[:2] - np.asarray(v)[:2]
+    return R.T @ (dp + dv / zeta)

@@ -129,6 +129,16 @@ class WalkingControllerConfig:
     # measured one (from the sole corners) is applied to the stored feet, the swing, c and the
     # heading, as a first-order approach with this time constant [s] (module docstring).
     reanchor_time: float = 0.5
+    # Recovery step [ours; 0 and 0: off, the default and the paper preset]: a swing's landing
+    # target moves by these gains x the offset of the robot's measured capture point from the
+    # one of the COM the laws read (`walking.balance.capture_point_offset`, heading frame), along
+    # the heading and across it, before the landing's bounds (max_step_length and
+    # min_foot_separation from the support foot). The measured state comes from the balance
+    # block (``walking.balance.enabled``); on the kinematic robot the two are the same and the
+    # offset is 0. Measured (docs/balance.md, `pushes_recovery`): lateral 0.5 recovers every
+    # 1 N s lateral push at refz 0.30 where the default drops to 0.8 N s; not the default yet.
+    recovery_step_sagittal_gain: float = 0.0
+    recovery_step_lateral_gain: float = 0.0
 
     def validate(self) -> None:
         for f in dc.fields(self):
@@ -145,6 +155,7 @@ class WalkingControllerConfig:
         for name in ("q_x1_stand", "q_x1_walk", "k_r", "step_height", "start_kick", "sideward_width_gain",
                      "min_foot_separation",
                      "max_height_error", "reanchor_time",
+                     "recovery_step_sagittal_gain", "recovery_step_lateral_gain",
                      "min_swing_time", "min_double_support_time"):
             if getattr(self, name) < 0:
                 raise ValueError(f"controller.{name}={getattr(self, name)!r} must be >= 0")

@@ -201,9 +201,11 @@ class Stepping:
             weights[i] = ramp(w_from, target, t - t_switch, duration) if t_switch > -1e9 else target
         return PlanTargets(poses.reshape(-1), np.array([0.0, 0.0, x.heading]), weights)
 
-    def plan_from(self, t: float, x, d: InputDesign, targets: PlanTargets) -> ControllerPlan:
+    def plan_from(self, t: float, x, d: InputDesign, targets: PlanTargets,
+                  capture_offset_H: np.ndarray | None = None) -> ControllerPlan:
         """The plan from the input design ``d`` and the targets at time t: adds the stepping
-        estimates (the phase of single support, the landing target) the state update needs."""
+        estimates (the phase of single support, the landing target) the state update needs.
+        ``capture_offset_H``: the recovery step's offset (`landing_target`)."""
         cfg = self.config
         x = SteppingState(x)
         R, c_H, v_H, zeta, walking = d.R, d.c_H, d.v_H, d.zeta, d.walking
@@ -229,7 +231,8 @@ class Stepping:
             info = phase_info[support]
             t_rem = info.remaining / omega if info is not None else 0.0
             landing_estimate = self.landing_target(
-                x, support, d.p_H, v_H, c_H, zeta, t_rem, v_yd, yaw_rate if walking else 0.0, R, t)
+                x, support, d.p_H, v_H, c_H, zeta, t_rem, v_yd, yaw_rate if walking else 0.0, R, t,
+                capture_offset_H)
         # Every field given (no default factories run): the design's, then the stepping's.
         return ControllerPlan(
             **vars(d), phase_info=phase_info, omega=omega, landing_estimate=landing_estimate,
@@ -283,12 +286,16 @@ class Stepping:
         return origin
 
     def landing_target(self, x: SteppingState, support: int, p_H, v_H, c_H, zeta: float, t_rem: float,
-                       vy: float, yaw_rate: float, R: np.ndarray, t: float) -> np.ndarray:
+                       vy: float, yaw_rate: float, R: np.ndarray, t: float,
+                       capture_offset_H: np.ndarray | None = None) -> np.ndarray:
         """Where the swing foot's sole frame lands: (x, y, yaw), world. Heading-frame COM state
-        p_H, v_H and centre c_H; t_rem the predicted time to touchdown [s]."""
+        p_H, v_H and centre c_H; t_rem the predicted time to touchdown [s]; capture_offset_H the
+        measured capture point's offset for the recovery step (heading frame [m]; None: none)."""
         cfg = self.config
         # Capture point at touchdown, along the heading.
         x_star = p_H[0] + v_H[0] * t_rem + v_H[0] / zeta
+        if capture_offset_H is not None:  # the recovery step (ours), bounded below like any landing
+            x_star += cfg.recovery_step_sagittal_gain * float(capture_offset_H[0])
         sup = x[FOOT[support_foot(support)]]
         sup_H = R.T @ (sup[:2] + rot(sup[3]) @ self.soles.center)
         x_star = float(min(max(x_star, sup_H[0] - cfg.max_step_length), sup_H[0] + cfg.max_step_length))
@@ -305,6 +312,8 @@ class Stepping:
         # this is c + vy t_rem - support foot_distance / 2 to the bit.
         step_time = (t - x.t_touchdown) + t_rem if x.t_touchdown > -1.0 and cfg.sideward_landing_lead else 0.0
         y_star = c_H[1] + vy * (t_rem + step_time / 2) - support * self.stance_width(vy, zeta) / 2
+        if capture_offset_H is not None:
+            y_star += cfg.recovery_step_lateral_gain * float(capture_offset_H[1])
         yaw = x.heading + yaw_rate * t_rem
         # A sole turned by d_yaw against the support sole swings its heel or toe in by
         # half-length x |sin d_yaw| (ours; measured without it: the soles 1-2 mm through each

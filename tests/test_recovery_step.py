@@ -1,0 +1,44 @@
+"""The recovery step in physics (ours, ``walking.controller.recovery_step_*_gain``): a lateral
+push at the kinematic limit that the default walk does not survive (docs/balance.md)."""
+
+import numpy as np
+import pytest
+
+from drake_limit_walk.experiments.runner import run_scenario
+from drake_limit_walk.experiments.scenario import load_scenario
+from drake_limit_walk.walking.state import SteppingOutput
+
+# walk_forward at refz 0.30 (beyond reach, the knees stretched), pushed on the torso to the left
+# by 10 N for 0.1 s (1.0 N s) at 4.2 s, early in a left swing: the worst cell of `pushes_limit`.
+PUSH = ["duration=7.0", "stop_on_fall=true", "record.replay=false", "walking.schedule[0].refz=0.30",
+        "disturbances=[{start: 4.2, duration: 0.1, magnitude: 10.0, direction_deg: 90.0, frame: heading}]"]
+RECOVERY = ["walking.balance.enabled=true", "walking.balance.input_design=false",
+            "walking.controller.recovery_step_lateral_gain=0.5"]
+
+
+def _first_touchdown_after(logs: dict, t0: float) -> int:
+    """The log row of the first touchdown after t0."""
+    t, swing = logs["t"], logs["stepping_state"][:, SteppingOutput.swing]
+    return next(k for k in range(1, len(t)) if t[k] > t0 and swing[k - 1] > 0.5 and swing[k] < 0.5)
+
+
+@pytest.mark.slow
+def test_a_lateral_push_at_the_limit_is_recovered_with_the_recovery_step():
+    """Default (the laws and the stepping on the IK's COM): the push changes nothing in the
+    plan; the left foot swinging at the push keeps its landing target (y within 1.3 mm of
+    0.042 m, measured), the robot rocks on its soles' edges and falls (measured 5.74 s). With the
+    recovery step (lateral gain 0.5) the same swing's target follows the measured capture point
+    (measured: 4.6 mm out at 4.32 s, then 3.3 mm in as the robot rolls back; it lands at 0.038)
+    and the robot settles (``push_recovered``: no fall, the tilt back within its margin for the
+    last second). 2 mm: under half the measured excursion, over the default's drift."""
+    default = run_scenario(load_scenario("walk_forward", PUSH), progress=False)
+    assert default.metrics["fell"] and not default.metrics["push_recovered"]
+    recovery = run_scenario(load_scenario("walk_forward", [*PUSH, *RECOVERY]), progress=False)
+    assert recovery.metrics["push_recovered"] and not recovery.metrics["fell"]
+    for run, moved in ((default, False), (recovery, True)):
+        logs = run.logs
+        k0 = int(np.searchsorted(logs["t"], 4.2))
+        k1 = _first_touchdown_after(logs, 4.2)
+        assert logs["t"][k1] - 4.2 < 0.6  # the swing under way at the push lands within one step
+        left_y = logs["foot_targets"][k0:k1 + 1, 1]
+        assert (np.abs(left_y - left_y[0]).max() > 0.002) == moved
