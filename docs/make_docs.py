@@ -621,7 +621,7 @@ def pushes_recovery_table(recovery: pd.DataFrame) -> str:
         default = default[default["method"] == "proposed"]
         runs = [("off (the default)", default)]
         at = recovery[(recovery[refz] - z).abs() < 1e-9]
-        for (g_x, g_y), t in sorted(at.groupby(gains), key=lambda item: (-item[0][1], item[0][0])):
+        for (g_x, g_y), t in sorted(at.groupby(gains), key=lambda item: item[0]):
             runs.append((f"{g_x:g}, {g_y:g}", t))
         for label, t in runs:
             directions = sorted(t[PUSH_DIRECTION].unique())

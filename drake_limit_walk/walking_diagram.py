@@ -189,7 +189,8 @@ def _AddControlBlocks(builder: DiagramBuilder, scenario: Scenario, kin_plant: Mu
     add("walking_controller", lambda: WalkingController(
         kin_plant, w.controller, mass=mass, period=dt, initial_foot_poses=feet0, offset=0.0,
         gravity=w.gravity, terrain=TerrainMap(scenario.terrain) if scenario.terrain.known else None))
-    if w.balance.enabled and w.robot == "physics":
+    if w.robot == "physics" and (w.balance.enabled or w.controller.recovery_step_sagittal_gain > 0
+                                 or w.controller.recovery_step_lateral_gain > 0):
         add("balance_feedback", lambda: BalanceFeedback(w.balance, period=dt, offset=0.0))
     add("reference_com_integrator", lambda: ReferenceComIntegrator(
         w.integrator, mass=mass, period=dt, initial_com=com0, offset=0.0, gravity=w.gravity))
@@ -217,7 +218,7 @@ def _ConnectControlLoop(builder: DiagramBuilder, scenario: Scenario, robot: Diag
     """Fig. 2's arrows, by port name. The "actual COM" is the IK's achieved one or the robot's
     measured one (``walking.actual_com``); the integrator, the mitigation, the weights and the
     controller all read the same one (one feedback loop). With the balance block (ours) the
-    controller's laws read its balance COM instead (``walking.balance.input_design``), and its
+    controller's laws read its balance COM instead (``walking.balance.enabled``), and its
     recovery step reads it in any case."""
     s = builder.GetSubsystemByName
     ik, controller = s("prioritized_ik"), s("walking_controller")
@@ -243,7 +244,7 @@ def _ConnectControlLoop(builder: DiagramBuilder, scenario: Scenario, robot: Diag
         if controller.HasInputPort("recovery_com_position"):  # the recovery step's (optional) inputs
             c(balance_p, controller.GetInputPort("recovery_com_position"))
             c(balance_v, controller.GetInputPort("recovery_com_velocity"))
-        if not scenario.walking.balance.input_design:  # only the recovery step reads it
+        if not scenario.walking.balance.enabled:  # only the recovery step reads it
             balance_p, balance_v = actual_p, actual_v
     c(balance_p, controller.GetInputPort("actual_com_position"))
     c(balance_v, controller.GetInputPort("actual_com_velocity"))

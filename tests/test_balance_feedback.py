@@ -114,9 +114,9 @@ def test_the_recovery_step_lands_at_the_measured_capture_point_within_the_landin
     assert far[0] + soles.center[0] - (x.left_x + soles.center[0]) == pytest.approx(cfg.max_step_length, abs=1e-12)
 
 
-def test_the_recovery_step_needs_the_balance_block():
-    with pytest.raises(ScenarioError, match=r"recovery_step_lateral_gain=0.5 needs walking.balance.enabled=true"):
-        load_scenario("walk_forward", ["walking.controller.recovery_step_lateral_gain=0.5"])
+def test_the_recovery_step_needs_the_ik_com_as_the_actual_one():
+    with pytest.raises(ScenarioError, match=r"recovery_step_lateral_gain=0.5 needs walking.actual_com='ik'"):
+        load_scenario("walk_forward", ["walking.controller.recovery_step_lateral_gain=0.5",
+                                       "walking.actual_com=measured"])
     with pytest.raises(ScenarioError, match=r"recovery_step_sagittal_gain=-0.1 must be >= 0"):
-        load_scenario("walk_forward", ["walking.balance.enabled=true",
-                                       "walking.controller.recovery_step_sagittal_gain=-0.1"])
+        load_scenario("walk_forward", ["walking.controller.recovery_step_sagittal_gain=-0.1"])

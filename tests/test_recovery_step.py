@@ -12,8 +12,7 @@ from drake_limit_walk.walking.state import SteppingOutput
 # by 10 N for 0.1 s (1.0 N s) at 4.2 s, early in a left swing: the worst cell of `pushes_limit`.
 PUSH = ["duration=7.0", "stop_on_fall=true", "record.replay=false", "walking.schedule[0].refz=0.30",
         "disturbances=[{start: 4.2, duration: 0.1, magnitude: 10.0, direction_deg: 90.0, frame: heading}]"]
-RECOVERY = ["walking.balance.enabled=true", "walking.balance.input_design=false",
-            "walking.controller.recovery_step_lateral_gain=0.5"]
+RECOVERY = ["walking.controller.recovery_step_lateral_gain=0.5"]
 
 
 def _first_touchdown_after(logs: dict, t0: float) -> int:

@@ -21,8 +21,10 @@ how far the robot's capture point is from the one of the COM the laws read,
 
     dxi = (p_bal - p) + (v_bal - v) / zeta                  (horizontal, heading frame)
 
-and the stepping moves the landing target by a gain times it (`walking.stepping`). With
-``input_design: false`` the laws keep the IK's COM and only the landing sees the robot.
+and the stepping moves the landing target by a gain times it (`walking.stepping`). The block is
+in the diagram when either reads it: ``enabled`` (the laws read the balance COM) or a recovery
+step gain above 0 (``walking.controller.recovery_step_*_gain``; the laws keep the IK's COM
+unless ``enabled``). Its gains and time constant serve both.
 """
 
 import dataclasses as dc
@@ -35,18 +37,15 @@ import numpy as np
 class BalanceFeedbackConfig:
     """The measured COM in the laws of the walking controller (ours; off: the paper's loop)."""
 
-    # On: the controller's COM state is the IK's plus the measured deviation (module docstring);
-    # off: the IK's achieved COM (``walking.actual_com``), as the integrator's.
+    # On: the controller's laws read the IK's COM plus the measured deviation (module docstring);
+    # off: the IK's achieved COM (``walking.actual_com``), as the integrator's. (The recovery
+    # step reads the balance COM either way.)
     enabled: bool = False
     # Time constant of the deviation's slow part, removed as the servo's static error [s].
     time_constant: float = 0.5
     # Gains on the fast deviation of the position and on the velocity deviation [-].
     position_gain: float = 1.0
     velocity_gain: float = 1.0
-    # What reads the balance COM: True, the input design and the stepping's estimates (the law
-    # above, in place of the IK's COM); False, only the recovery step
-    # (``walking.controller.recovery_step_*_gain``), the laws keep the IK's COM.
-    input_design: bool = True
 
     def validate(self) -> None:
         if not (math.isfinite(self.time_constant) and self.time_constant > 0):

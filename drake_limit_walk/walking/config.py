@@ -134,9 +134,10 @@ class WalkingControllerConfig:
     # one of the COM the laws read (`walking.balance.capture_point_offset`, heading frame), along
     # the heading and across it, before the landing's bounds (max_step_length and
     # min_foot_separation from the support foot). The measured state comes from the balance
-    # block (``walking.balance.enabled``); on the kinematic robot the two are the same and the
-    # offset is 0. Measured (docs/balance.md, `pushes_recovery`): lateral 0.5 recovers every
-    # 1 N s lateral push at refz 0.30 where the default drops to 0.8 N s; not the default yet.
+    # block (`walking.balance`, added for it in physics; its gains serve both); on the kinematic
+    # robot there is no measured state and no offset. Measured (docs/balance.md, the table
+    # `pushes_recovery`): lateral 0.5 recovers every 1 N s push in every direction and phase at
+    # refz 0.30 and 0.25, where without it two cells hold 0.8 N s.
     recovery_step_sagittal_gain: float = 0.0
     recovery_step_lateral_gain: float = 0.0
 
