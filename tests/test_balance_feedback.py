@@ -88,7 +88,8 @@ def test_balance_needs_the_ik_com_as_the_actual_one():
 
 def test_the_recovery_step_lands_at_the_measured_capture_point_within_the_landing_bounds():
     """The recovery step (ours): the capture-point offset is (p_bal - p) + (v_bal - v) / zeta in
-    the heading frame; the landing moves by gain x that offset, and the usual bounds still hold:
+    the heading frame; the landing moves by gain x what of it exceeds the dead band (1 cm), and
+    the usual bounds still hold:
     a lateral offset towards the support foot stops at min_foot_separation (no crossing), a
     sagittal one at max_step_length (the reach)."""
     R = np.array([[0.0, -1.0], [1.0, 0.0]])  # heading 90 deg: world y is heading x
@@ -104,9 +105,10 @@ def test_the_recovery_step_lands_at_the_measured_capture_point_within_the_landin
     args = (np.array([0.01, 0.0]), np.zeros(2), np.array([0.01, 0.0]), 5.0, 0.2, 0.0, 0.0, np.eye(2), 1.0)
     still = stepping.landing_target(x, 1, *args)
     np.testing.assert_array_equal(stepping.landing_target(x, 1, *args, None), still)
+    np.testing.assert_array_equal(stepping.landing_target(x, 1, *args, np.array([0.0099, -0.0099])), still)
     out = stepping.landing_target(x, 1, *args, np.array([0.02, -0.03]))  # pushed right: step out
-    assert out[0] - still[0] == pytest.approx(0.5 * 0.02, abs=1e-12)
-    assert out[1] - still[1] == pytest.approx(-0.03, abs=1e-12)
+    assert out[0] - still[0] == pytest.approx(0.5 * (0.02 - 0.01), abs=1e-12)
+    assert out[1] - still[1] == pytest.approx(-(0.03 - 0.01), abs=1e-12)
     sup_y = x.left_y + soles.center[1]
     inward = stepping.landing_target(x, 1, *args, np.array([0.0, 0.2]))  # pushed left: no crossing
     assert sup_y - (inward[1] + soles.center[1]) == pytest.approx(cfg.min_foot_separation, abs=1e-12)

@@ -140,6 +140,10 @@ class WalkingControllerConfig:
     # refz 0.30 and 0.25, where without it two cells hold 0.8 N s.
     recovery_step_sagittal_gain: float = 0.0
     recovery_step_lateral_gain: float = 0.0
+    # The offset's dead band, per axis [m] (ours): the gains act on what exceeds it, so the
+    # gait's own deviation (the measured capture point within 7.5 mm of the IK COM's on an
+    # undisturbed walk_forward at refz 0.30) moves no landing, and a push's (3-5 cm) does.
+    recovery_step_deadband: float = 0.01
 
     def validate(self) -> None:
         for f in dc.fields(self):
@@ -156,7 +160,7 @@ class WalkingControllerConfig:
         for name in ("q_x1_stand", "q_x1_walk", "k_r", "step_height", "start_kick", "sideward_width_gain",
                      "min_foot_separation",
                      "max_height_error", "reanchor_time",
-                     "recovery_step_sagittal_gain", "recovery_step_lateral_gain",
+                     "recovery_step_sagittal_gain", "recovery_step_lateral_gain", "recovery_step_deadband",
                      "min_swing_time", "min_double_support_time"):
             if getattr(self, name) < 0:
                 raise ValueError(f"controller.{name}={getattr(self, name)!r} must be >= 0")

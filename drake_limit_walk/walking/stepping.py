@@ -100,6 +100,11 @@ def swing_profile(phase: float) -> tuple[float, float]:
     return phase - math.sin(2 * math.pi * phase) / (2 * math.pi), (1 - math.cos(2 * math.pi * phase)) / 2
 
 
+def dead_band(value: float, width: float) -> float:
+    """value less width towards 0, and 0 within width of it (continuous)."""
+    return math.copysign(max(abs(value) - width, 0.0), value)
+
+
 def ramp(w_from: float, w_to: float, elapsed: float, duration: float) -> float:
     """Raised-cosine ramp from w_from to w_to over duration."""
     s = min(max(elapsed / duration, 0.0), 1.0) if duration > 0 else 1.0
@@ -295,7 +300,8 @@ class Stepping:
         # Capture point at touchdown, along the heading.
         x_star = p_H[0] + v_H[0] * t_rem + v_H[0] / zeta
         if capture_offset_H is not None:  # the recovery step (ours), bounded below like any landing
-            x_star += cfg.recovery_step_sagittal_gain * float(capture_offset_H[0])
+            capture_offset_H = [dead_band(float(d), cfg.recovery_step_deadband) for d in capture_offset_H]
+            x_star += cfg.recovery_step_sagittal_gain * capture_offset_H[0]
         sup = x[FOOT[support_foot(support)]]
         sup_H = R.T @ (sup[:2] + rot(sup[3]) @ self.soles.center)
         x_star = float(min(max(x_star, sup_H[0] - cfg.max_step_length), sup_H[0] + cfg.max_step_length))
@@ -313,7 +319,7 @@ class Stepping:
         step_time = (t - x.t_touchdown) + t_rem if x.t_touchdown > -1.0 and cfg.sideward_landing_lead else 0.0
         y_star = c_H[1] + vy * (t_rem + step_time / 2) - support * self.stance_width(vy, zeta) / 2
         if capture_offset_H is not None:
-            y_star += cfg.recovery_step_lateral_gain * float(capture_offset_H[1])
+            y_star += cfg.recovery_step_lateral_gain * capture_offset_H[1]
         yaw = x.heading + yaw_rate * t_rem
         # A sole turned by d_yaw against the support sole swings its heel or toe in by
         # half-length x |sin d_yaw| (ours; measured without it: the soles 1-2 mm through each
