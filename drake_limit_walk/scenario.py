@@ -98,11 +98,6 @@ class WalkingConfig:
         if self.balance.enabled and self.actual_com != "ik":
             raise ScenarioError("walking.balance.enabled needs walking.actual_com='ik' (it adds the measured "
                                 f"COM's deviation to the IK's), not {self.actual_com!r}")
-        for name in ("recovery_step_sagittal_gain", "recovery_step_lateral_gain"):
-            if getattr(self.controller, name) > 0 and self.actual_com != "ik":
-                raise ScenarioError(f"walking.controller.{name}={getattr(self.controller, name)!r} needs "
-                                    "walking.actual_com='ik' (the recovery step adds the measured COM's "
-                                    f"deviation from the IK's), not {self.actual_com!r}; set it to 0")
         for block in (self.integrator, self.mitigation, self.task_weights, self.ik,
                       self.controller, self.stabilizer, self.command_limits, self.balance):
             try:

@@ -116,9 +116,6 @@ def test_the_recovery_step_lands_at_the_measured_capture_point_within_the_landin
     assert far[0] + soles.center[0] - (x.left_x + soles.center[0]) == pytest.approx(cfg.max_step_length, abs=1e-12)
 
 
-def test_the_recovery_step_needs_the_ik_com_as_the_actual_one():
-    with pytest.raises(ScenarioError, match=r"recovery_step_lateral_gain=0.5 needs walking.actual_com='ik'"):
-        load_scenario("walk_forward", ["walking.controller.recovery_step_lateral_gain=0.5",
-                                       "walking.actual_com=measured"])
+def test_a_negative_recovery_gain_is_refused():
     with pytest.raises(ScenarioError, match=r"recovery_step_sagittal_gain=-0.1 must be >= 0"):
         load_scenario("walk_forward", ["walking.controller.recovery_step_sagittal_gain=-0.1"])

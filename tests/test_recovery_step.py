@@ -12,7 +12,7 @@ from drake_limit_walk.walking.state import SteppingOutput
 # by 10 N for 0.1 s (1.0 N s) at 4.2 s, early in a left swing: the worst cell of `pushes_limit`.
 PUSH = ["duration=7.0", "stop_on_fall=true", "record.replay=false", "walking.schedule[0].refz=0.30",
         "disturbances=[{start: 4.2, duration: 0.1, magnitude: 10.0, direction_deg: 90.0, frame: heading}]"]
-RECOVERY = ["walking.controller.recovery_step_lateral_gain=0.5"]
+OFF = ["walking.controller.recovery_step_lateral_gain=0"]
 
 
 def _first_touchdown_after(logs: dict, t0: float) -> int:
@@ -23,18 +23,19 @@ def _first_touchdown_after(logs: dict, t0: float) -> int:
 
 @pytest.mark.slow
 def test_a_lateral_push_at_the_limit_is_recovered_with_the_recovery_step():
-    """Default (the laws and the stepping on the IK's COM): the push changes nothing in the
-    plan; the left foot swinging at the push keeps its landing target (y within 1.3 mm of
-    0.042 m, measured), the robot rocks on its soles' edges and falls (measured 5.74 s). With the
-    recovery step (lateral gain 0.5) the same swing's target follows the measured capture point
-    (measured: 4.6 mm out at 4.32 s, then 3.3 mm in as the robot rolls back; it lands at 0.038)
-    and the robot settles (``push_recovered``: no fall, the tilt back within its margin for the
-    last second). 2 mm: under half the measured excursion, over the default's drift."""
-    default = run_scenario(load_scenario("walk_forward", PUSH), progress=False)
-    assert default.metrics["fell"] and not default.metrics["push_recovered"]
-    recovery = run_scenario(load_scenario("walk_forward", [*PUSH, *RECOVERY]), progress=False)
+    """Without the recovery step (gain 0: the laws and the stepping on the IK's COM) the push changes
+    nothing in the plan: the left foot swinging at the push keeps its landing target (y within
+    1.3 mm of 0.042 m, measured), the robot rocks on its soles' edges and falls (measured
+    5.74 s). With it (the default: lateral gain 0.75, 1 cm dead band) the same swing's target follows the
+    measured capture point (measured: 8.9 mm out at 4.42 s, then 5.0 mm in as the robot rolls
+    back; it lands at y = 0.038 m) and the robot settles (``push_recovered``: no fall, the tilt
+    back within its margin for the last second; measured 0.72 s after the push, 1 step). 2 mm:
+    under half the measured excursion, over the drift without it."""
+    off = run_scenario(load_scenario("walk_forward", [*PUSH, *OFF]), progress=False)
+    assert off.metrics["fell"] and not off.metrics["push_recovered"]
+    recovery = run_scenario(load_scenario("walk_forward", PUSH), progress=False)  # the default
     assert recovery.metrics["push_recovered"] and not recovery.metrics["fell"]
-    for run, moved in ((default, False), (recovery, True)):
+    for run, moved in ((off, False), (recovery, True)):
         logs = run.logs
         k0 = int(np.searchsorted(logs["t"], 4.2))
         k1 = _first_touchdown_after(logs, 4.2)

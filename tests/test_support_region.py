@@ -7,8 +7,11 @@ from drake_limit_walk.experiments.runner import run_scenario
 from drake_limit_walk.experiments.scenario import load_scenario
 
 # walk_forward at refz 0.30 (beyond reach, the knees stretched), pushed on the torso to the left
-# by 8 N for 0.1 s (0.8 N s) at 4.2 s, late in a swing: a cell of the balance_pushes sweep.
+# by 8 N for 0.1 s (0.8 N s) at 4.2 s, late in a swing: a cell of the balance_pushes sweep. The
+# recovery step off (it came later; with it the soles run settles in 0.34 s without a step):
+# this isolates the reading of S.
 PUSH = ["duration=6.0", "stop_on_fall=true", "record.replay=false", "walking.schedule[0].refz=0.30",
+        "walking.controller.recovery_step_lateral_gain=0",
         "disturbances=[{start: 4.2, duration: 0.1, magnitude: 8.0, direction_deg: 90.0, frame: heading}]"]
 
 

@@ -129,20 +129,25 @@ class WalkingControllerConfig:
     # measured one (from the sole corners) is applied to the stored feet, the swing, c and the
     # heading, as a first-order approach with this time constant [s] (module docstring).
     reanchor_time: float = 0.5
-    # Recovery step [ours; 0 and 0: off, the default and the paper preset]: a swing's landing
-    # target moves by these gains x the offset of the robot's measured capture point from the
-    # one of the COM the laws read (`walking.balance.capture_point_offset`, heading frame), along
-    # the heading and across it, before the landing's bounds (max_step_length and
-    # min_foot_separation from the support foot). The measured state comes from the balance
-    # block (`walking.balance`, added for it in physics; its gains serve both); on the kinematic
-    # robot there is no measured state and no offset. Measured (docs/balance.md, the table
-    # `pushes_recovery`): lateral 0.5 recovers every 1 N s push in every direction and phase at
-    # refz 0.30 and 0.25, where without it two cells hold 0.8 N s.
+    # Recovery step [ours; the lateral gain 0.75 by default, 0 in the paper preset]: a swing's
+    # landing target moves by these gains x the offset of the robot's measured capture point
+    # from the one of the COM the laws read (`walking.balance.capture_point_offset`, heading
+    # frame) beyond the dead band, along the heading and across it, before the landing's bounds
+    # (max_step_length and min_foot_separation from the support foot). The measured state comes
+    # from the balance block (`walking.balance`, added for it in physics; its gains serve both);
+    # on the kinematic robot there is none, and with ``actual_com: measured`` the laws read it
+    # already: no offset either way. Measured (docs/balance.md, the table
+    # `pushes_recovery`): with it every 1 N s push is recovered in every direction and phase at
+    # refz 0.30 and 0.25, where without it two cells held 0.8 N s; a sagittal gain moved cells
+    # both ways and is left at 0.
     recovery_step_sagittal_gain: float = 0.0
-    recovery_step_lateral_gain: float = 0.0
+    recovery_step_lateral_gain: float = 0.75
     # The offset's dead band, per axis [m] (ours): the gains act on what exceeds it, so the
     # gait's own deviation (the measured capture point within 7.5 mm of the IK COM's on an
     # undisturbed walk_forward at refz 0.30) moves no landing, and a push's (3-5 cm) does.
+    # Without it the built-in walks kept their tracking but lost stretched knees (walk_forward
+    # 0.74 -> 0.62 of stance ticks, start_walk_stop 0.72 -> 0.47); with it, every built-in that
+    # walks or stands is the same to the bit.
     recovery_step_deadband: float = 0.01
 
     def validate(self) -> None:

@@ -64,6 +64,8 @@ scenario_defaults:
 - walking.controller.min_swing_time=0.26
 - walking.controller.min_double_support_time=0.035
 - walking.controller.reanchor_time=0.87
+- walking.controller.recovery_step_deadband=0.03
+- walking.balance.time_constant=0.87
 - walking.mitigation.epsilon=0.006
 - walking.mitigation.recompute_body_speed=0.69
 - walking.task_weights.gap_epsilon=0.015
