@@ -409,6 +409,38 @@ def lead_comparison(base: str, second: str | None):
     return render
 
 
+def recovery_grids_table(table: pd.DataFrame) -> str:
+    """The built-ins and the grids re-run with the recovery step (one table, a ``grid`` column),
+    against each as last measured without it (its revision named): the runs, how many are the
+    same to the bit (every metric but the times), the outcomes before and after, and the largest
+    change of a tracking ratio over the runs that did not fall either time."""
+    skip = {"point", "index", "seed", "status", "error", "started_at", "point_wall_time_s", "wall_time_s",
+            "real_time_factor", "ik_time_per_tick_median_ms", "grid"}
+    ratios = ["forward_tracking_ratio", "sideward_tracking_ratio", "yaw_tracking_ratio"]
+    head = ["grid", "before (revision)", "runs", "the same to the bit", "walk or stand, before → after",
+            "largest change of a tracking ratio"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for grid, after in table.groupby("grid", sort=False):
+        base = "builtins_runs" if grid == "builtins" else grid
+        before = load(base)
+        revision = json.loads(_meta(base).read_text(encoding="utf-8"))["revision"]
+        after = after.dropna(axis=1, how="all")
+        axes = [c for c in after.columns if c in before.columns
+                and (c.startswith("walking.schedule") or c in ("refz", "vx", "method", "scenario"))]
+        if "method" in after:
+            before = before[before["method"].isin(after["method"].unique())]
+        m = before.merge(after, on=axes, suffixes=("_0", "_1"))
+        metrics = [c for c in before.columns if c not in skip and c not in axes and f"{c}_1" in m]
+        same = sum(all((pd.isna(r[f"{c}_0"]) and pd.isna(r[f"{c}_1"])) or r[f"{c}_0"] == r[f"{c}_1"] for c in metrics)
+                   for _, r in m.iterrows())
+        both = m[~m["fell_0"].astype(bool) & ~m["fell_1"].astype(bool)]
+        change = max((float((both[f"{c}_1"] - both[f"{c}_0"]).abs().max()) for c in ratios
+                      if f"{c}_1" in both and both[f"{c}_1"].notna().any()), default=float("nan"))
+        up = [int((~m[f"fell_{k}"].astype(bool)).sum()) for k in (0, 1)]
+        lines.append(f"| `{grid}` | {revision} | {len(m)} | {same} | {up[0]} → {up[1]} | {_fmt(change, '.3f')} |")
+    return "\n".join(lines)
+
+
 def builtins_table(table: pd.DataFrame) -> str:
     """Every built-in scenario at its defaults: what it asks (its YAML's description), the outcome
     and the numbers a reader checks first."""
@@ -554,20 +586,38 @@ def pushes_table(table: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
+def _recovery_default() -> tuple[float, float, float]:
+    """The package's recovery step: (sagittal gain, lateral gain, dead band [m])."""
+    from drake_limit_walk.walking.config import WalkingControllerConfig  # (Drake-free)
+    c = WalkingControllerConfig()
+    return c.recovery_step_sagittal_gain, c.recovery_step_lateral_gain, c.recovery_step_deadband
+
+
 def pushes_readme_table(limit: pd.DataFrame) -> str:
-    """The README's pushes, before and after S of the soles: per refz, the proposed method's
-    recovered pushes and the largest push recovered in every direction and phase (with every
-    smaller one), from ``pushes``/``pushes_limit`` and their ``_corners`` runs."""
-    runs = {("0.25", "corners (before)"): load("pushes_corners"),
-            ("0.25", "soles (now)"): load("pushes"),
-            ("0.30", "corners (before)"): load("pushes_limit_corners"),
-            ("0.30", "soles (now)"): limit}
-    head = ["refz [m]", "S of the", "recovered (proposed)", "every direction and phase up to", "conventional"]
+    """The README's pushes, before and after S of the soles and the recovery step: per refz, the
+    proposed method's recovered pushes and the largest push recovered in every direction and
+    phase (with every smaller one), from ``pushes``/``pushes_limit``, their ``_corners`` runs and
+    ``pushes_recovery`` at the package's recovery step."""
+    recovery, default = load("pushes_recovery"), _recovery_default()
+    recovery = recovery[(recovery["walking.controller.recovery_step_sagittal_gain"] == default[0])
+                        & (recovery["walking.controller.recovery_step_lateral_gain"] == default[1])
+                        & (recovery["walking.controller.recovery_step_deadband"] == default[2])]
+    at = lambda z: recovery[(recovery["walking.schedule[0].refz"] - z).abs() < 1e-9]  # noqa: E731
+    runs = {("0.25", "S of the corners"): load("pushes_corners"),
+            ("0.25", "S of the soles"): load("pushes"),
+            ("0.25", "S of the soles + recovery step (now)"): at(0.25),
+            ("0.30", "S of the corners"): load("pushes_limit_corners"),
+            ("0.30", "S of the soles"): limit,
+            ("0.30", "S of the soles + recovery step (now)"): at(0.30)}
+    head = ["refz [m]", "setting", "recovered (proposed)", "every direction and phase up to", "conventional"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for (refz, setting), table in runs.items():
         cells = []
         for method in ("proposed", "conventional"):
             t = table[table["method"] == method]
+            if t.empty:  # (the recovery step's runs: proposed only)
+                cells.append(("not run", "–"))
+                continue
             largest = [_largest_recovered(t[(t[PUSH_START] == s) & (t[PUSH_DIRECTION] == d)], PUSH_MAGNITUDE)
                        for s in sorted(t[PUSH_START].unique()) for d in sorted(t[PUSH_DIRECTION].unique())]
             worst = min((0.0 if c == "–" else float(c)) for c in largest)
@@ -607,22 +657,26 @@ def pushes_lead_table(lead: pd.DataFrame) -> str:
 
 
 def pushes_recovery_table(recovery: pd.DataFrame) -> str:
-    """The recovery step (ours) against the defaults' runs (``pushes_limit`` at refz 0.30,
+    """The recovery step (ours) against the runs without it (``pushes_limit`` at refz 0.30,
     ``pushes`` at 0.25, proposed): per refz and gains, the recovered pushes and the largest push
     recovered with every smaller one, per phase and direction (over the directions the setting
     was run in)."""
     refz = "walking.schedule[0].refz"
-    gains = ["walking.controller.recovery_step_sagittal_gain", "walking.controller.recovery_step_lateral_gain"]
+    gains = ["walking.controller.recovery_step_sagittal_gain", "walking.controller.recovery_step_lateral_gain",
+             "walking.controller.recovery_step_deadband"]
     names = {0: "fwd", 90: "left", 180: "back", 270: "right"}
-    head = ["refz [m]", "recovery step (sagittal, lateral gain)", "directions", "recovered",
+    head = ["refz [m]", "recovery step (sagittal gain, lateral gain, dead band [m])", "directions", "recovered",
             "every direction and phase up to", "largest recovered with every smaller one, at 4.0 / 4.1 / 4.2 s [N]"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-    for z, default in ((0.30, load("pushes_limit")), (0.25, load("pushes"))):
+    for z, name in ((0.30, "pushes_limit"), (0.25, "pushes")):
+        default = load(name)
         default = default[default["method"] == "proposed"]
-        runs = [("off (the default)", default)]
+        revision = json.loads(_meta(name).read_text(encoding="utf-8"))["revision"]
+        runs = [(f"off (at {revision})", default)]
         at = recovery[(recovery[refz] - z).abs() < 1e-9]
-        for (g_x, g_y), t in sorted(at.groupby(gains), key=lambda item: item[0]):
-            runs.append((f"{g_x:g}, {g_y:g}", t))
+        for key, t in sorted(at.groupby(gains), key=lambda item: item[0]):
+            label = ", ".join(f"{v:g}" for v in key)
+            runs.append((label + (" (the default)" if key == _recovery_default() else ""), t))
         for label, t in runs:
             directions = sorted(t[PUSH_DIRECTION].unique())
             per_start = [[_largest_recovered(t[(t[PUSH_START] == st) & (t[PUSH_DIRECTION] == d)], PUSH_MAGNITUDE)
@@ -758,6 +812,7 @@ TABLES = {
     "balance_pushes": ("balance.md", balance_pushes_table),
     "pushes_standing": ("balance.md", pushes_standing_table),
     "pushes_recovery": ("balance.md", pushes_recovery_table),
+    "recovery_grids": ("balance.md", recovery_grids_table),
     "directions": ("sweeps.md", direction_grid(VY, "sideward_tracking_ratio", "vy")),
     "directions_turn": ("sweeps.md", direction_grid(YAW, "yaw_tracking_ratio", "yaw rate")),
     "crouched": ("sweeps.md", direction_grid(YAW, "yaw_tracking_ratio", "yaw rate")),
