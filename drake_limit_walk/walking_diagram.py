@@ -189,9 +189,8 @@ def _AddControlBlocks(builder: DiagramBuilder, scenario: Scenario, kin_plant: Mu
     add("walking_controller", lambda: WalkingController(
         kin_plant, w.controller, mass=mass, period=dt, initial_foot_poses=feet0, offset=0.0,
         gravity=w.gravity, terrain=TerrainMap(scenario.terrain) if scenario.terrain.known else None))
-    recovery = w.controller.recovery_step_sagittal_gain > 0 or w.controller.recovery_step_lateral_gain > 0
     # (With ``actual_com: measured`` the laws read the robot already: no recovery offset.)
-    if w.robot == "physics" and (w.balance.enabled or (recovery and w.actual_com == "ik")):
+    if w.robot == "physics" and (w.balance.enabled or (w.controller.recovery_step_on() and w.actual_com == "ik")):
         add("balance_feedback", lambda: BalanceFeedback(w.balance, period=dt, offset=0.0))
     add("reference_com_integrator", lambda: ReferenceComIntegrator(
         w.integrator, mass=mass, period=dt, initial_com=com0, offset=0.0, gravity=w.gravity))

@@ -105,7 +105,7 @@ class WalkingController(LeafSystem):
         self.mass, self.period, self.gravity = mass, period, gravity
         self.soles = sole_geometry(plant)
         self.stepping = Stepping(self.config, period, self.soles, terrain)
-        self._recovery = self.config.recovery_step_sagittal_gain > 0 or self.config.recovery_step_lateral_gain > 0
+        self._recovery = self.config.recovery_step_on()
         x0 = initial_state(initial_foot_poses, self.soles)
         self._command = self.DeclareVectorInputPort("walking_command", 4)
         self._p = self.DeclareVectorInputPort("actual_com_position", 3)

@@ -150,6 +150,10 @@ class WalkingControllerConfig:
     # walks or stands is the same to the bit.
     recovery_step_deadband: float = 0.01
 
+    def recovery_step_on(self) -> bool:
+        """Whether the recovery step acts (either gain above 0)."""
+        return self.recovery_step_sagittal_gain > 0 or self.recovery_step_lateral_gain > 0
+
     def validate(self) -> None:
         for f in dc.fields(self):
             v = getattr(self, f.name)
