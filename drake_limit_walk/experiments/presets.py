@@ -51,6 +51,7 @@ PRESETS: dict[str, list[str]] = {
         "walking.controller.touchdown=clock",
         "walking.controller.com_height_reference=world",
         "walking.controller.recovery_step_lateral_gain=0",
+        "walking.controller.standing_step_threshold=0",
         # The paper's g (§2: "g = 9.8m/s2").
         "walking.gravity=9.8",
         # Ours, off where the walks do without them (docs/paper_setting.md, the audit sweep).

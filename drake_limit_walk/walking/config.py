@@ -149,10 +149,28 @@ class WalkingControllerConfig:
     # 0.74 -> 0.62 of stance ticks, start_walk_stop 0.72 -> 0.47); with it, every built-in that
     # walks or stands is the same to the bit.
     recovery_step_deadband: float = 0.01
+    # Standing recovery step [ours; 0: off, the paper preset]: standing (no walking command, no
+    # swing), when the measured capture point's offset along the heading exceeds this [m], the
+    # foot on the side the offset does not lean to lifts at once (its own timing, not the
+    # lateral oscillator's) and lands at the capture point predicted for its touchdown
+    # (`Stepping.landing_target`); the robot then stands on the feet where they landed. Why a
+    # threshold of 4 cm: stand_limit pushed forward for 0.1 s, the offset peaked at 3.4 cm for
+    # 1.5 N s, which the ankles held, and passed 5 cm within 0.1 s for 2 N s, which fell
+    # (docs/balance.md). Lateral offsets take no standing step: the foot that could catch them
+    # is the loaded one.
+    standing_step_threshold: float = 0.04
+    # The standing step's swing time [s] (ours): its phase runs on this clock.
+    standing_step_time: float = 0.25
+    # No standing step within this time of the last touchdown [s] (ours): the balance block's
+    # slow part (time constant 0.5 s) takes up the offset the robot holds after a step, and its
+    # return then reads as an offset the other way (measured: a second step, backward, that
+    # toppled the robot after a 2 N s forward push).
+    standing_step_rest: float = 1.0
 
     def recovery_step_on(self) -> bool:
-        """Whether the recovery step acts (either gain above 0)."""
-        return self.recovery_step_sagittal_gain > 0 or self.recovery_step_lateral_gain > 0
+        """Whether the recovery step acts, walking (either gain above 0) or standing."""
+        return (self.recovery_step_sagittal_gain > 0 or self.recovery_step_lateral_gain > 0
+                or self.standing_step_threshold > 0)
 
     def validate(self) -> None:
         for f in dc.fields(self):
@@ -163,13 +181,14 @@ class WalkingControllerConfig:
                 raise ValueError(f"controller.{f.name}={v!r} must be finite")
         for name in ("q_x2", "q_y1", "q_y2", "q_z1", "q_z2", "foot_distance", "max_step_length",
                      "contact_ramp_duration", "max_target_speed",
-                     "max_target_yaw_speed"):
+                     "max_target_yaw_speed", "standing_step_time"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"controller.{name}={getattr(self, name)!r} must be positive")
         for name in ("q_x1_stand", "q_x1_walk", "k_r", "step_height", "start_kick", "sideward_width_gain",
                      "min_foot_separation",
                      "max_height_error", "reanchor_time",
                      "recovery_step_sagittal_gain", "recovery_step_lateral_gain", "recovery_step_deadband",
+                     "standing_step_threshold", "standing_step_rest",
                      "min_swing_time", "min_double_support_time"):
             if getattr(self, name) < 0:
                 raise ValueError(f"controller.{name}={getattr(self, name)!r} must be >= 0")

@@ -41,6 +41,7 @@ FIELDS = (
     # lowered the swing foot below its planned landing height [m], and at the last touchdown the
     # ground found relative to the plan (found - planned sole height; 0 on time) [m].
     "swing_depth", "touchdown_dz",
+    "standing_step",  # 1 while the swing is a standing recovery step (its phase on the clock)
 )
 
 

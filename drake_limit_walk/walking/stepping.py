@@ -87,6 +87,8 @@ class ControllerPlan(InputDesign):
     omega: float = 0.0  # the lateral oscillation frequency [1/s]
     # The swing foot's landing estimate (x, y, yaw), world; None when no foot swings.
     landing_estimate: np.ndarray | None = None
+    # The recovery step's capture-point offset, heading frame [m] (`landing_target`); None: none.
+    capture_offset: np.ndarray | None = None
     phase: float = 0.0  # the swing phase in use
     feet: np.ndarray = dc.field(default_factory=lambda: np.zeros(12))  # foot pose targets
     torso: np.ndarray = dc.field(default_factory=lambda: np.zeros(3))  # torso rpy target
@@ -138,6 +140,8 @@ FOOTHOLD_MARGIN = 0.003
 # Known terrain: the swing sole stays this far (times the swing's height fraction, so 0 at
 # touchdown) above the highest ground under it on its way [m] (ours).
 FOOTHOLD_CLEARANCE = 0.005
+# Standing step: feet farther apart than this along the heading are staggered [m] (ours).
+STAGGER = 0.01
 
 
 class Stepping:
@@ -234,14 +238,18 @@ class Stepping:
         landing_estimate = None
         if swinging:
             info = phase_info[support]
-            t_rem = info.remaining / omega if info is not None else 0.0
+            if x.standing_step > 0.5:  # the standing step's phase runs on its own clock
+                t_rem = (1.0 - x.phase) * cfg.standing_step_time
+            else:
+                t_rem = info.remaining / omega if info is not None else 0.0
             landing_estimate = self.landing_target(
                 x, support, d.p_H, v_H, c_H, zeta, t_rem, v_yd, yaw_rate if walking else 0.0, R, t,
                 capture_offset_H)
         # Every field given (no default factories run): the design's, then the stepping's.
         return ControllerPlan(
             **vars(d), phase_info=phase_info, omega=omega, landing_estimate=landing_estimate,
-            phase=x.phase, feet=targets.feet, torso=targets.torso, weights=targets.weights)
+            capture_offset=capture_offset_H, phase=x.phase, feet=targets.feet, torso=targets.torso,
+            weights=targets.weights)
 
     def stance_width(self, vy: float, zeta: float) -> float:
         """Lateral distance between the sole centres the stepping aims at, for a sideward speed
@@ -297,13 +305,22 @@ class Stepping:
         p_H, v_H and centre c_H; t_rem the predicted time to touchdown [s]; capture_offset_H the
         measured capture point's offset for the recovery step (heading frame [m]; None: none)."""
         cfg = self.config
-        # Capture point at touchdown, along the heading.
-        x_star = p_H[0] + v_H[0] * t_rem + v_H[0] / zeta
-        if capture_offset_H is not None:  # the recovery step (ours), bounded below like any landing
-            capture_offset_H = [dead_band(float(d), cfg.recovery_step_deadband) for d in capture_offset_H]
-            x_star += cfg.recovery_step_sagittal_gain * capture_offset_H[0]
         sup = x[FOOT[support_foot(support)]]
         sup_H = R.T @ (sup[:2] + rot(sup[3]) @ self.soles.center)
+        if x.standing_step > 0.5 and capture_offset_H is not None:
+            # The standing step (ours): the measured capture point xi, predicted to touchdown
+            # with the ZMP at the support sole's nearest point along the heading (the LIP's
+            # xi(t) = zmp + (xi - zmp) e^(zeta t)).
+            xi = p_H[0] + v_H[0] / zeta + float(capture_offset_H[0])
+            zmp = min(max(xi, sup_H[0] - self.soles.half_length), sup_H[0] + self.soles.half_length)
+            x_star = zmp + (xi - zmp) * math.exp(zeta * t_rem)
+        else:
+            # Capture point at touchdown, along the heading.
+            x_star = p_H[0] + v_H[0] * t_rem + v_H[0] / zeta
+        if capture_offset_H is not None:  # the recovery step (ours), bounded below like any landing
+            capture_offset_H = [dead_band(float(d), cfg.recovery_step_deadband) for d in capture_offset_H]
+            if x.standing_step < 0.5:
+                x_star += cfg.recovery_step_sagittal_gain * capture_offset_H[0]
         x_star = float(min(max(x_star, sup_H[0] - cfg.max_step_length), sup_H[0] + cfg.max_step_length))
         # Lateral: the swing foot lands on its side of the centre, where the centre will be, and
         # at least min_foot_separation from the support foot (side -support).
@@ -362,11 +379,14 @@ class Stepping:
             j = swing_foot(support)
             landed = self._detected_touchdown(x, plan, contact, j)
             if landed is None:
-                # Monotone, rate-limited phase: the estimate when single support goes on; once
-                # the ZMP has left it, run out at the fastest rate so the foot still lands smoothly.
-                rate = self.period / cfg.min_swing_time
-                estimate = info.phase if info is not None else 1.0
-                x.phase = min(max(estimate, x.phase), x.phase + rate, 1.0)
+                if x.standing_step > 0.5:  # the standing step: on its own clock
+                    x.phase = min(x.phase + self.period / cfg.standing_step_time, 1.0)
+                else:
+                    # Monotone, rate-limited phase: the estimate when single support goes on; once
+                    # the ZMP has left it, run out at the fastest rate so the foot lands smoothly.
+                    rate = self.period / cfg.min_swing_time
+                    estimate = info.phase if info is not None else 1.0
+                    x.phase = min(max(estimate, x.phase), x.phase + rate, 1.0)
                 target = x[TARGET]
                 if x.swing_depth == 0.0:
                     # Landing target: towards the capture-point estimate at a bounded speed (held
@@ -381,23 +401,46 @@ class Stepping:
         elif walking and since >= cfg.min_double_support_time:
             for side in (+1, -1):
                 info = plan.phase_info[side]
-                i_sup, j = support_foot(side), swing_foot(side)
-                sup_contact = contact[4 * i_sup : 4 * i_sup + 4].any()
+                sup_contact = contact[4 * support_foot(side) : 4 * support_foot(side) + 4].any()
                 if info is not None and info.phase < 0.5 and sup_contact:
-                    x.swing, x.support, x.phase = 1.0, float(side), 0.0
-                    foot = x[FOOT[j]]
-                    x[SWING0] = [foot[0], foot[1], foot[3]]
-                    # The landing target starts where the foot is and moves to the estimate.
-                    x[TARGET] = [foot[0], foot[1], foot[3]]
-                    _switch_ramp(x, j, plan.weights[j], t)
-                    x.t_switch = t
+                    _lift_off(x, side, plan, t)
                     break
+        elif since >= cfg.min_double_support_time and (side := self._standing_step_side(t, x, plan, contact)):
+            x.standing_step = 1.0
+            _lift_off(x, side, plan, t)
         if cfg.reanchor_time > 0:
             reanchoring.apply(x, min(1.0, self.period / cfg.reanchor_time))
         if x.walking < 0.5 and x.stopping < 0.5 and x.swing < 0.5:
             # Standing: regulate to the middle of the soles.
             x[C] = feet_centre(self.soles, x)
+        elif x.standing_step > 0.5:
+            # A standing step: to the middle of the soles as they will be (the support sole and
+            # the swing foot's landing target), so the COM follows the step.
+            landed = SteppingState(x[:].copy())
+            landed[FOOT[swing_foot(int(x.support))]] = [x.target_x, x.target_y, 0.0, x.target_yaw]
+            x[C] = feet_centre(self.soles, landed)
         return x[:]
+
+    def _standing_step_side(self, t: float, x: SteppingState, plan: ControllerPlan, contact: np.ndarray) -> int:
+        """The support side (+1 left, -1 right) of a standing recovery step to start now, else 0:
+        standing (no walking command, not stopping), the capture-point offset along the heading
+        beyond ``standing_step_threshold``; the foot on the side the offset does not lean to
+        swings (the right on a tie), if the other sole touches; with the feet apart along the
+        heading (more than ``STAGGER``), the one farther from the capture point swings."""
+        cfg = self.config
+        offset = plan.capture_offset
+        if (cfg.standing_step_threshold <= 0 or offset is None or plan.walking or x.walking > 0.5
+                or x.stopping > 0.5 or abs(float(offset[0])) <= cfg.standing_step_threshold
+                or (x.t_touchdown > -1.0 and t - x.t_touchdown < cfg.standing_step_rest)):
+            return 0
+        ahead = [(plan.R.T @ (x[FOOT[i]][:2] + rot(x[FOOT[i]][3]) @ self.soles.center))[0] for i in range(2)]
+        if abs(ahead[0] - ahead[1]) > STAGGER:
+            # The foot behind along the offset swings: left (0) behind -> the right supports (-1).
+            behind = 0 if (ahead[0] - ahead[1]) * float(offset[0]) < 0 else 1
+            side = -1 if behind == 0 else 1
+        else:
+            side = 1 if float(offset[1]) >= 0.0 else -1
+        return side if contact[4 * support_foot(side) : 4 * support_foot(side) + 4].any() else 0
 
     def _found_height(self, contact: np.ndarray, corners: np.ndarray, foot: int) -> float | None:
         """The sole frame's height from the foot's corners in contact (their mean z less their
@@ -449,6 +492,7 @@ class Stepping:
         j = swing_foot(support)
         x.touchdown_dz = pose[2] - self.landing_z(x)
         x.swing_depth = 0.0
+        x.standing_step = 0.0
         x[FOOT[j]] = pose
         x.swing, x.support, x.steps = 0.0, 0.0, x.steps + 1
         x.phase = 1.0
@@ -466,6 +510,18 @@ class Stepping:
         if stop_now:
             x.stopping = 0.0
             x.walking = 0.0
+
+
+def _lift_off(x: SteppingState, side: int, plan: ControllerPlan, t: float) -> None:
+    """Start the swing of the foot opposite support side ``side`` at time t."""
+    j = swing_foot(side)
+    x.swing, x.support, x.phase = 1.0, float(side), 0.0
+    foot = x[FOOT[j]]
+    x[SWING0] = [foot[0], foot[1], foot[3]]
+    # The landing target starts where the foot is and moves to the estimate.
+    x[TARGET] = [foot[0], foot[1], foot[3]]
+    _switch_ramp(x, j, plan.weights[j], t)
+    x.t_switch = t
 
 
 def _switch_ramp(x: SteppingState, foot: int, current_weight: float, t: float) -> None:

@@ -65,6 +65,9 @@ scenario_defaults:
 - walking.controller.min_double_support_time=0.035
 - walking.controller.reanchor_time=0.87
 - walking.controller.recovery_step_deadband=0.03
+- walking.controller.standing_step_threshold=0.12
+- walking.controller.standing_step_time=0.43
+- walking.controller.standing_step_rest=1.73
 - walking.balance.time_constant=0.87
 - walking.mitigation.epsilon=0.006
 - walking.mitigation.recompute_body_speed=0.69
