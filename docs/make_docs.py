@@ -45,6 +45,7 @@ table; the page's per-cell tables in docs/data are rewritten from it too):
   rewrites data/feet_stress.md (its sweep run with ``--keep-runs`` for the touchdown logs).
 - ``balance_pushes`` (docs/balance.md): the pushes at refz 0.30 with S of the corners or the
   soles, with and without the balance feedback; ``pushes_standing`` (docs/balance.md): standing pushes;
+  ``pushes_standing_step`` (docs/balance.md): standing pushes with the standing step off / on;
 - ``pushes``, ``pushes_limit`` (docs/sweeps.md): the largest recovered push per phase, method and
   direction (``pushes_corners``, ``pushes_limit_corners``: the runs before S of the soles, 2-12 N);
   ``directions``, ``directions_turn``, ``crouched`` (docs/sweeps.md) and their earlier
@@ -738,6 +739,33 @@ def pushes_standing_table(table: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
+def pushes_standing_step_table(table: pd.DataFrame) -> str:
+    """The standing step off / on: per refz, the largest impulse [N s] below which every impulse
+    of the grid was recovered, per direction; how many were recovered; and the recovered pushes
+    that took a step (direction: impulses)."""
+    refz, impulse = "walking.schedule[0].refz", "disturbances[0].impulse"
+    from drake_limit_walk.walking.config import WalkingControllerConfig  # (Drake-free)
+    threshold = "walking.controller.standing_step_threshold"
+    default = WalkingControllerConfig().standing_step_threshold
+    directions = sorted(table[PUSH_DIRECTION].unique())
+    names = {0: "forward", 90: "left", 180: "backward", 270: "right"}
+    head = (["refz [m]", "standing step (threshold [m])"] + [f"{d:g}° ({names.get(int(d), '')})" for d in directions]
+            + ["recovered", "recovered with a step [N s]"])
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for z in sorted(table[refz].unique(), reverse=True):
+        for th in sorted(table[threshold].unique()):
+            runs = table[(table[refz] == z) & (table[threshold] == th)]
+            cells = [_largest_recovered(runs[runs[PUSH_DIRECTION] == d], impulse) for d in directions]
+            ok = runs[(runs["status"] == "ok") & (runs["push_recovered"] == 1)]
+            stepped = ok[ok["push_recovery_steps"] >= 1]
+            by_direction = {d: sorted(stepped[stepped[PUSH_DIRECTION] == d][impulse]) for d in directions}
+            steps = "; ".join(f"{d:g}°: " + ", ".join(f"{j:g}" for j in js)
+                              for d, js in by_direction.items() if js) or "none"
+            setting = "off" if th == 0 else f"on ({th:g})" + (" (default)" if th == default else "")
+            lines.append(f"| {z:.2f} | {setting} | " + " | ".join(cells) + f" | {len(ok)} of {len(runs)} | {steps} |")
+    return "\n".join(lines)
+
+
 def balance_pushes_table(table: pd.DataFrame) -> str:
     """`pushes_table` with the setting as the method: S of the corners in contact (the paper's
     reading) or of the whole soles that touch (ours, the default), and the laws reading the IK's
@@ -811,6 +839,7 @@ TABLES = {
     "pushes_limit_corners": ("sweeps.md", pushes_table),
     "balance_pushes": ("balance.md", balance_pushes_table),
     "pushes_standing": ("balance.md", pushes_standing_table),
+    "pushes_standing_step": ("balance.md", pushes_standing_step_table),
     "pushes_recovery": ("balance.md", pushes_recovery_table),
     "recovery_grids": ("balance.md", recovery_grids_table),
     "directions": ("sweeps.md", direction_grid(VY, "sideward_tracking_ratio", "vy")),

@@ -1,5 +1,6 @@
-"""The recovery step in physics (ours, ``walking.controller.recovery_step_*_gain``): a lateral
-push at the kinematic limit that the default walk does not survive (docs/balance.md)."""
+"""The recovery steps in physics (ours): walking (``walking.controller.recovery_step_*_gain``), a
+lateral push at the kinematic limit that the walk without it does not survive; standing
+(``standing_step_*``), a forward push beyond what the ankles hold (docs/balance.md)."""
 
 import numpy as np
 import pytest
@@ -42,3 +43,35 @@ def test_a_lateral_push_at_the_limit_is_recovered_with_the_recovery_step():
         assert logs["t"][k1] - 4.2 < 0.6  # the swing under way at the push lands within one step
         left_y = logs["foot_targets"][k0:k1 + 1, 1]
         assert (np.abs(left_y - left_y[0]).max() > 0.002) == moved
+
+
+# stand_limit (refz 0.30, beyond reach), pushed forward on the torso by 1.75 N s over 0.1 s at
+# 2.0 s: above the ankles' bound for both soles (1.59 N s, `experiments.push_limits`).
+STAND_PUSH = ["duration=5.0", "stop_on_fall=true", "record.replay=false",
+              "disturbances=[{start: 2.0, duration: 0.1, impulse: 1.75, direction_deg: 0.0, frame: heading}]"]
+
+
+@pytest.mark.slow
+def test_a_standing_push_beyond_the_ankles_is_recovered_with_one_step():
+    """Without the standing step (threshold 0) the robot takes no step and does not settle
+    within the run (measured: no fall, the torso still tipping 1 s before the end). With it (the
+    default, 4 cm) the right foot lifts within 0.1 s of the push (measured: first logged swinging
+    at 2.1 s), lands ahead
+    (measured: 3.6 cm in front of the left), and the robot settles standing on the feet where they
+    are (measured 1.05 s after the push, 1 step), no further step. 2 cm: over half the measured
+    step, more than the feet's 0 before it."""
+    off = run_scenario(load_scenario("stand_limit", [*STAND_PUSH, "walking.controller.standing_step_threshold=0"]),
+                       progress=False)
+    assert not off.metrics["push_recovered"]
+    assert off.logs["stepping_state"][-1, SteppingOutput.steps] == 0
+    step = run_scenario(load_scenario("stand_limit", STAND_PUSH), progress=False)
+    assert step.metrics["push_recovered"] and not step.metrics["fell"]
+    assert step.metrics["push_recovery_steps"] == 1
+    logs = step.logs
+    swing = logs["stepping_state"][:, SteppingOutput.swing]
+    lift = logs["t"][np.flatnonzero(swing > 0.5)[0]]
+    assert 2.0 < lift <= 2.1 + 1e-9  # within 0.1 s of the push's start
+    feet = logs["foot_targets"][-1]
+    assert feet[6] - feet[0] > 0.02  # the right sole frame ahead of the left
+    assert logs["stepping_state"][-1, SteppingOutput.steps] == 1
+    assert logs["stepping_state"][-1, SteppingOutput.walking] == 0

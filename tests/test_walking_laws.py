@@ -241,3 +241,91 @@ def test_the_horizontal_lead_puts_the_foot_over_its_target_before_it_lands():
         stepping = Stepping(WalkingControllerConfig(swing_horizontal_lead=lead), PERIOD, SOLES)
         feet = stepping.targets(1.0, _swinging_right(stepping, 0.8)[:]).feet
         assert feet[6] == pytest.approx(0.05 - short, abs=1e-12) and feet[8] > 0.003
+
+
+def _standing(stepping, t, x, offset):
+    """A standing plan (no velocity command) with the capture-point offset ``offset`` (heading
+    frame [m]), as the controller's recovery inputs give it."""
+    cfg = stepping.config
+    p = np.array([x.c_x, x.c_y, 0.29])
+    d = design(cfg, MASS, G, x[:], np.array([0.0, 0.0, 0.0, 0.3]), p, np.zeros(3), corners(), np.ones(8, bool))
+    return stepping.plan_from(t, x[:], d, stepping.targets(t, x[:]), np.asarray(offset, float))
+
+
+def test_a_standing_step_starts_beyond_the_threshold_with_the_unloaded_foot():
+    """Standing (ours, ``standing_step_threshold`` 4 cm): a sagittal capture-point offset beyond
+    the threshold lifts a foot at once (no oscillator); the one on the side the offset does not
+    lean to (lateral offset >= 0: the right); a lateral offset alone, or one within the
+    threshold, or the threshold 0 (the paper preset), lifts none."""
+    cfg = WalkingControllerConfig()
+    stepping = Stepping(cfg, PERIOD, SOLES)
+    x = initial_state(FEET, SOLES)
+    contact = np.ones(8, bool)
+    for offset, support in (([0.041, 0.0], +1), ([-0.041, 0.001], +1), ([0.05, -0.001], -1),
+                            ([0.039, 0.0], 0), ([0.0, 0.08], 0)):
+        after = SteppingState(stepping.next_state(1.0, x[:], _standing(stepping, 1.0, x, offset), contact))
+        assert (after.support, after.swing, after.standing_step) == ((support, 1.0, 1.0) if support else (0, 0, 0))
+    off = Stepping(WalkingControllerConfig(standing_step_threshold=0.0), PERIOD, SOLES)
+    assert SteppingState(off.next_state(1.0, x[:], _standing(off, 1.0, x, [0.2, 0.0]), contact)).swing == 0.0
+    walking = x[:].copy()
+    SteppingState(walking).walking = 1.0  # walking: the oscillator lifts the feet, not this
+    plan = _plan(stepping, 1.0, SteppingState(walking), {+1: None, -1: None})
+    plan.capture_offset = np.array([0.2, 0.0])
+    assert SteppingState(stepping.next_state(1.0, walking, plan, contact)).swing == 0.0
+
+
+def test_a_standing_step_with_the_feet_apart_swings_the_foot_farther_from_the_capture_point():
+    """Feet more than 1 cm apart along the heading (after a first step): a forward offset swings
+    the foot behind, a backward one the foot ahead; and no step within ``standing_step_rest`` (1 s)
+    of the last touchdown."""
+    stepping = Stepping(WalkingControllerConfig(), PERIOD, SOLES)
+    x = initial_state(FEET, SOLES)
+    x.left_x = 0.06  # the left foot 6 cm ahead
+    contact = np.ones(8, bool)
+    forward = SteppingState(stepping.next_state(3.0, x[:], _standing(stepping, 3.0, x, [0.05, 0.01]), contact))
+    backward = SteppingState(stepping.next_state(3.0, x[:], _standing(stepping, 3.0, x, [-0.05, 0.01]), contact))
+    assert (forward.support, backward.support) == (+1.0, -1.0)  # +1: the left supports, the right swings
+    x.t_touchdown = 2.5
+    assert SteppingState(stepping.next_state(3.0, x[:], _standing(stepping, 3.0, x, [0.05, 0.0]), contact)).swing == 0
+    assert SteppingState(stepping.next_state(3.51, x[:], _standing(stepping, 3.51, x, [0.05, 0.0]),
+                                             contact)).swing == 1
+
+
+def test_a_standing_step_runs_on_its_clock_and_lands_at_the_predicted_capture_point():
+    """The phase advances by period / standing_step_time a tick (0.25 s: 50 ticks), whatever
+    the oscillator says; the landing target along the heading is the capture point xi (the
+    laws' COM's plus the offset) predicted to touchdown with the ZMP at the support sole's front
+    edge, zmp + (xi - zmp) e^(zeta t_rem); a far one stops at max_step_length; c follows the
+    middle of the support sole and the landing target."""
+    cfg = WalkingControllerConfig()
+    stepping = Stepping(cfg, PERIOD, SOLES)
+    x = SteppingState(stepping.next_state(1.0, initial_state(FEET, SOLES)[:],
+                                          _standing(stepping, 1.0, initial_state(FEET, SOLES), [0.05, 0.0]),
+                                          np.ones(8, bool)))
+    assert x.phase == 0.0 and x.support == 1.0
+    offset = [0.052, 0.0]  # xi = 0.062: 2 mm beyond the front edge (0.06)
+    plan = _standing(stepping, 1.005, x, offset)
+    plan.phase_info = {+1: StepPhase(0.9, 0.1), -1: None}  # an oscillator estimate, ignored
+    after = SteppingState(stepping.next_state(1.005, x[:], plan, np.ones(8, bool)))
+    assert after.phase == pytest.approx(PERIOD / cfg.standing_step_time, abs=1e-15)
+    zeta = plan.zeta
+    xi = plan.p_H[0] + plan.v_H[0] / zeta + offset[0]
+    front = SOLES.center[0] + SOLES.half_length  # the left sole's front edge (its frame at x = 0)
+    expected = front + (xi - front) * math.exp(zeta * (1 - x.phase) * cfg.standing_step_time)
+    assert 0.065 < expected < SOLES.center[0] + cfg.max_step_length  # within the reach
+    assert plan.landing_estimate[0] + SOLES.center[0] == pytest.approx(expected, abs=1e-12)
+    near = _standing(stepping, 1.005, x, [0.0, 0.0])  # xi inside the sole: the capture point itself
+    assert near.landing_estimate[0] + SOLES.center[0] == pytest.approx(near.p_H[0] + near.v_H[0] / zeta, abs=1e-12)
+    far = _standing(stepping, 1.005, x, [0.3, 0.0])
+    assert far.landing_estimate[0] + SOLES.center[0] == pytest.approx(SOLES.center[0] + cfg.max_step_length,
+                                                                      abs=1e-12)
+    centre = 0.5 * ((after.left_x + SOLES.center[0]) + (after.target_x + SOLES.center[0]))
+    assert after.c_x == pytest.approx(centre, abs=1e-12)
+
+
+def test_bad_standing_step_settings_are_refused():
+    for key, value, message in (("standing_step_threshold", -0.01, "must be >= 0"),
+                                ("standing_step_time", 0.0, "must be positive"),
+                                ("standing_step_rest", -1.0, "must be >= 0")):
+        with pytest.raises(ValueError, match=f"controller.{key}={value!r} {message}"):
+            WalkingControllerConfig(**{key: value}).validate()
