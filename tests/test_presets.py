@@ -25,6 +25,7 @@ def test_the_paper_preset_is_the_paper_method_alone():
     assert w.controller.touchdown == "clock"  # ours: touchdown detection
     assert w.controller.com_height_reference == "world"  # ours: refz over the stored feet
     assert (w.controller.recovery_step_sagittal_gain, w.controller.recovery_step_lateral_gain) == (0, 0)  # ours
+    assert w.controller.standing_step_threshold == 0 and not w.controller.recovery_step_on()  # ours
     assert w.command_limits.enabled is False  # ours
     assert w.gravity == 9.8  # the paper's g (section 2)
     # Ours, switched off: the walks do without them (docs/paper_setting.md, paper_preset_audit).
@@ -39,7 +40,7 @@ def test_the_paper_preset_is_the_paper_method_alone():
     assert d.ik.com_horizontal_multiplier and d.controller.swing_foot_weight < 1 and d.stabilizer.enabled
     assert d.controller.reanchor_time > 0 and d.controller.max_height_error > 0 and d.command_limits.enabled
     assert d.controller.support_region == "soles" and d.controller.touchdown == "contact"
-    assert d.controller.recovery_step_lateral_gain > 0
+    assert d.controller.recovery_step_lateral_gain > 0 and d.controller.standing_step_threshold > 0
 
 
 def test_a_preset_comes_first_in_a_file_and_in_place_on_the_command_line():
