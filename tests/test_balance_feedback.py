@@ -119,3 +119,31 @@ def test_the_recovery_step_lands_at_the_measured_capture_point_within_the_landin
 def test_a_negative_recovery_gain_is_refused():
     with pytest.raises(ScenarioError, match=r"recovery_step_sagittal_gain=-0.1 must be >= 0"):
         load_scenario("walk_forward", ["walking.controller.recovery_step_sagittal_gain=-0.1"])
+
+
+@pytest.mark.slow
+def test_with_the_balance_feedback_a_push_shows_in_the_designed_zmp_within_one_tick():
+    """walk_forward at refz 0.30, pushed left 10 N x 0.1 s at 4.2 s, against the same run
+    unpushed (the designed ZMP's largest difference, per logged tick of 5 ms). With the balance
+    feedback (the laws read the measured COM's fast deviation; gains 1 / 0.3) the first tick after
+    the push moves it (measured 1.7 mm at 4.205 s, 12.8 mm at 4.25 s); with the defaults the laws
+    read the IK's COM and it moves only as the IK's COM does (measured at most 0.51 mm until
+    4.3 s; the landing sees the push instead, `tests/test_recovery_step.py`). 1 mm: between the
+    two."""
+    from drake_limit_walk.experiments.runner import run_scenario
+
+    base = ["duration=4.3", "record.replay=false", "walking.schedule[0].refz=0.30"]
+    push = ["disturbances=[{start: 4.2, duration: 0.1, magnitude: 10.0, direction_deg: 90.0, frame: heading}]"]
+    feedback = ["walking.balance.enabled=true", "walking.balance.velocity_gain=0.3"]
+    for extra, first_tick in (([], False), (feedback, True)):
+        still = run_scenario(load_scenario("walk_forward", base + extra), progress=False).logs
+        pushed = run_scenario(load_scenario("walk_forward", base + extra + push), progress=False).logs
+        t = still["t"]
+        np.testing.assert_array_equal(t, pushed["t"])
+        moved = np.abs(still["designed_zmp"] - pushed["designed_zmp"]).max(axis=1)
+        assert moved[t <= 4.2].max() == 0.0  # the same run until the push
+        k = int(np.searchsorted(t, 4.205 - 1e-9))  # the first tick after the push's start
+        if first_tick:
+            assert moved[k] > 1e-3
+        else:
+            assert moved[t > 4.2].max() < 1e-3
