@@ -598,18 +598,13 @@ def pushes_readme_table(limit: pd.DataFrame) -> str:
     """The README's pushes, before and after S of the soles and the recovery step: per refz, the
     proposed method's recovered pushes and the largest push recovered in every direction and
     phase (with every smaller one), from ``pushes``/``pushes_limit``, their ``_corners`` runs and
-    ``pushes_recovery`` at the package's recovery step."""
-    recovery, default = load("pushes_recovery"), _recovery_default()
-    recovery = recovery[(recovery["walking.controller.recovery_step_sagittal_gain"] == default[0])
-                        & (recovery["walking.controller.recovery_step_lateral_gain"] == default[1])
-                        & (recovery["walking.controller.recovery_step_deadband"] == default[2])]
-    at = lambda z: recovery[(recovery["walking.schedule[0].refz"] - z).abs() < 1e-9]  # noqa: E731
+    their ``_now`` runs (the recovery step on)."""
     runs = {("0.25", "S of the corners"): load("pushes_corners"),
             ("0.25", "S of the soles"): load("pushes"),
-            ("0.25", "S of the soles + recovery step (now)"): at(0.25),
+            ("0.25", "S of the soles + recovery step (now)"): load("pushes_now"),
             ("0.30", "S of the corners"): load("pushes_limit_corners"),
             ("0.30", "S of the soles"): limit,
-            ("0.30", "S of the soles + recovery step (now)"): at(0.30)}
+            ("0.30", "S of the soles + recovery step (now)"): load("pushes_limit_now")}
     head = ["refz [m]", "setting", "recovered (proposed)", "every direction and phase up to", "conventional"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for (refz, setting), table in runs.items():
@@ -690,29 +685,42 @@ def pushes_recovery_table(recovery: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
-def pushes_against_ankles_table(limit: pd.DataFrame) -> str:
+def _against_ankles(head: list[str], columns: list[pd.DataFrame]) -> str:
     """Per direction: the ankle-only bound (the kept ``ankle_push_limits``: one sole, both soles)
-    beside the largest 0.1 s push [N s] recovered with every smaller one, over the three phases
-    (worst .. best), walking at refz 0.30 and 0.25 (``pushes_limit``, ``pushes``), proposed."""
+    beside, for each table of ``columns`` (one method's 0.1 s pushes), the largest push [N s]
+    recovered with every smaller one, over the three phases (worst .. best)."""
     bound = {}
     for support, direction, _, _, impulse in load("ankle_push_limits")[1:]:
         bound.setdefault(direction, {})["one" if support.startswith("one") else "both"] = impulse
     names = {0: "forward", 90: "left", 180: "backward", 270: "right"}
-    head = ["direction", "ankles alone, one sole [N s]", "both soles [N s]", "walking at refz 0.30 [N s]",
-            "at refz 0.25 [N s]"]
+    head = ["direction", "ankles alone, one sole [N s]", "both soles [N s]"] + head
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-    runs = (limit, load("pushes"))
-    for d in sorted(limit[PUSH_DIRECTION].unique()):
+    for d in sorted(columns[0][PUSH_DIRECTION].unique()):
         spans = []
-        for table in runs:
-            t = table[(table["method"] == "proposed") & (table[PUSH_DIRECTION] == d)]
+        for table in columns:
+            t = table[table[PUSH_DIRECTION] == d]
             per_phase = [_largest_recovered(t[t[PUSH_START] == s], PUSH_MAGNITUDE)
                          for s in sorted(t[PUSH_START].unique())]
             values = [0.0 if c == "–" else float(c) * 0.1 for c in per_phase]  # 0.1 s pushes: N -> N s
-            spans.append(f"{min(values):.1f} .. {max(values):.1f}")
+            spans.append(f"{min(values):.1f} .. {max(values):.1f}" if max(values) else "–")
         name = names[int(d)]
-        lines.append(f"| {name} | {bound[name]['one']} | {bound[name]['both']} | {spans[0]} | {spans[1]} |")
+        lines.append(f"| {name} | {bound[name]['one']} | {bound[name]['both']} | " + " | ".join(spans) + " |")
     return "\n".join(lines)
+
+
+def pushes_against_ankles_table(limit: pd.DataFrame) -> str:
+    """`_against_ankles` walking at refz 0.30 and 0.25 (``pushes_limit``, ``pushes``), proposed."""
+    pushes = load("pushes")
+    return _against_ankles(["walking at refz 0.30 [N s]", "at refz 0.25 [N s]"],
+                           [limit[limit["method"] == "proposed"], pushes[pushes["method"] == "proposed"]])
+
+
+def pushes_now_against_ankles_table(limit_now: pd.DataFrame) -> str:
+    """`_against_ankles` with the recovery step, proposed and conventional, at refz 0.30 and 0.25
+    (``pushes_limit_now``, ``pushes_now``)."""
+    now = load("pushes_now")
+    return _against_ankles(["proposed, refz 0.30 [N s]", "conventional, 0.30", "proposed, 0.25", "conventional, 0.25"],
+                           [t[t["method"] == m] for t in (limit_now, now) for m in ("proposed", "conventional")])
 
 
 def pushes_standing_table(table: pd.DataFrame) -> str:
@@ -837,6 +845,9 @@ TABLES = {
     ("pushes_limit", "balance.md"): ("balance.md", pushes_against_ankles_table),
     "pushes_corners": ("sweeps.md", pushes_table),
     "pushes_limit_corners": ("sweeps.md", pushes_table),
+    "pushes_now": ("sweeps.md", pushes_table),
+    "pushes_limit_now": ("sweeps.md", pushes_table),
+    ("pushes_limit_now", "balance.md"): ("balance.md", pushes_now_against_ankles_table),
     "balance_pushes": ("balance.md", balance_pushes_table),
     "pushes_standing": ("balance.md", pushes_standing_table),
     "pushes_standing_step": ("balance.md", pushes_standing_step_table),
