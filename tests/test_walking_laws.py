@@ -244,19 +244,20 @@ def test_the_horizontal_lead_puts_the_foot_over_its_target_before_it_lands():
 
 
 def _standing(stepping, t, x, offset):
-    """A standing plan (no velocity command) with the capture-point offset ``offset`` (heading
-    frame [m]), as the controller's recovery inputs give it."""
+    """A standing plan (no velocity command, the laws' COM still at c) with the robot's capture
+    point ``offset`` from c (heading frame [m]): its offset from the laws' COM's is the same."""
     cfg = stepping.config
     p = np.array([x.c_x, x.c_y, 0.29])
     d = design(cfg, MASS, G, x[:], np.array([0.0, 0.0, 0.0, 0.3]), p, np.zeros(3), corners(), np.ones(8, bool))
-    return stepping.plan_from(t, x[:], d, stepping.targets(t, x[:]), np.asarray(offset, float))
+    offset = np.asarray(offset, float)
+    return stepping.plan_from(t, x[:], d, stepping.targets(t, x[:]), offset, d.c_H + offset)
 
 
 def test_a_standing_step_starts_beyond_the_threshold_with_the_unloaded_foot():
-    """Standing (ours, ``standing_step_threshold`` 4 cm): a sagittal capture-point offset beyond
-    the threshold lifts a foot at once (no oscillator); the one on the side the offset does not
-    lean to (lateral offset >= 0: the right); a lateral offset alone, or one within the
-    threshold, or the threshold 0 (the paper preset), lifts none."""
+    """Standing (ours, ``standing_step_threshold`` 4 cm): the robot's capture point beyond the
+    threshold from c along the heading lifts a foot at once (no oscillator); the one on the side
+    it does not lean to (lateral offset >= 0: the right); a lateral offset alone, or one within
+    the threshold, or the threshold 0 (the paper preset), lifts none."""
     cfg = WalkingControllerConfig()
     stepping = Stepping(cfg, PERIOD, SOLES)
     x = initial_state(FEET, SOLES)
@@ -270,7 +271,7 @@ def test_a_standing_step_starts_beyond_the_threshold_with_the_unloaded_foot():
     walking = x[:].copy()
     SteppingState(walking).walking = 1.0  # walking: the oscillator lifts the feet, not this
     plan = _plan(stepping, 1.0, SteppingState(walking), {+1: None, -1: None})
-    plan.capture_offset = np.array([0.2, 0.0])
+    plan.capture_offset, plan.capture_point = np.array([0.2, 0.0]), plan.c_H + [0.2, 0.0]
     assert SteppingState(stepping.next_state(1.0, walking, plan, contact)).swing == 0.0
 
 
@@ -293,10 +294,10 @@ def test_a_standing_step_with_the_feet_apart_swings_the_foot_farther_from_the_ca
 
 def test_a_standing_step_runs_on_its_clock_and_lands_at_the_predicted_capture_point():
     """The phase advances by period / standing_step_time a tick (0.25 s: 50 ticks), whatever
-    the oscillator says; the landing target along the heading is the capture point xi (the
-    laws' COM's plus the offset) predicted to touchdown with the ZMP at the support sole's front
-    edge, zmp + (xi - zmp) e^(zeta t_rem); a far one stops at max_step_length; c follows the
-    middle of the support sole and the landing target."""
+    the oscillator says; the landing target along the heading is the robot's capture point xi
+    predicted to touchdown with the ZMP at the support sole's front edge,
+    zmp + (xi - zmp) e^(zeta t_rem); a far one stops at max_step_length; c follows the middle
+    of the support sole and the landing target."""
     cfg = WalkingControllerConfig()
     stepping = Stepping(cfg, PERIOD, SOLES)
     x = SteppingState(stepping.next_state(1.0, initial_state(FEET, SOLES)[:],
@@ -309,13 +310,14 @@ def test_a_standing_step_runs_on_its_clock_and_lands_at_the_predicted_capture_po
     after = SteppingState(stepping.next_state(1.005, x[:], plan, np.ones(8, bool)))
     assert after.phase == pytest.approx(PERIOD / cfg.standing_step_time, abs=1e-15)
     zeta = plan.zeta
-    xi = plan.p_H[0] + plan.v_H[0] / zeta + offset[0]
+    xi = plan.capture_point[0]
+    assert xi == pytest.approx(plan.c_H[0] + offset[0], abs=1e-15)
     front = SOLES.center[0] + SOLES.half_length  # the left sole's front edge (its frame at x = 0)
     expected = front + (xi - front) * math.exp(zeta * (1 - x.phase) * cfg.standing_step_time)
     assert 0.065 < expected < SOLES.center[0] + cfg.max_step_length  # within the reach
     assert plan.landing_estimate[0] + SOLES.center[0] == pytest.approx(expected, abs=1e-12)
     near = _standing(stepping, 1.005, x, [0.0, 0.0])  # xi inside the sole: the capture point itself
-    assert near.landing_estimate[0] + SOLES.center[0] == pytest.approx(near.p_H[0] + near.v_H[0] / zeta, abs=1e-12)
+    assert near.landing_estimate[0] + SOLES.center[0] == pytest.approx(near.capture_point[0], abs=1e-12)
     far = _standing(stepping, 1.005, x, [0.3, 0.0])
     assert far.landing_estimate[0] + SOLES.center[0] == pytest.approx(SOLES.center[0] + cfg.max_step_length,
                                                                       abs=1e-12)

@@ -187,13 +187,14 @@ class WalkingController(LeafSystem):
 
     def _calc_plan(self, context: Context, value: AbstractValue) -> None:
         d = self.design_cache.Eval(context)
-        offset = None
+        offset = capture_point = None
         if self._recovery and self._p_rec.HasValue(context):
-            offset = capture_point_offset(self._p_rec.Eval(context), self._v_rec.Eval(context),
-                                          self._p.Eval(context), self._v.Eval(context), d.zeta, d.R)
+            p_rec, v_rec = np.asarray(self._p_rec.Eval(context)), np.asarray(self._v_rec.Eval(context))
+            offset = capture_point_offset(p_rec, v_rec, self._p.Eval(context), self._v.Eval(context), d.zeta, d.R)
+            capture_point = d.R.T @ (p_rec[:2] + v_rec[:2] / d.zeta)
         value.set_value(self.stepping.plan_from(
             context.get_time(), context.get_discrete_state(self._state).value(),
-            d, self.targets_cache.Eval(context), offset))
+            d, self.targets_cache.Eval(context), offset, capture_point))
 
     def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
         x = context.get_discrete_state(self._state).value().copy()

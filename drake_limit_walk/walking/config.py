@@ -150,14 +150,16 @@ class WalkingControllerConfig:
     # walks or stands is the same to the bit.
     recovery_step_deadband: float = 0.01
     # Standing recovery step [ours; 0: off, the paper preset]: standing (no walking command, no
-    # swing), when the measured capture point's offset along the heading exceeds this [m], the
-    # foot on the side the offset does not lean to lifts at once (its own timing, not the
-    # lateral oscillator's) and lands at the capture point predicted for its touchdown
-    # (`Stepping.landing_target`); the robot then stands on the feet where they landed. Why a
-    # threshold of 4 cm: stand_limit pushed forward for 0.1 s, the offset peaked at 3.4 cm for
-    # 1.5 N s, which the ankles held, and passed 5 cm within 0.1 s for 2 N s, which fell
-    # (docs/balance.md). Lateral offsets take no standing step: the foot that could catch them
-    # is the loaded one.
+    # swing), when the robot's capture point (of the balance block's COM) is more than this from
+    # c, the standing reference, along the heading [m], the foot on the side it does not lean
+    # to lifts at once (its own timing, not the lateral oscillator's) and lands at the capture
+    # point predicted for its touchdown (`Stepping.landing_target`); the robot then stands on
+    # the feet where they landed. Why 4 cm: stand_limit pushed forward for 0.1 s, the offset
+    # peaked at 3.4 cm for 1.5 N s, which the ankles held, and passed 5 cm within 0.1 s for
+    # 2 N s, which fell (docs/balance.md). From c, not from the IK COM's capture point: the IK's
+    # velocity jumps at its reach (jvrc1_stand_limit, conventional: 2.5 mm in one tick) tripped
+    # that one. Lateral offsets take no standing step: the foot that could catch them is the
+    # loaded one.
     standing_step_threshold: float = 0.04
     # The standing step's swing time [s] (ours): its phase runs on this clock.
     standing_step_time: float = 0.25

@@ -89,6 +89,9 @@ class ControllerPlan(InputDesign):
     landing_estimate: np.ndarray | None = None
     # The recovery step's capture-point offset, heading frame [m] (`landing_target`); None: none.
     capture_offset: np.ndarray | None = None
+    # The robot's capture point (the balance block's COM), heading frame [m]: the standing
+    # step's trigger and landing; None: none.
+    capture_point: np.ndarray | None = None
     phase: float = 0.0  # the swing phase in use
     feet: np.ndarray = dc.field(default_factory=lambda: np.zeros(12))  # foot pose targets
     torso: np.ndarray = dc.field(default_factory=lambda: np.zeros(3))  # torso rpy target
@@ -211,10 +214,12 @@ class Stepping:
         return PlanTargets(poses.reshape(-1), np.array([0.0, 0.0, x.heading]), weights)
 
     def plan_from(self, t: float, x, d: InputDesign, targets: PlanTargets,
-                  capture_offset_H: np.ndarray | None = None) -> ControllerPlan:
+                  capture_offset_H: np.ndarray | None = None,
+                  capture_point_H: np.ndarray | None = None) -> ControllerPlan:
         """The plan from the input design ``d`` and the targets at time t: adds the stepping
         estimates (the phase of single support, the landing target) the state update needs.
-        ``capture_offset_H``: the recovery step's offset (`landing_target`)."""
+        ``capture_offset_H``: the recovery step's offset, ``capture_point_H`` the robot's capture
+        point, heading frame (`landing_target`)."""
         cfg = self.config
         x = SteppingState(x)
         R, c_H, v_H, zeta, walking = d.R, d.c_H, d.v_H, d.zeta, d.walking
@@ -244,12 +249,12 @@ class Stepping:
                 t_rem = info.remaining / omega if info is not None else 0.0
             landing_estimate = self.landing_target(
                 x, support, d.p_H, v_H, c_H, zeta, t_rem, v_yd, yaw_rate if walking else 0.0, R, t,
-                capture_offset_H)
+                capture_offset_H, capture_point_H)
         # Every field given (no default factories run): the design's, then the stepping's.
         return ControllerPlan(
             **vars(d), phase_info=phase_info, omega=omega, landing_estimate=landing_estimate,
-            capture_offset=capture_offset_H, phase=x.phase, feet=targets.feet, torso=targets.torso,
-            weights=targets.weights)
+            capture_offset=capture_offset_H, capture_point=capture_point_H, phase=x.phase, feet=targets.feet,
+            torso=targets.torso, weights=targets.weights)
 
     def stance_width(self, vy: float, zeta: float) -> float:
         """Lateral distance between the sole centres the stepping aims at, for a sideward speed
@@ -300,18 +305,20 @@ class Stepping:
 
     def landing_target(self, x: SteppingState, support: int, p_H, v_H, c_H, zeta: float, t_rem: float,
                        vy: float, yaw_rate: float, R: np.ndarray, t: float,
-                       capture_offset_H: np.ndarray | None = None) -> np.ndarray:
+                       capture_offset_H: np.ndarray | None = None,
+                       capture_point_H: np.ndarray | None = None) -> np.ndarray:
         """Where the swing foot's sole frame lands: (x, y, yaw), world. Heading-frame COM state
         p_H, v_H and centre c_H; t_rem the predicted time to touchdown [s]; capture_offset_H the
-        measured capture point's offset for the recovery step (heading frame [m]; None: none)."""
+        measured capture point's offset for the recovery step, capture_point_H the robot's capture
+        point for the standing step (heading frame [m]; None: none)."""
         cfg = self.config
         sup = x[FOOT[support_foot(support)]]
         sup_H = R.T @ (sup[:2] + rot(sup[3]) @ self.soles.center)
-        if x.standing_step > 0.5 and capture_offset_H is not None:
-            # The standing step (ours): the measured capture point xi, predicted to touchdown
+        if x.standing_step > 0.5 and capture_point_H is not None:
+            # The standing step (ours): the robot's capture point xi, predicted to touchdown
             # with the ZMP at the support sole's nearest point along the heading (the LIP's
             # xi(t) = zmp + (xi - zmp) e^(zeta t)).
-            xi = p_H[0] + v_H[0] / zeta + float(capture_offset_H[0])
+            xi = float(capture_point_H[0])
             zmp = min(max(xi, sup_H[0] - self.soles.half_length), sup_H[0] + self.soles.half_length)
             x_star = zmp + (xi - zmp) * math.exp(zeta * t_rem)
         else:
@@ -423,15 +430,17 @@ class Stepping:
 
     def _standing_step_side(self, t: float, x: SteppingState, plan: ControllerPlan, contact: np.ndarray) -> int:
         """The support side (+1 left, -1 right) of a standing recovery step to start now, else 0:
-        standing (no walking command, not stopping), the capture-point offset along the heading
-        beyond ``standing_step_threshold``; the foot on the side the offset does not lean to
-        swings (the right on a tie), if the other sole touches; with the feet apart along the
-        heading (more than ``STAGGER``), the one farther from the capture point swings."""
+        standing (no walking command, not stopping, ``standing_step_rest`` after the last
+        touchdown), the robot's capture point more than ``standing_step_threshold`` from c along
+        the heading; the foot on the side the capture point does not lean to swings (the right on
+        a tie), if the other sole touches; with the feet apart along the heading (more than
+        ``STAGGER``), the one farther from the capture point."""
         cfg = self.config
-        offset = plan.capture_offset
-        if (cfg.standing_step_threshold <= 0 or offset is None or plan.walking or x.walking > 0.5
-                or x.stopping > 0.5 or abs(float(offset[0])) <= cfg.standing_step_threshold
-                or (x.t_touchdown > -1.0 and t - x.t_touchdown < cfg.standing_step_rest)):
+        if (cfg.standing_step_threshold <= 0 or plan.capture_point is None or plan.walking or x.walking > 0.5
+                or x.stopping > 0.5 or (x.t_touchdown > -1.0 and t - x.t_touchdown < cfg.standing_step_rest)):
+            return 0
+        offset = np.asarray(plan.capture_point, float) - plan.c_H
+        if abs(float(offset[0])) <= cfg.standing_step_threshold:
             return 0
         ahead = [(plan.R.T @ (x[FOOT[i]][:2] + rot(x[FOOT[i]][3]) @ self.soles.center))[0] for i in range(2)]
         if abs(ahead[0] - ahead[1]) > STAGGER:
