@@ -793,24 +793,34 @@ def claims_table(claims: dict) -> str:
 
 
 def claims_summary(claims: dict) -> str:
-    """The README's table: one row a claim, one column a setting (holds, and its number)."""
+    """The README's table: one row a claim, one column a setting (holds, and its number), and
+    JVRC-1's analog runs in physics (``claims_jvrc1``: lengths scaled by its reach)."""
     rows: dict[str, dict] = {}
     for r in claims["claims"]:
         rows.setdefault(r["paper"], {})[r["setting"]] = r
-    lines = ["| the paper's claim | physics, proposed | paper setting (kinematic robot) |", "|---|---|---|"]
+    jvrc1 = load("claims_jvrc1")
+    other = {r["claim"]: r for r in jvrc1["claims"] if r["setting"] == "physics"}
+    scale = jvrc1["settings"]["physics"]["length_scale"]
+    revision = json.loads(_meta("claims_jvrc1").read_text(encoding="utf-8"))["revision"]
+    lines = ["| the paper's claim | physics, proposed | paper setting (kinematic robot) | "
+             f"JVRC-1, physics, proposed (lengths x {scale:.2f}; at {revision}) |", "|---|---|---|---|"]
+
+    def cell(r):
+        if r is None:
+            return "–"
+        verdict = "n/a" if r["holds"] is None else ("holds" if r["holds"] else "**does not hold**")
+        return f"{verdict}: {r['measured']}"
+
     for text, by in rows.items():
-        def cell(r):
-            if r is None:
-                return "–"
-            verdict = "n/a" if r["holds"] is None else ("holds" if r["holds"] else "**does not hold**")
-            return f"{verdict}: {r['measured']}"
-        lines.append(f"| {text} | {cell(by.get('physics'))} | {cell(by.get('paper'))} |")
+        key = next(iter(by.values()))["claim"]
+        lines.append(f"| {text} | {cell(by.get('physics'))} | {cell(by.get('paper'))} | {cell(other.get(key))} |")
     return "\n".join(lines)
 
 
 # name -> (page, renderer); ``claims`` comes from ``drake-limit-walk figures`` (its claims.json)
 TABLES = {
     "claims": ("claims.md", claims_table),
+    "claims_jvrc1": ("robots.md", claims_table),
     "claims_summary": ("../README.md", claims_summary),
     "compare": ("results.md", compare_table),
     "envelope": ("results.md", envelope_table),
@@ -933,8 +943,10 @@ def keep_table(name: str, page: str, lines: list[str], revision: str, date: str,
 def _data_file(name: str) -> Path:
     if (KEPT / f"{name}.csv").is_file():
         return KEPT / f"{name}.csv"
-    if name.startswith("claims"):
+    if name in ("claims", "claims_summary"):
         return DATA / "claims.json"
+    if name.startswith("claims_"):  # another robot's claims (``figures --robot``)
+        return DATA / f"{name}.json"
     if name == "compare":
         return DATA / "compare.json"
     return DATA / f"{name}.csv"

@@ -4,7 +4,7 @@
     drake-limit-walk run NAME_OR_YAML [--out DIR] [--duration S] [--set KEY=VALUE ...]
                          [--no-replay] [--meshcat] [--meshcat-host HOST]
     drake-limit-walk compare [SCENARIO ...] [--out DIR] [--duration S] [--set KEY=VALUE ...]
-    drake-limit-walk figures [--out DIR] [--short] [--setting both|physics|paper]
+    drake-limit-walk figures [--out DIR] [--short] [--setting both|physics|paper] [--robot mighty|jvrc1]
     drake-limit-walk sweep SPEC [--out DIR] [--jobs N | --scheduler ADDRESS [--connect-timeout S]] [--quick]
                            [--timeout S] [--keep-runs] [--retry-failed] [--plot] [--no-progress]
     drake-limit-walk ablate [--out DIR] [the sweep's engine and run options]
@@ -77,6 +77,8 @@ def make_parser() -> argparse.ArgumentParser:
     fig.add_argument("--short", action="store_true", help="shorter runs (for tests)")
     fig.add_argument("--setting", choices=("both", "physics", "paper"), default="both",
                      help="physics (proposed), the paper setting (kinematic robot), or both (default)")
+    fig.add_argument("--robot", choices=("mighty", "jvrc1"), default="mighty",
+                     help="the paper's robot (default), or the same claims on JVRC-1's analog runs")
     sw = sub.add_parser("sweep", help="run a parameter sweep (built-in: envelope, directions, pushes, ...)")
     sw.add_argument("spec", help="a built-in sweep name or a sweep YAML file")
     sw.add_argument("--out", default=None, help="results folder (default: results/sweeps/NAME); reused to resume")
@@ -212,16 +214,19 @@ def _figures(args) -> int:
         return code
     from drake_limit_walk.experiments.figures import SETTINGS, claims_markdown, make_figures
     from drake_limit_walk.ik.posture import FindComHeightLimits
-    from drake_limit_walk.robot.plant import MakeRobotPlant
+    from drake_limit_walk.robot.plant import MakeRobotPlant, RobotConfig
 
     settings = SETTINGS if args.setting == "both" else (args.setting,)
     try:
-        (z_min, _), _ = FindComHeightLimits(MakeRobotPlant())  # mighty: the figures are the paper's
-        result = make_figures(out, short=args.short, z_min_standing=z_min, settings=settings)
+        (z_min, _), (z_max, _) = FindComHeightLimits(MakeRobotPlant(RobotConfig(name=args.robot)))
+        # The claims' lengths scale with the robot's COM-height reach (ours; mighty: 1).
+        scale = 1.0 if args.robot == "mighty" else z_max / FindComHeightLimits(MakeRobotPlant())[1][0]
+        result = make_figures(out, short=args.short, z_min_standing=z_min, settings=settings,
+                              robot=args.robot, length_scale=scale)
     except Exception as e:
         sys.stderr.write(f"{PROG}: figures failed: {type(e).__name__}: {e}\n")
         return 1
-    print(claims_markdown(result["claims"], args.short))
+    print(claims_markdown(result["claims"], args.short, args.robot, scale))
     print(f"figures in {out}/{{{','.join(settings)}}}")
     return 0
 

@@ -47,25 +47,49 @@ RUNS = {
 }
 
 
+# The same claims on another robot (ours): each run of `RUNS` as that robot's analog, a built-in
+# of its own with the mighty scenario's differences as overrides. The commands are mighty's
+# scaled as JVRC-1's sizes are (docs/robots.md: speeds x 1.73, yaw rates / 1.73), refz above its
+# reach (0.95 m against 0.883 m, as 0.30 against 0.292) or below its lowest COM (0.40 m).
+ROBOT_RUNS = {
+    "mighty": {name: (name, []) for name in RUNS},
+    "jvrc1": {
+        "stand_limit_naive": ("jvrc1_stand_limit", ["walking.integrator.mode=naive", "walking.mitigation.mode=none",
+                                                    "walking.task_weights.gap_scaling=false"]),
+        "stand_limit": ("jvrc1_stand_limit", []),
+        "walk_forward_attitude": ("jvrc1_walk_limit", ["walking.ik.foot_task=attitude"]),
+        "walk_forward": ("jvrc1_walk_limit", []),
+        "walk_crouched": ("jvrc1_walk_crouched", ["walking.schedule[0].vx=0.17"]),  # (its built-in: 0.1)
+        "walk_backward": ("jvrc1_walk_limit", ["walking.schedule=[{start: 0.0, vx: -0.17, refz: 0.95}]"]),
+        "walk_sideward": ("jvrc1_walk_limit", ["walking.schedule=[{start: 0.0, vy: 0.087, refz: 0.95}, "
+                                               "{start: 5.0, vy: -0.087, refz: 0.95}]"]),
+        "walk_turn": ("jvrc1_walk_limit", ["walking.schedule=[{start: 0.0, vx: 0.087, yaw_rate: 0.115, refz: 0.95}]"]),
+    },
+}
+ROBOTS = tuple(ROBOT_RUNS)
+
 SETTINGS = ("physics", "paper")
 SETTING_TITLES = {"physics": "physics, proposed", "paper": "paper setting, kinematic robot"}
 
 
-def setting_overrides(name: str, setting: str) -> list[str]:
-    """The overrides that put scenario ``name`` in ``setting`` ("physics": none; "paper": the
-    preset, keeping the scenario's own integrator, mitigation and feet task)."""
+def setting_overrides(name: str, setting: str, overrides: list[str] | tuple = ()) -> list[str]:
+    """The overrides that put scenario ``name`` (with ``overrides``) in ``setting`` ("physics":
+    none; "paper": the preset, keeping the scenario's own integrator, mitigation and feet task)."""
     if setting not in SETTINGS:
         raise ValueError(f"setting={setting!r} is not one of {SETTINGS}")
     if setting == "physics":
         return []
-    w = load_scenario(name).walking
+    w = load_scenario(name, list(overrides)).walking
     return ["preset=paper", f"walking.integrator.mode={w.integrator.mode}",
             f"walking.mitigation.mode={w.mitigation.mode}", f"walking.ik.foot_task={w.ik.foot_task}"]
 
 
-def _run(name: str, short: bool, progress: bool, setting: str = "physics") -> RunResult:
+def _run(name: str, short: bool, progress: bool, setting: str = "physics", robot: str = "mighty") -> RunResult:
     full, brief = RUNS[name]
-    scenario = load_scenario(name, setting_overrides(name, setting) + [f"duration={brief if short else full}"])
+    scenario, overrides = ROBOT_RUNS[robot][name]
+    # The preset first (it comes first on a command line), then the run's own differences.
+    scenario = load_scenario(scenario, setting_overrides(scenario, setting, overrides) + overrides
+                             + [f"duration={brief if short else full}"])
     return run_scenario(scenario, progress=progress)
 
 
@@ -78,6 +102,12 @@ STAND_STILL_TRAVEL = 0.005
 # The measured centre of pressure counts as inside the support polygon on at least this fraction
 # of the ticks for "the ZMP inside S" to hold in physics (ours: the designed ZMP's 5 %).
 COP_INSIDE_MIN = 0.95
+
+
+def _scale(c: dict) -> float:
+    """The claims' lengths scale with the robot (ours): its COM-height reach over mighty's (1 for
+    mighty; the claims' numbers in their texts are mighty's)."""
+    return c.get("length_scale", 1.0)
 
 
 def _ratio(c: dict, run: str, axis: str) -> float | None:
@@ -98,14 +128,16 @@ def _walk_text(c: dict, run: str, axis: str) -> str:
 #  holds?(claims), the number shown, a note on what the setting adds to the paper's method)
 CLAIMS = [
     ("fig3_naive_winds_up", "Fig. 3(a, c): without bounding, the desired COM diverges from the actual one", None,
-     lambda c: _last(c["fig3_naive_gap_m"]) > 0.02, lambda c: f"gap {_last(c['fig3_naive_gap_m']):.3f} m at the end",
+     lambda c: _last(c["fig3_naive_gap_m"]) > 0.02 * _scale(c),
+     lambda c: f"gap {_last(c['fig3_naive_gap_m']):.3f} m at the end",
      None),
     ("fig3_bounded_stays", "Fig. 3(b, d): with bounding, the desired COM stays at the actual one (gap <= 2 mm)", None,
-     lambda c: c["fig3_bounded_max_gap_m"] <= 0.002, lambda c: f"max gap {c['fig3_bounded_max_gap_m'] * 1e3:.2f} mm",
+     lambda c: c["fig3_bounded_max_gap_m"] <= 0.002 * _scale(c),
+     lambda c: f"max gap {c['fig3_bounded_max_gap_m'] * 1e3:.2f} mm",
      None),
     ("fig3_bounded_not_still", "Fig. 3(b): with bounding, \"the robot still could not successfully stand still\" "
      f"(COM travels > {STAND_STILL_TRAVEL * 1e3:.0f} mm horizontally after 1 s, or falls)", None,
-     lambda c: c["fig3_bounded_fell"] or c["fig3_bounded_xy_travel_m"] > STAND_STILL_TRAVEL,
+     lambda c: c["fig3_bounded_fell"] or c["fig3_bounded_xy_travel_m"] > STAND_STILL_TRAVEL * _scale(c),
      lambda c: f"COM travel {c['fig3_bounded_xy_travel_m'] * 1e3:.2f} mm after 1 s, fell {c['fig3_bounded_fell']}",
      None),
     ("fig5_attitude_fails", "Figs. 5(a)-8(a): with the feet attitude constrained, the walk fails",
@@ -187,8 +219,12 @@ def claims_rows_markdown(table: list[dict]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def claims_markdown(table: list[dict], short: bool) -> str:
-    return ("# The paper's claims, measured in each setting" + (" (short runs)" if short else "") + "\n\n"
+def claims_markdown(table: list[dict], short: bool, robot: str = "mighty", length_scale: float = 1.0) -> str:
+    on = "" if robot == "mighty" else (
+        f"\n\nOn {robot}: each run is the analog of mighty's (`figures.ROBOT_RUNS`), and the claims' lengths "
+        f"(the gaps, the stand-still travel) are scaled by its reach over mighty's, {length_scale:.2f}; the "
+        "numbers in the claims' texts are mighty's.")
+    return ("# The paper's claims, measured in each setting" + (" (short runs)" if short else "") + on + "\n\n"
             + claims_rows_markdown(table))
 
 
@@ -203,8 +239,15 @@ def _gap(r: RunResult) -> np.ndarray:
     return np.linalg.norm(r.logs["desired_com"] - r.logs["actual_com"], axis=1)
 
 
-def fig_height(naive: RunResult, bounded: RunResult):
+def _refz(r: RunResult) -> float:
+    """The run's last referential height [m] (the figures' titles and ranges)."""
+    return float(r.logs["command"][-1, 3])
+
+
+def fig_height(naive: RunResult, bounded: RunResult, length_scale: float = 1.0):
     fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=False)
+    refz = _refz(bounded)
+    low, high = refz - 0.04 * length_scale, refz + 0.01 * length_scale  # mighty: 0.26 .. 0.31 m
     for ax, r, title in ((axes[0], naive, "(c) without bounding (naive)"),
                          (axes[1], bounded, "(d) with bounding")):
         t = r.logs["t"]
@@ -216,9 +259,9 @@ def fig_height(naive: RunResult, bounded: RunResult):
         ax.set_ylabel("z [m]")
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8)
-    axes[0].set_ylim(0.26, max(0.31, float(naive.logs["desired_com"][:, 2].max()) * 1.05))
-    axes[1].set_ylim(0.26, 0.31)
-    fig.suptitle("Stand at the kinematic limit (refz 0.30 m): Fig. 3(c, d)")
+    axes[0].set_ylim(low, max(high, float(naive.logs["desired_com"][:, 2].max()) * 1.05))
+    axes[1].set_ylim(low, high)
+    fig.suptitle(f"Stand at the kinematic limit (refz {refz:.2f} m): Fig. 3(c, d)")
     fig.tight_layout()
     return fig
 
@@ -281,12 +324,12 @@ def fig_crouched(r: RunResult, z_min_standing: float | None):
     ax.set_ylabel("z [m]")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8, ncol=2)
-    ax.set_title("Crouched walk, refz 0.20 m below reach: Fig. 9")
+    ax.set_title(f"Crouched walk, refz {_refz(r):.2f} m below reach: Fig. 9")
     fig.tight_layout()
     return fig
 
 
-def _claims(runs: dict[str, RunResult], short: bool) -> dict:
+def _claims(runs: dict[str, RunResult], short: bool, length_scale: float = 1.0) -> dict:
     naive, bounded = runs["stand_limit_naive"], runs["stand_limit"]
     att, cor = runs["walk_forward_attitude"], runs["walk_forward"]
     g_naive, t_naive = _gap(naive), naive.logs["t"]
@@ -312,28 +355,31 @@ def _claims(runs: dict[str, RunResult], short: bool) -> dict:
                        "sideward_tracking_ratio", "yaw_tracking_ratio", "cop_inside_fraction",
                        "cop_margin_median_m")},
         "short": short,
+        "length_scale": length_scale,
     }
 
 
-def _figures(runs: dict[str, RunResult], z_min_standing: float | None, setting: str) -> dict:
+def _figures(runs: dict[str, RunResult], z_min_standing: float | None, setting: str, robot: str = "mighty",
+             length_scale: float = 1.0) -> dict:
     naive, bounded = runs["stand_limit_naive"], runs["stand_limit"]
     att, cor = runs["walk_forward_attitude"], runs["walk_forward"]
-    figures = {
-        "fig3cd_height.png": fig_height(naive, bounded),
-        "fig3ab_snapshots.png": fig_snapshots(
-            [("(a) naive", naive), ("(b) bounded", bounded)], 5,
-            "Stand at the kinematic limit: Fig. 3(a, b)"),
-        "fig5ab_snapshots.png": fig_snapshots(
-            [("(a) attitude", att), ("(b) corners", cor)], 6,
-            "Forward walk at refz 0.30 m: Fig. 5(a, b)"),
+    figures = {"fig3cd_height.png": fig_height(naive, bounded, length_scale)}
+    if robot == "mighty":  # (the snapshots' camera is mighty's size, and JVRC-1's OBJs carry no normals)
+        figures["fig3ab_snapshots.png"] = fig_snapshots(
+            [("(a) naive", naive), ("(b) bounded", bounded)], 5, "Stand at the kinematic limit: Fig. 3(a, b)")
+        figures["fig5ab_snapshots.png"] = fig_snapshots(
+            [("(a) attitude", att), ("(b) corners", cor)], 6, f"Forward walk at refz {_refz(cor):.2f} m: Fig. 5(a, b)")
+    figures |= {
         "fig6_x.png": fig_axis(att, cor, 0),
         "fig7_y.png": fig_axis(att, cor, 1),
         "fig8_z.png": fig_axis(att, cor, 2),
         "fig9_crouched.png": fig_crouched(runs["walk_crouched"], z_min_standing),
     }
     for name in ("walk_backward", "walk_sideward", "walk_turn"):
+        scenario, overrides = ROBOT_RUNS[robot][name]
+        what = load_scenario(scenario).description + (f" with {'; '.join(overrides)}" if overrides else "")
         figures[f"{name}.png"] = plot_support_com_zmp_feet(
-            runs[name].logs, title=f"{name}: {load_scenario(name).description}")
+            runs[name].logs, title=f"{name}: {what}" if robot == "mighty" else f"{name} on {robot}: {what}")
     for fig in figures.values():  # say which setting, on every figure
         if fig.get_suptitle():
             fig.suptitle(f"{fig.get_suptitle()} [{SETTING_TITLES[setting]}]", fontsize=10)
@@ -344,10 +390,12 @@ def _figures(runs: dict[str, RunResult], z_min_standing: float | None, setting: 
 
 
 def make_figures(out_dir: str | Path, *, short: bool = False, progress: bool = False,
-                 z_min_standing: float | None = None, settings: tuple[str, ...] = SETTINGS) -> dict:
-    """Runs every scenario of `RUNS` in each setting, draws the figures into ``<setting>/``,
-    writes claims.json (``settings``: the numbers per setting; ``claims``: `claim_table`) and
-    claims.md.
+                 z_min_standing: float | None = None, settings: tuple[str, ...] = SETTINGS,
+                 robot: str = "mighty", length_scale: float = 1.0) -> dict:
+    """Runs every scenario of `RUNS` (on ``robot``: its analogs, `ROBOT_RUNS`) in each setting,
+    draws the figures into ``<setting>/``, writes claims.json (``settings``: the numbers per
+    setting; ``claims``: `claim_table`; ``robot``) and claims.md. ``length_scale``: the robot's
+    size against mighty's, which the claims' length thresholds scale with (`_scale`).
 
     Returns:
         The contents of claims.json.
@@ -355,11 +403,12 @@ def make_figures(out_dir: str | Path, *, short: bool = False, progress: bool = F
     per_setting, figures = {}, {}
     try:
         for setting in settings:
-            runs = {name: _run(name, short, progress, setting) for name in RUNS}
-            per_setting[setting] = _claims(runs, short)
-            figures.update({f"{setting}/{k}": v for k, v in _figures(runs, z_min_standing, setting).items()})
+            runs = {name: _run(name, short, progress, setting, robot) for name in RUNS}
+            per_setting[setting] = _claims(runs, short, length_scale)
+            figures.update({f"{setting}/{k}": v for k, v in
+                            _figures(runs, z_min_standing, setting, robot, length_scale).items()})
         table = claim_table(per_setting)
-        result = {"settings": per_setting, "claims": table, "short": short}
+        result = {"settings": per_setting, "claims": table, "short": short, "robot": robot}
 
         def writer(tmp: Path) -> None:
             for setting in settings:
@@ -367,7 +416,7 @@ def make_figures(out_dir: str | Path, *, short: bool = False, progress: bool = F
             for fname, fig in figures.items():
                 fig.savefig(tmp / fname, dpi=100)
             (tmp / "claims.json").write_text(json_text(result), encoding="utf-8")
-            (tmp / "claims.md").write_text(claims_markdown(table, short), encoding="utf-8")
+            (tmp / "claims.md").write_text(claims_markdown(table, short, robot, length_scale), encoding="utf-8")
 
         write_folder(out_dir, writer)
     finally:

@@ -1,0 +1,39 @@
+"""The paper's claims on another robot (`experiments.figures.ROBOT_RUNS`, ours): JVRC-1's analog
+of each of mighty's runs, and the claims' length thresholds scaled by the robot's size. The runs
+themselves: `drake-limit-walk figures --robot jvrc1` (docs/robots.md)."""
+
+import pytest
+
+from drake_limit_walk.experiments.figures import CLAIMS, ROBOT_RUNS, RUNS
+from drake_limit_walk.experiments.scenario import load_scenario
+
+
+@pytest.mark.parametrize("name", sorted(RUNS))
+def test_each_run_has_a_jvrc1_analog_that_loads(name):
+    """Every run the claims read has an analog on JVRC-1: its own built-in with mighty's
+    differences, on JVRC-1, the commands scaled (speeds x 1.73, yaw rates / 1.73) and refz on the
+    same side of its reach."""
+    scenario, overrides = ROBOT_RUNS["jvrc1"][name]
+    s = load_scenario(scenario, overrides)
+    assert s.robot.name == "jvrc1"
+    mighty = load_scenario(name)
+    assert s.walking.integrator.mode == mighty.walking.integrator.mode
+    assert s.walking.ik.foot_task == mighty.walking.ik.foot_task
+    for a, b in zip(s.walking.schedule, mighty.walking.schedule):
+        assert (a.start, a.vx, a.vy, a.yaw_rate) == pytest.approx(
+            (b.start, 1.73 * b.vx, 1.73 * b.vy, b.yaw_rate / 1.73), abs=5e-3)  # (written to 2 decimals)
+        assert (a.refz > 0.883) == (b.refz > 0.2923)  # above the reach where mighty's is
+    assert ROBOT_RUNS["mighty"][name] == (name, [])
+
+
+def test_the_claims_length_thresholds_scale_with_the_robot():
+    """A bounded stand's largest gap of 3.7 mm fails mighty's 2 mm and holds at 3x its size; the
+    naive gap and the stand-still travel scale the same way."""
+    claims = {key: holds for key, _, _, holds, _, _ in CLAIMS}
+    c = {"fig3_bounded_max_gap_m": 0.0037, "fig3_naive_gap_m": {"t=5s": 0.039}, "fig3_bounded_fell": False,
+         "fig3_bounded_xy_travel_m": 0.010}
+    assert not claims["fig3_bounded_stays"](c)
+    assert claims["fig3_naive_winds_up"](c) and claims["fig3_bounded_not_still"](c)
+    c["length_scale"] = 3.0
+    assert claims["fig3_bounded_stays"](c)
+    assert not claims["fig3_naive_winds_up"](c) and not claims["fig3_bounded_not_still"](c)
