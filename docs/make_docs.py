@@ -801,9 +801,9 @@ def claims_summary(claims: dict) -> str:
     jvrc1 = load("claims_jvrc1")
     other = {r["claim"]: r for r in jvrc1["claims"] if r["setting"] == "physics"}
     scale = jvrc1["settings"]["physics"]["length_scale"]
-    revision = json.loads(_meta("claims_jvrc1").read_text(encoding="utf-8"))["revision"]
     lines = ["| the paper's claim | physics, proposed | paper setting (kinematic robot) | "
-             f"JVRC-1, physics, proposed (lengths x {scale:.2f}; at {revision}) |", "|---|---|---|---|"]
+             f"JVRC-1, physics, proposed (lengths x {scale:.2f}: [docs/robots.md](docs/robots.md)) |",
+             "|---|---|---|---|"]
 
     def cell(r):
         if r is None:
