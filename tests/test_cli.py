@@ -31,6 +31,7 @@ def test_list(capsys):
         (["run", "missing.yaml"], "scenario file 'missing.yaml' does not exist"),
         (["run", "stand", "--out", "/proc/forbidden"], "--out '/proc/forbidden': cannot write"),
         (["frobnicate"], "invalid choice: 'frobnicate'"),
+        (["figures", "--robot", "atlas"], "invalid choice: 'atlas'"),
         (["run", "stand", "--set", "disturbances=[{impulse: -1}]"], "disturbances[0].impulse=-1.0 must be >= 0 [N s]"),
         (["run", "stand", "--set", "disturbances=[{impulse: 1, magnitude: 5}]"], "give impulse=1.0"),
     ],

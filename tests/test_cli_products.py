@@ -124,7 +124,6 @@ def test_run_with_set_and_summary(tmp_path, capsys):
         (["run", "stand", "--set", "servo.kp=abc"], "could not convert string to float: 'abc'"),
         (["run", "stand", "--set", "nonsense"], "expected KEY=VALUE"),
         (["figures", "--out", "/proc/forbidden"], "cannot write"),
-        (["figures", "--robot", "atlas"], "invalid choice: 'atlas'"),
     ],
 )
 def test_bad_product_input_exits_2(argv, message, capsys):
