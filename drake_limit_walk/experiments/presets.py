@@ -49,6 +49,7 @@ PRESETS: dict[str, list[str]] = {
         "walking.controller.reanchor_time=0",
         "walking.controller.support_region=corners",
         "walking.controller.touchdown=clock",
+        "walking.controller.early_touchdown_lead=0",
         "walking.controller.com_height_reference=world",
         "walking.controller.recovery_step_lateral_gain=0",
         "walking.controller.standing_step_threshold=0",

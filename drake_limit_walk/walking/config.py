@@ -106,6 +106,11 @@ class WalkingControllerConfig:
     # phase 1]: the foot's horizontal motion completes at phase 1 - lead, the last part of the
     # descent is vertical, so an early touchdown lands where the step was aimed [-, in [0, 0.5)].
     swing_horizontal_lead: float = 0.0
+    # The horizontal lead of a swing after an early touchdown [ours, 0: none]: when the last
+    # touchdown found the ground more than touchdown_early_margin above its plan, the next swing
+    # ends its horizontal motion this early (as swing_horizontal_lead), so that a plan that
+    # keeps aiming below the ground lands where it aims [-, in [0, 0.5)].
+    early_touchdown_lead: float = 0.1
     # Touchdown detection [ours; the paper preset: "clock"]. "clock": the swing ends when its
     # phase reaches 1 and the foot is stored where it was planned. "contact": an early contact
     # (phase >= touchdown_min_phase, at least touchdown_corners of the swing sole's corners in
@@ -202,8 +207,9 @@ class WalkingControllerConfig:
                              f"{', '.join(COM_HEIGHT_REFERENCES)}")
         if self.touchdown not in TOUCHDOWN_MODES:
             raise ValueError(f"controller.touchdown={self.touchdown!r} must be one of {', '.join(TOUCHDOWN_MODES)}")
-        if not 0 <= self.swing_horizontal_lead < 0.5:
-            raise ValueError(f"controller.swing_horizontal_lead={self.swing_horizontal_lead!r} must be in [0, 0.5)")
+        for name in ("swing_horizontal_lead", "early_touchdown_lead"):
+            if not 0 <= getattr(self, name) < 0.5:
+                raise ValueError(f"controller.{name}={getattr(self, name)!r} must be in [0, 0.5)")
         if not 0 <= self.touchdown_min_phase <= 1:
             raise ValueError(f"controller.touchdown_min_phase={self.touchdown_min_phase!r} must be in [0, 1]")
         if self.touchdown_corners not in (1, 2, 3, 4):

@@ -183,7 +183,10 @@ class Stepping:
             fh, fz_frac = swing_profile(x.phase)
             # The horizontal motion may lead the vertical one (swing_horizontal_lead, ours), so
             # that the foot is over its target for the last part of the descent.
-            f_xy = swing_profile(x.phase / (1.0 - cfg.swing_horizontal_lead))[0] if cfg.swing_horizontal_lead else fh
+            lead = cfg.swing_horizontal_lead
+            if x.touchdown_dz > cfg.touchdown_early_margin:  # the last touchdown came early (ours)
+                lead = max(lead, cfg.early_touchdown_lead)
+            f_xy = swing_profile(x.phase / (1.0 - lead))[0] if lead else fh
             xy = x0[:2] + (target[:2] - x0[:2]) * f_xy
             yaw = x0[2] + (target[2] - x0[2]) * f_xy
             # From the lift-off height (the stored pose) to the planned landing height, the apex
