@@ -23,6 +23,7 @@ def test_the_paper_preset_is_the_paper_method_alone():
     assert w.controller.reanchor_time == 0.0 and w.controller.max_height_error == 0.0  # ours
     assert w.controller.support_region == "corners"  # S of the corners in contact (section 4)
     assert w.controller.touchdown == "clock"  # ours: touchdown detection
+    assert w.controller.early_touchdown_lead == 0  # ours (inert with the clock, pinned all the same)
     assert w.controller.com_height_reference == "world"  # ours: refz over the stored feet
     assert (w.controller.recovery_step_sagittal_gain, w.controller.recovery_step_lateral_gain) == (0, 0)  # ours
     assert w.controller.standing_step_threshold == 0 and not w.controller.recovery_step_on()  # ours

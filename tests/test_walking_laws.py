@@ -243,6 +243,23 @@ def test_the_horizontal_lead_puts_the_foot_over_its_target_before_it_lands():
         assert feet[6] == pytest.approx(0.05 - short, abs=1e-12) and feet[8] > 0.003
 
 
+def test_after_an_early_touchdown_the_next_swing_leads():
+    """early_touchdown_lead (ours, 0.1 by default): a swing whose last touchdown found the ground
+    more than touchdown_early_margin (3 mm) above its plan ends its horizontal motion at phase
+    0.9: over its target there; otherwise (on time, 0; or within the margin, 2 mm; or late,
+    below the plan) it is 0.2 mm short at phase 0.9 (0.05 x (1 - f), f = 0.9 - sin(1.8 pi) / (2 pi))."""
+    stepping = Stepping(WalkingControllerConfig(), PERIOD, SOLES)
+    short = 0.05 * (1 - (0.9 - math.sin(1.8 * math.pi) / (2 * math.pi)))
+    for dz, lead in ((0.01, True), (0.0, False), (0.002, False), (-0.01, False)):
+        x = _swinging_right(stepping, 0.9)
+        x.touchdown_dz = dz
+        feet = stepping.targets(1.0, x[:]).feet
+        assert feet[6] == pytest.approx(0.05 if lead else 0.05 - short, abs=1e-12)
+    assert WalkingControllerConfig().early_touchdown_lead == 0.1
+    with pytest.raises(ValueError, match=r"controller.early_touchdown_lead=0.5 must be in \[0, 0.5\)"):
+        WalkingControllerConfig(early_touchdown_lead=0.5).validate()
+
+
 def _standing(stepping, t, x, offset):
     """A standing plan (no velocity command, the laws' COM still at c) with the robot's capture
     point ``offset`` from c (heading frame [m]): its offset from the laws' COM's is the same."""
