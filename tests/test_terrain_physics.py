@@ -79,3 +79,17 @@ def test_told_the_step_the_landing_is_planned_on_the_lower_floor_but_the_sole_la
     assert feet[j, 0] - 0.0426 > 0.35  # the heel past the edge
     z = _corner_heights(result, min(k + 4, len(L["t"]) - 1), ("left", "right")[j])
     assert np.abs(z).max() < 0.01
+
+
+@pytest.mark.slow
+def test_a_run_stopped_on_a_fall_is_a_fall_even_when_its_logs_end_just_before_it():
+    """walk_slope told the terrain (`terrain.known`) topples at about 4.8 s; the simulation stops
+    at the end of the 0.1 s chunk in which the torso passed 30°, and its last logged tick was
+    still under it (measured 29.1°). The run is a fall, at the stop (before the fix its metrics
+    said no fall, and the terrain table said the told slope walked)."""
+    from drake_limit_walk.experiments.runner import run_scenario
+
+    r = run_scenario(load_scenario("walk_slope", ["terrain.known=true", "stop_on_fall=true",
+                                                  "record.replay=false"]), progress=False)
+    assert r.metrics["duration_s"] < 6.0  # stopped, not the 12 s
+    assert r.metrics["fell"] and r.metrics["fall_time_s"] == pytest.approx(r.metrics["duration_s"], abs=0.1)

@@ -358,6 +358,7 @@ def compute_metrics(
     wall_time_s: float,
     duration_s: float | None = None,
     controller: dict[str, object] | None = None,
+    stopped_fallen_at: float | None = None,
 ) -> dict[str, object]:
     """The run's metrics (see the module docstring); ``controller`` adds controller keys.
 
@@ -372,6 +373,11 @@ def compute_metrics(
     other = logs["non_sole_force"][:, 0] if "corner_forces" in logs else np.zeros(len(t))
     fallen = (other > CONTACT_FORCE_THRESHOLD) | (tilt > FALL_TILT)
     fall_index = int(np.argmax(fallen)) if fallen.any() else None
+    # A simulation stopped on a fall (``stopped_fallen_at``, its time [s]) whose logs end a tick
+    # before the tilt crossed FALL_TILT fell there all the same.
+    fall_time = None if fall_index is None else float(t[fall_index])
+    if fall_time is None and stopped_fallen_at is not None:
+        fall_time = float(stopped_fallen_at)
     yaw = np.unwrap(series["torso_yaw"])
     k0 = _window_start(t, evaluation_fraction)
     window = max(t[-1] - t[k0], 1e-9)
@@ -384,8 +390,8 @@ def compute_metrics(
     stance_knees = knees[stance]
     m: dict[str, object] = {key: None for key in METRIC_KEYS}
     m.update(
-        fell=bool(fall_index is not None),
-        fall_time_s=None if fall_index is None else float(t[fall_index]),
+        fell=fall_time is not None,
+        fall_time_s=fall_time,
         duration_s=float(t[-1] - t[0] if duration_s is None else duration_s),
         distance_x_m=float(com[-1, 0] - com[0, 0]),
         distance_y_m=float(com[-1, 1] - com[0, 1]),

@@ -143,9 +143,11 @@ def run_scenario(
     series["leg_distance"] = leg_distance_series(scenario.robot, logs["state"])
     walking = scenario.controller == "walking"
     touchdowns = touchdown_log(built.plant, logs) if walking else []
+    stopped = (scenario.stop_on_fall and context.get_time() < scenario.duration - 1e-9
+               and has_fallen(built, context))
     metrics = compute_metrics(
         logs, series, evaluation_fraction=scenario.evaluation_fraction, wall_time_s=wall,
-        duration_s=context.get_time(),
+        duration_s=context.get_time(), stopped_fallen_at=context.get_time() if stopped else None,
         controller={**controller_metrics(logs), **touchdown_metrics(touchdowns)} if walking else None,
     )
     metrics = {"scenario": scenario.name, **metrics}
