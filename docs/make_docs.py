@@ -265,25 +265,42 @@ def paper_setting_table(table: pd.DataFrame) -> str:
 
 
 def floor_contact_table(table: pd.DataFrame) -> str:
-    """A floor off the plan: per S reading x touchdown x horizontal lead (rows) and landing height
-    (columns), ``walks <forward tracking>`` or ``falls <t> s``, and the worst landing's tilt."""
+    """A floor off the plan: per S reading x touchdown x horizontal lead (x the lead after an early
+    touchdown, where the table has that axis; an axis it lacks is at the package's default) (rows)
+    and landing height (columns), ``walks <forward tracking>`` or ``falls <t> s``, and the worst
+    landing's tilt."""
+    from drake_limit_walk.walking.config import WalkingControllerConfig  # (Drake-free)
     region, touchdown, lead = ("walking.controller.support_region", "walking.controller.touchdown",
                                "walking.controller.swing_horizontal_lead")
+    early = "walking.controller.early_touchdown_lead"
+    defaults = WalkingControllerConfig()
+    table = table.copy()
+    for column, value in ((region, defaults.support_region), (touchdown, defaults.touchdown),
+                          (lead, defaults.swing_horizontal_lead)):
+        if column not in table:
+            table[column] = value
+    keys = [region, touchdown, lead] + ([early] if early in table else [])
     heights = sorted(table["landing_height"].unique())
     def floor(h):
         return f"{abs(h) * 1e3:g} mm {'higher' if h < 0 else 'lower'}"
-    head = ["S of the", "touchdown", "horizontal lead"] + [floor(h) for h in heights]
+    head = (["S of the", "touchdown", "horizontal lead"] + (["lead after an early touchdown"] if early in table else [])
+            + [floor(h) for h in heights])
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-    for (r, k, a), group in table.groupby([region, touchdown, lead], sort=True):
+    for key, group in table.groupby(keys, sort=True):
+        r, k, a = key[:3]
         cells = []
         for h in heights:
             row = group[group["landing_height"] == h].iloc[0]
             outcome = (f"falls {row['fall_time_s']:.2f} s" if row["fell"]
                        else f"walks {_fmt(row['forward_tracking_ratio'], '.2f')}")
             cells.append(f"{outcome}, {_fmt(row['touchdown_foot_tilt_max_deg'], '.1f')}°")
-        default = " (default)" if (r, k, a) == ("soles", "contact", 0.0) else ""
+        is_default = (r, k, a) == (defaults.support_region, defaults.touchdown, defaults.swing_horizontal_lead)
+        if early in table:
+            is_default = is_default and key[3] == defaults.early_touchdown_lead
+        default = " (default)" if is_default else ""
         paper = " (the paper's)" if (r, k) == ("corners", "clock") and a == 0.0 else ""
-        lines.append(f"| {r}{default}{paper} | {k} | {a:g} | " + " | ".join(cells) + " |")
+        extra = [f"{key[3]:g}"] if early in table else []
+        lines.append(f"| {r}{default}{paper} | {k} | {a:g} | " + " | ".join(extra + cells) + " |")
     walked = int((~table["fell"].astype(bool)).sum())
     lines += ["", f"Walked: {walked} of {len(table)}."]
     return "\n".join(lines)
@@ -422,7 +439,7 @@ def recovery_grids_table(table: pd.DataFrame) -> str:
             "largest change of a tracking ratio"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for grid, after in table.groupby("grid", sort=False):
-        base = "builtins_runs" if grid == "builtins" else grid
+        base = "builtins_dd4c0fa" if grid == "builtins" else grid
         before = load(base)
         revision = json.loads(_meta(base).read_text(encoding="utf-8"))["revision"]
         after = after.dropna(axis=1, how="all")
@@ -836,11 +853,12 @@ TABLES = {
         "abrupt_floors", ["landing_height", "setting", "integrator", "mitigation"], ["landing_height", "setting"])),
     "feet_stress_runs": ("feet_stress.md", feet_stress_table),
     "floor_contact": ("abrupt_changes.md", floor_contact_table),
+    "floor_early_lead": ("abrupt_changes.md", floor_contact_table),
     "directions_lead": ("abrupt_changes.md", lead_comparison("directions", "sideward_tracking_ratio")),
     "directions_turn_lead": ("abrupt_changes.md", lead_comparison("directions_turn", "yaw_tracking_ratio")),
     "crouched_lead": ("abrupt_changes.md", lead_comparison("crouched", "yaw_tracking_ratio")),
     "envelope_lead": ("abrupt_changes.md", lead_comparison("envelope", None)),
-    "builtins_lead": ("abrupt_changes.md", lead_comparison("builtins_runs", None)),
+    "builtins_lead": ("abrupt_changes.md", lead_comparison("builtins_dd4c0fa", None)),
     "pushes_limit_lead": ("abrupt_changes.md", pushes_lead_table),
     "terrain_builtins": ("terrain.md", terrain_builtins_table),
     "jvrc1": ("robots.md", jvrc1_table),

@@ -136,3 +136,19 @@ def test_a_5mm_floor_error_topples_the_physics_robot_only_with_the_paper_s_s_and
         m = _feet_run(CORNERS, f"walking.controller.landing_height={h}").metrics
         assert not m["fell"] and m["touchdown_foot_tilt_max_deg"] < 2.0, (h, m["touchdown_foot_tilt_max_deg"])
         assert abs(m["forward_tracking_ratio"] - 1.0) < 0.15, (h, m["forward_tracking_ratio"])
+
+
+@pytest.mark.slow
+def test_a_floor_1cm_above_every_plan_is_walked_with_the_lead_after_an_early_touchdown():
+    """walk_floor_higher (physics, defaults): from 3 s every step is planned 1 cm inside the floor,
+    so each sole meets it early and stops a third of the step short. Without the lead after an
+    early touchdown (0) the short steps topple the robot (measured 6.15 s); with it (the default,
+    0.1) the swings after those touchdowns land where they aim and it walks the 8 s (measured
+    0.95 of the command; 15 %: the walks' tracking band), every landing within 2 deg of flat
+    (measured 0.61 deg)."""
+    runs = {lead: run_scenario(load_scenario("walk_floor_higher", [
+        f"walking.controller.early_touchdown_lead={lead}", "stop_on_fall=true", "record.replay=false"]),
+        progress=False).metrics for lead in (0.0, 0.1)}
+    assert runs[0.0]["fell"]
+    assert not runs[0.1]["fell"] and runs[0.1]["forward_tracking_ratio"] == pytest.approx(1.0, abs=0.15)
+    assert runs[0.1]["touchdown_foot_tilt_max_deg"] < 2.0

@@ -22,7 +22,9 @@ Touchdown [ours: ``touchdown: contact``, the paper preset ``clock``]: the swing 
 above it, late (the target goes on downward, a bounded search) when it has not met it at phase
 1; the foot is then stored at the height found, so the next step starts from the ground as it
 is. ``swing_horizontal_lead`` (ours, 0 by default) ends the horizontal motion before the
-vertical one, so that an early touchdown lands where the step was aimed.
+vertical one, so that an early touchdown lands where the step was aimed; ``early_touchdown_lead``
+(ours, 0.1) does so only on the swing after a touchdown that came early (the ground found above
+the plan), so a plan that keeps aiming below the ground lands where it aims.
 
 Ground [ours]: a swing is planned to land at the support foot's stored height (the ground as
 the last touchdown found it; z = 0 on the flat floor). Told the terrain (a `terrain` height map,
