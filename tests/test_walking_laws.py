@@ -288,7 +288,7 @@ def test_a_standing_step_starts_beyond_the_threshold_with_the_unloaded_foot():
     walking = x[:].copy()
     SteppingState(walking).walking = 1.0  # walking: the oscillator lifts the feet, not this
     plan = _plan(stepping, 1.0, SteppingState(walking), {+1: None, -1: None})
-    plan.capture_offset, plan.capture_point = np.array([0.2, 0.0]), plan.c_H + [0.2, 0.0]
+    plan.capture_point = plan.c_H + [0.2, 0.0]
     assert SteppingState(stepping.next_state(1.0, walking, plan, contact)).swing == 0.0
 
 

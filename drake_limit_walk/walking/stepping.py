@@ -39,6 +39,12 @@ Stopping: when the command returns to zero the sagittal law regulates to c and t
 becomes a regulator; a swing in progress finishes, then c is the middle of the soles, so the
 robot stops over its feet.
 
+Recovery steps [ours]: walking, a swing's landing moves by a gain x the robot's capture-point
+offset from the laws' COM's beyond a dead band (``recovery_step_*``); standing, the robot's
+capture point more than ``standing_step_threshold`` from c along the heading lifts the unloaded
+foot at once, on its own clock (``standing_step_time``), to land at the capture point predicted
+for touchdown, c moving with the step (``_standing_step_side``, docs/balance.md).
+
 `Stepping.targets` gives the IK's targets at time t from the state (a function of t and the
 state only); `Stepping.plan_from` adds to an `InputDesign` the stepping estimates the update
 needs; `Stepping.next_state` is the update, once a tick.
@@ -89,8 +95,6 @@ class ControllerPlan(InputDesign):
     omega: float = 0.0  # the lateral oscillation frequency [1/s]
     # The swing foot's landing estimate (x, y, yaw), world; None when no foot swings.
     landing_estimate: np.ndarray | None = None
-    # The recovery step's capture-point offset, heading frame [m] (`landing_target`); None: none.
-    capture_offset: np.ndarray | None = None
     # The robot's capture point (the balance block's COM), heading frame [m]: the standing
     # step's trigger and landing; None: none.
     capture_point: np.ndarray | None = None
@@ -258,8 +262,8 @@ class Stepping:
         # Every field given (no default factories run): the design's, then the stepping's.
         return ControllerPlan(
             **vars(d), phase_info=phase_info, omega=omega, landing_estimate=landing_estimate,
-            capture_offset=capture_offset_H, capture_point=capture_point_H, phase=x.phase, feet=targets.feet,
-            torso=targets.torso, weights=targets.weights)
+            capture_point=capture_point_H, phase=x.phase, feet=targets.feet, torso=targets.torso,
+            weights=targets.weights)
 
     def stance_width(self, vy: float, zeta: float) -> float:
         """Lateral distance between the sole centres the stepping aims at, for a sideward speed
@@ -319,7 +323,11 @@ class Stepping:
         cfg = self.config
         sup = x[FOOT[support_foot(support)]]
         sup_H = R.T @ (sup[:2] + rot(sup[3]) @ self.soles.center)
-        if x.standing_step > 0.5 and capture_point_H is not None:
+        standing = x.standing_step > 0.5
+        # The recovery step's offset (ours): what exceeds the dead band, per axis.
+        offset = (None if capture_offset_H is None
+                  else [dead_band(float(d), cfg.recovery_step_deadband) for d in capture_offset_H])
+        if standing and capture_point_H is not None:
             # The standing step (ours): the robot's capture point xi, predicted to touchdown
             # with the ZMP at the support sole's nearest point along the heading (the LIP's
             # xi(t) = zmp + (xi - zmp) e^(zeta t)).
@@ -329,10 +337,8 @@ class Stepping:
         else:
             # Capture point at touchdown, along the heading.
             x_star = p_H[0] + v_H[0] * t_rem + v_H[0] / zeta
-        if capture_offset_H is not None:  # the recovery step (ours), bounded below like any landing
-            capture_offset_H = [dead_band(float(d), cfg.recovery_step_deadband) for d in capture_offset_H]
-            if x.standing_step < 0.5:
-                x_star += cfg.recovery_step_sagittal_gain * capture_offset_H[0]
+        if offset is not None and not standing:  # bounded below like any landing
+            x_star += cfg.recovery_step_sagittal_gain * offset[0]
         x_star = float(min(max(x_star, sup_H[0] - cfg.max_step_length), sup_H[0] + cfg.max_step_length))
         # Lateral: the swing foot lands on its side of the centre, where the centre will be, and
         # at least min_foot_separation from the support foot (side -support).
@@ -347,8 +353,8 @@ class Stepping:
         # this is c + vy t_rem - support foot_distance / 2 to the bit.
         step_time = (t - x.t_touchdown) + t_rem if x.t_touchdown > -1.0 and cfg.sideward_landing_lead else 0.0
         y_star = c_H[1] + vy * (t_rem + step_time / 2) - support * self.stance_width(vy, zeta) / 2
-        if capture_offset_H is not None:
-            y_star += cfg.recovery_step_lateral_gain * capture_offset_H[1]
+        if offset is not None:
+            y_star += cfg.recovery_step_lateral_gain * offset[1]
         yaw = x.heading + yaw_rate * t_rem
         # A sole turned by d_yaw against the support sole swings its heel or toe in by
         # half-length x |sin d_yaw| (ours; measured without it: the soles 1-2 mm through each
@@ -413,8 +419,7 @@ class Stepping:
         elif walking and since >= cfg.min_double_support_time:
             for side in (+1, -1):
                 info = plan.phase_info[side]
-                sup_contact = contact[4 * support_foot(side) : 4 * support_foot(side) + 4].any()
-                if info is not None and info.phase < 0.5 and sup_contact:
+                if info is not None and info.phase < 0.5 and _touches(contact, support_foot(side)):
                     _lift_off(x, side, plan, t)
                     break
         elif since >= cfg.min_double_support_time and (side := self._standing_step_side(t, x, plan, contact)):
@@ -454,7 +459,7 @@ class Stepping:
             side = -1 if behind == 0 else 1
         else:
             side = 1 if float(offset[1]) >= 0.0 else -1
-        return side if contact[4 * support_foot(side) : 4 * support_foot(side) + 4].any() else 0
+        return side if _touches(contact, support_foot(side)) else 0
 
     def _found_height(self, contact: np.ndarray, corners: np.ndarray, foot: int) -> float | None:
         """The sole frame's height from the foot's corners in contact (their mean z less their
@@ -490,7 +495,7 @@ class Stepping:
         cfg = self.config
         z = self.landing_z(x)
         if cfg.touchdown == "contact":
-            if not contact[4 * foot : 4 * foot + 4].any():
+            if not _touches(contact, foot):
                 if x.swing_depth < cfg.touchdown_search_depth:
                     x.swing_depth = min(x.swing_depth + cfg.touchdown_search_speed * self.period,
                                         cfg.touchdown_search_depth)
@@ -524,6 +529,11 @@ class Stepping:
         if stop_now:
             x.stopping = 0.0
             x.walking = 0.0
+
+
+def _touches(contact: np.ndarray, foot: int) -> bool:
+    """Whether any of foot's 4 corners (0 left, 1 right) is in contact (8 flags)."""
+    return bool(contact[4 * foot : 4 * foot + 4].any())
 
 
 def _lift_off(x: SteppingState, side: int, plan: ControllerPlan, t: float) -> None:
