@@ -6,7 +6,7 @@ The blocks of the paper's Fig. 2 (one LeafSystem each, `systems/`), the IK (`ik/
 for a tour and docs/ for the decisions.
 """
 
-from drake_limit_walk.built_diagram import BuiltDiagram
+from drake_limit_walk.built_diagram import BuiltDiagram, read_logs
 from drake_limit_walk.experiments.runner import run_scenario
 from drake_limit_walk.experiments.scenario import load_scenario
 from drake_limit_walk.experiments.sweep import DaskEngine, LocalEngine, load_sweep, run_sweep
@@ -33,6 +33,7 @@ from drake_limit_walk.systems.task_weight_scheduler import (
     TaskWeightScheduler,
     TaskWeightSchedulerConfig,
 )
+from drake_limit_walk.systems.tick_recorder import TickRecorder
 from drake_limit_walk.systems.torso_stabilizer import TorsoStabilizer, TorsoStabilizerConfig
 from drake_limit_walk.systems.velocity_mitigation import (
     VelocityMitigation,
@@ -77,6 +78,7 @@ __all__ = [
     "SolveStandingPosture",
     "TaskWeightScheduler",
     "TaskWeightSchedulerConfig",
+    "TickRecorder",
     "TorsoStabilizer",
     "TorsoStabilizerConfig",
     "VelocityMitigation",
@@ -87,6 +89,7 @@ __all__ = [
     "load_robot_description",
     "load_scenario",
     "load_sweep",
+    "read_logs",
     "run_scenario",
     "robot_description",
     "run_sweep",

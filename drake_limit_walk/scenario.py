@@ -188,6 +188,11 @@ class Scenario:
                 f"record.log_period={r.log_period!r} must be >= robot.plant.time_step="
                 f"{self.robot.plant.time_step!r}"
             )
+        ticks = r.log_period / self.walking.period
+        if self.controller == "walking" and ticks > 1 and abs(ticks - round(ticks)) > 1e-6:
+            raise ScenarioError(
+                f"record.log_period={r.log_period!r} must be a whole multiple of walking.period="
+                f"{self.walking.period!r} (the walking loop logs whole control ticks), or at most one tick")
         if not np.isfinite(r.replay_fps) or not 1 <= r.replay_fps <= 120:
             raise ScenarioError(f"record.replay_fps={r.replay_fps!r} must be in [1, 120]")
         sim = self.simulator

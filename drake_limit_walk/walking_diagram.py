@@ -40,7 +40,7 @@ from pydrake.math import RollPitchYaw
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import Diagram, DiagramBuilder, OutputPort, System
 
-from drake_limit_walk.built_diagram import AddLoggers, BuiltDiagram, joint_positions_from_q
+from drake_limit_walk.built_diagram import AddTickRecorder, BuiltDiagram, joint_positions_from_q
 from drake_limit_walk.hold_diagram import ROBOT_LOGS
 from drake_limit_walk.ik.posture import SolveStandingPosture
 from drake_limit_walk.ik.solver import PrioritizedIkSolver
@@ -86,6 +86,11 @@ CONTROL_LOGS = {
     "ik_solves": ("prioritized_ik", "ik_solves"),
     "ik_wall_time": ("prioritized_ik", "ik_wall_time"),
 }
+
+# The logs recorded at the IK stage (what the mitigation, the weights and the IK read there), held
+# for the next tick's row beside the IK result they produced; every other log is read at the tick
+# (`TickRecorder`).
+IK_STAGE_LOGS = ("mitigated_com", "mitigation_active", "task_weights", "foot_targets")
 
 
 # The ports the loop connects on each Fig. 2 block, by name: (inputs, outputs). A block handed in
@@ -340,10 +345,21 @@ def MakeWalkingDiagram(scenario: Scenario, meshcat: Meshcat | None = None, *,
         sources["desired_joint_velocities"] = ik.GetOutputPort("desired_joint_velocities")
     ConnectRobotInputs(builder, robot, sources)
     push_force = AddDisturbances(builder, robot, scenario.disturbances)
-    logged = _LoggedPorts(builder, scenario, robot) if log else {}
-    if log and push_force is not None:
-        logged["push_force"] = push_force
-    loggers = AddLoggers(builder, logged, max(scenario.record.log_period, w.period)) if log else {}
+    record = None
+    if log:
+        logged = _LoggedPorts(builder, scenario, robot)
+        if push_force is not None:
+            logged["push_force"] = push_force
+        ik_stage = {k: logged.pop(k) for k in IK_STAGE_LOGS if k in logged}
+        record = AddTickRecorder(builder, logged, ik_stage, period=record_period(scenario),
+                                 control_period=w.period, stage_offset=STAGE_OFFSET)
     diagram = builder.Build()
     diagram.set_name("walking_at_the_kinematic_limit")
-    return BuiltDiagram(diagram, plant, loggers, q0, scenario.robot)
+    return BuiltDiagram(diagram, plant, {}, q0, scenario.robot, record)
+
+
+def record_period(scenario: Scenario) -> float:
+    """The walking loop's row period [s]: ``record.log_period`` in whole control ticks (at least
+    one; `Scenario.validate` checks that a longer one is a whole multiple)."""
+    period = scenario.walking.period
+    return period * max(1, round(scenario.record.log_period / period))

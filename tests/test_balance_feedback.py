@@ -126,10 +126,10 @@ def test_with_the_balance_feedback_a_push_shows_in_the_designed_zmp_within_one_t
     """walk_forward at refz 0.30, pushed left 10 N x 0.1 s at 4.2 s, against the same run
     unpushed (the designed ZMP's largest difference, per logged tick of 5 ms). With the balance
     feedback (the laws read the measured COM's fast deviation; gains 1 / 0.3) the first tick after
-    the push moves it (measured 1.7 mm at 4.205 s, 12.8 mm at 4.25 s); with the defaults the laws
-    read the IK's COM and it moves only as the IK's COM does (measured at most 0.51 mm until
-    4.3 s; the landing sees the push instead, `tests/test_recovery_step.py`). 1 mm: between the
-    two."""
+    the push moves it (measured 2.0 mm at 4.205 s, 13.1 mm at 4.25 s; 0.36 mm already at the 4.2 s
+    tick, which reads the robot 1 ms into the push); with the defaults the laws read the IK's COM
+    and it moves only as the IK's COM does (measured at most 0.71 mm until 4.3 s; the landing sees
+    the push instead, `tests/test_recovery_step.py`). 1 mm: between the two."""
     from drake_limit_walk.experiments.runner import run_scenario
 
     base = ["duration=4.3", "record.replay=false", "walking.schedule[0].refz=0.30"]
@@ -141,9 +141,11 @@ def test_with_the_balance_feedback_a_push_shows_in_the_designed_zmp_within_one_t
         t = still["t"]
         np.testing.assert_array_equal(t, pushed["t"])
         moved = np.abs(still["designed_zmp"] - pushed["designed_zmp"]).max(axis=1)
-        assert moved[t <= 4.2].max() == 0.0  # the same run until the push
+        # The same run until the push. (The tick at 4.2 s reads the robot after the plant's step
+        # at 4.2 s, which the push already acts in: 1e-7 m there.)
+        assert moved[t < 4.2].max() == 0.0
         k = int(np.searchsorted(t, 4.205 - 1e-9))  # the first tick after the push's start
         if first_tick:
             assert moved[k] > 1e-3
         else:
-            assert moved[t > 4.2].max() < 1e-3
+            assert moved[t >= 4.2].max() < 1e-3

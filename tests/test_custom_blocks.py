@@ -7,6 +7,7 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import BasicVector, LeafSystem
 
 from drake_limit_walk import MakeWalkingDiagram, load_scenario
+from drake_limit_walk.built_diagram import read_logs
 from drake_limit_walk.walking_diagram import STAGE_OFFSET, BlockInputs
 
 LEAD = 0.003  # the custom block's largest lead of the COM target over the actual COM [m]
@@ -34,8 +35,7 @@ def _simulate(built, duration):
     simulator = Simulator(built.diagram)
     simulator.Initialize()
     simulator.AdvanceTo(duration)
-    context = simulator.get_context()
-    return {k: logger.FindLog(context).data() for k, logger in built.loggers.items()}
+    return read_logs(built, simulator.get_context())
 
 
 def test_a_custom_mitigation_walks_the_loop_at_the_limit():
@@ -49,10 +49,11 @@ def test_a_custom_mitigation_walks_the_loop_at_the_limit():
     built = MakeWalkingDiagram(scenario, blocks={"velocity_mitigation": ClippedLead()})
     assert type(built.diagram.GetSubsystemByName("velocity_mitigation")) is ClippedLead
     logs = _simulate(built, scenario.duration)
-    lead = np.linalg.norm(logs["mitigated_com"] - logs["actual_com"], axis=0)
+    # (Row k's target is the one the IK got at tick k-1, from row k-1's actual COM.)
+    lead = np.linalg.norm(logs["mitigated_com"][1:] - logs["actual_com"][:-1], axis=1)
     assert lead.max() <= LEAD + 1e-9
-    assert np.linalg.norm(logs["desired_com"] - logs["actual_com"], axis=0).max() > 0.5  # wound up: it acted
-    assert logs["com_position"][0, -1] - logs["com_position"][0, 0] > 0.15
+    assert np.linalg.norm(logs["desired_com"] - logs["actual_com"], axis=1).max() > 0.5  # wound up: it acted
+    assert logs["com_position"][-1, 0] - logs["com_position"][0, 0] > 0.15
     assert "mitigation_active" not in logs and "mitigation_target_lead" not in logs
 
 

@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 from pydrake.systems.analysis import Simulator
 
+from drake_limit_walk.built_diagram import read_logs
 from drake_limit_walk.experiments.runner import run_scenario
 from drake_limit_walk.experiments.scenario import ScenarioError, load_scenario, load_scenario_text
 from drake_limit_walk.math.com_zmp import com_acceleration
@@ -122,10 +123,9 @@ def test_a_push_the_zmp_cannot_absorb_is_logged_not_a_crash():
     plant.SetVelocities(pc, v)
     sim.Initialize()
     sim.AdvanceTo(sc.duration)
-    log = built.loggers["zmp_outside_support"].FindLog(ctx).data()[0]
-    assert log.max() == 1.0
-    zmp = built.loggers["zmp"].FindLog(ctx).data()
-    assert np.all(np.isfinite(zmp))
+    logs = read_logs(built, ctx)
+    assert logs["zmp_outside_support"].max() == 1.0
+    assert np.all(np.isfinite(logs["zmp"]))
 
 
 @pytest.mark.parametrize(

@@ -11,7 +11,8 @@ updated every period at the controller's instant, from the inputs of that instan
 """
 
 import numpy as np
-from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
+from pydrake.common.value import AbstractValue
+from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem, ValueProducer
 
 from drake_limit_walk.walking.balance import BalanceFeedbackConfig, balance_com, next_slow_deviation
 
@@ -32,8 +33,15 @@ class BalanceFeedback(LeafSystem):
         self._slow = self.DeclareDiscreteState(3)
         self.DeclarePeriodicDiscreteUpdateEvent(period, offset, self._update)
         self.DeclareInitializationDiscreteUpdateEvent(self._initialize)
-        self.DeclareVectorOutputPort("balance_com_position", 3, lambda c, o: self._out(c, o, 0))
-        self.DeclareVectorOutputPort("balance_com_velocity", 3, lambda c, o: self._out(c, o, 1))
+        # Both outputs from one evaluation of the law per context.
+        self._balance = self.DeclareCacheEntry(
+            "balance_com", ValueProducer(allocate=lambda: AbstractValue.Make((np.zeros(3), np.zeros(3))),
+                                         calc=lambda c, v: v.set_value(self._calc(c))),
+            {self.all_input_ports_ticket(), self.xd_ticket()})
+        self.DeclareVectorOutputPort("balance_com_position", 3, lambda c, o: self._out(c, o, 0),
+                                     {self._balance.ticket()})
+        self.DeclareVectorOutputPort("balance_com_velocity", 3, lambda c, o: self._out(c, o, 1),
+                                     {self._balance.ticket()})
 
     def _deviation(self, context: Context) -> np.ndarray:
         return np.asarray(self._p_m.Eval(context)) - np.asarray(self._p_ik.Eval(context))
@@ -47,8 +55,10 @@ class BalanceFeedback(LeafSystem):
             context.get_discrete_state(self._slow).value(), self._deviation(context), self.period,
             self.config.time_constant))
 
-    def _out(self, context: Context, out: BasicVector, which: int) -> None:
-        p, v = balance_com(self.config, context.get_discrete_state(self._slow).value(),
+    def _calc(self, context: Context) -> tuple[np.ndarray, np.ndarray]:
+        return balance_com(self.config, context.get_discrete_state(self._slow).value(),
                            np.asarray(self._p_ik.Eval(context)), np.asarray(self._v_ik.Eval(context)),
                            self._p_m.Eval(context), self._v_m.Eval(context))
-        out.SetFromVector(p if which == 0 else v)
+
+    def _out(self, context: Context, out: BasicVector, which: int) -> None:
+        out.SetFromVector(self._balance.Eval(context)[which])

@@ -54,7 +54,8 @@ is evaluated).
 import dataclasses as dc
 
 import numpy as np
-from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
+from pydrake.common.value import AbstractValue
+from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem, ValueProducer
 
 MITIGATION_MODES = ("none", "gap", "lead", "recompute")
 PREVIOUS_MODES = ("mitigated", "raw")
@@ -147,9 +148,16 @@ class VelocityMitigation(LeafSystem):
         self._lead = self.DeclareDiscreteState(1)  # |dp*[k] - p[k-1]| of the last update [m]
         self.DeclarePeriodicDiscreteUpdateEvent(period, offset, self._update)
         self.DeclareInitializationDiscreteUpdateEvent(self._initialize)
-        self.DeclareVectorOutputPort("mitigated_com_position", 3, self._calc_output)
+        # The target and whether eq. 11 acted, computed once per context for the outputs and the
+        # update (a cache entry on the inputs and this block's state).
+        self._target = self.DeclareCacheEntry(
+            "target", ValueProducer(allocate=lambda: AbstractValue.Make((np.zeros(3), False)),
+                                    calc=lambda c, v: v.set_value(self._compute(c))),
+            {self.all_input_ports_ticket(), self.xd_ticket()})
+        self.DeclareVectorOutputPort("mitigated_com_position", 3, self._calc_output, {self._target.ticket()})
         self.DeclareVectorOutputPort(
-            "mitigation_active", 1, lambda c, o: o.SetFromVector([float(self._compute(c)[1])]))
+            "mitigation_active", 1, lambda c, o: o.SetFromVector([float(self._target.Eval(c)[1])]),
+            {self._target.ticket()})
         self.DeclareVectorOutputPort(
             "target_lead", 1, lambda c, o: o.SetFromVector(c.get_discrete_state(self._lead).value()),
             prerequisites_of_calc={self.xd_ticket()})
@@ -164,10 +172,10 @@ class VelocityMitigation(LeafSystem):
         return mitigate(dp, dp_prev, np.array(self._p.Eval(context)), self.epsilon, self.guard)
 
     def _calc_output(self, context: Context, output: BasicVector) -> None:
-        output.SetFromVector(self._compute(context)[0])
+        output.SetFromVector(self._target.Eval(context)[0])
 
     def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
-        target = self._compute(context)[0]
+        target = self._target.Eval(context)[0]
         discrete_state.set_value(self._state, target if self.previous == "mitigated" else self._dp.Eval(context))
         lead = float(np.linalg.norm(target - np.asarray(self._p.Eval(context))))
         discrete_state.set_value(self._lead, [lead])
