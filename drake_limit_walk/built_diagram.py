@@ -94,7 +94,14 @@ def read_logs(built: BuiltDiagram, root_context: Context) -> dict[str, np.ndarra
             out[name] = rows[:, columns].copy()
     for name, logger in built.loggers.items():
         log = logger.FindLog(root_context)
+        data = log.data().T
+        if built.record is not None:  # beside the record: the publish at each row's tick
+            times = log.sample_times()
+            index = np.minimum(np.searchsorted(times, out["t"]), len(times) - 1)
+            if not np.array_equal(times[index], out["t"]):
+                raise RuntimeError(f"log_{name}: its publish times do not include every tick of the record")
+            data = data[index]
         if "t" not in out:
             out["t"] = log.sample_times().copy()
-        out[name] = log.data().T.copy()
+        out[name] = data.copy()
     return out

@@ -40,7 +40,7 @@ from pydrake.math import RollPitchYaw
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import Diagram, DiagramBuilder, OutputPort, System
 
-from drake_limit_walk.built_diagram import AddTickRecorder, BuiltDiagram, joint_positions_from_q
+from drake_limit_walk.built_diagram import AddLoggers, AddTickRecorder, BuiltDiagram, joint_positions_from_q
 from drake_limit_walk.hold_diagram import ROBOT_LOGS
 from drake_limit_walk.ik.posture import SolveStandingPosture
 from drake_limit_walk.ik.solver import PrioritizedIkSolver
@@ -91,6 +91,9 @@ CONTROL_LOGS = {
 # for the next tick's row beside the IK result they produced; every other log is read at the tick
 # (`TickRecorder`).
 IK_STAGE_LOGS = ("mitigated_com", "mitigation_active", "task_weights", "foot_targets")
+# The logs read at the publish before the plant's step at the tick: the servo's saturation of the
+# torque that step applies (the step's actuation reuses that evaluation: one cache entry).
+PUBLISH_LOGS = ("servo_saturation",)
 
 
 # The ports the loop connects on each Fig. 2 block, by name: (inputs, outputs). A block handed in
@@ -345,17 +348,19 @@ def MakeWalkingDiagram(scenario: Scenario, meshcat: Meshcat | None = None, *,
         sources["desired_joint_velocities"] = ik.GetOutputPort("desired_joint_velocities")
     ConnectRobotInputs(builder, robot, sources)
     push_force = AddDisturbances(builder, robot, scenario.disturbances)
-    record = None
+    record, loggers = None, {}
     if log:
         logged = _LoggedPorts(builder, scenario, robot)
         if push_force is not None:
             logged["push_force"] = push_force
         ik_stage = {k: logged.pop(k) for k in IK_STAGE_LOGS if k in logged}
+        at_publish = {k: logged.pop(k) for k in PUBLISH_LOGS if k in logged}
         record = AddTickRecorder(builder, logged, ik_stage, period=record_period(scenario),
                                  control_period=w.period, stage_offset=STAGE_OFFSET)
+        loggers = AddLoggers(builder, at_publish, record_period(scenario))
     diagram = builder.Build()
     diagram.set_name("walking_at_the_kinematic_limit")
-    return BuiltDiagram(diagram, plant, {}, q0, scenario.robot, record)
+    return BuiltDiagram(diagram, plant, loggers, q0, scenario.robot, record)
 
 
 def record_period(scenario: Scenario) -> float:

@@ -53,9 +53,10 @@ passes it to `AddRobotPlant`). `desired_joint_velocities` may be left unconnecte
 import dataclasses as dc
 
 import numpy as np
+from pydrake.common.value import AbstractValue
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.multibody.tree import ModelInstanceIndex, PdControllerGains
-from pydrake.systems.framework import BasicVector, Context, LeafSystem
+from pydrake.systems.framework import BasicVector, Context, LeafSystem, ValueProducer
 
 SERVO_IMPLEMENTATIONS = ("plant", "python")
 
@@ -133,8 +134,15 @@ class JointServo(LeafSystem):
             self._state = self.DeclareVectorInputPort(
                 "measured_state", plant.num_positions() + plant.num_velocities()
             )
-            self.DeclareVectorOutputPort("actuation", n, self._calc_actuation)
-            self.DeclareVectorOutputPort("torque_saturated", n, self._calc_saturated)
+            # The PD torque and its limits once per context, for both outputs (so the log's read of
+            # the saturation before a plant step is the evaluation that step's actuation reuses).
+            self._torque = self.DeclareCacheEntry(
+                "torque_and_limits", ValueProducer(
+                    allocate=lambda: AbstractValue.Make((np.zeros(n), np.zeros(n), np.zeros(n))),
+                    calc=lambda c, v: v.set_value(self._unclipped_and_limits(c))),
+                {self.all_input_ports_ticket()})
+            self.DeclareVectorOutputPort("actuation", n, self._calc_actuation, {self._torque.ticket()})
+            self.DeclareVectorOutputPort("torque_saturated", n, self._calc_saturated, {self._torque.ticket()})
         else:
             self.DeclareVectorOutputPort(
                 "desired_state", 2 * n, self._calc_desired_state,
@@ -173,11 +181,11 @@ class JointServo(LeafSystem):
         return tau, lo, hi
 
     def _calc_actuation(self, context: Context, output: BasicVector) -> None:
-        tau, lo, hi = self._unclipped_and_limits(context)
+        tau, lo, hi = self._torque.Eval(context)
         output.SetFromVector(np.minimum(np.maximum(tau, lo), hi))
 
     def _calc_saturated(self, context: Context, output: BasicVector) -> None:
-        tau, lo, hi = self._unclipped_and_limits(context)
+        tau, lo, hi = self._torque.Eval(context)
         output.SetFromVector(((tau > hi) | (tau < lo)).astype(float))
 
 
