@@ -28,7 +28,9 @@ import sys
 import numpy as np
 from drake_limit_walk.experiments.runner import run_scenario
 from drake_limit_walk.experiments.scenario import load_scenario
+import drake_limit_walk
 name, duration, out = sys.argv[1:4]
+print(drake_limit_walk.__file__)
 r = run_scenario(load_scenario(name, ["record.replay=false", f"duration={duration}"]), progress=False)
 np.savez(out, **r.logs, **{f"series_{k}": v for k, v in r.series.items() if isinstance(v, np.ndarray)})
 """
@@ -40,8 +42,13 @@ PANELS = (("com_position", 1, "measured COM y [mm]", 1e3), ("designed_zmp", 1, "
 
 
 def _run(path: Path, scenario: str, duration: float, out: Path) -> dict[str, np.ndarray]:
+    # (In the version's folder: ``python -c`` puts the working directory first on sys.path.)
     env = dict(os.environ, PYTHONPATH=str(path))
-    subprocess.run([sys.executable, "-c", _WORKER, scenario, str(duration), str(out)], env=env, check=True)
+    run = subprocess.run([sys.executable, "-c", _WORKER, scenario, str(duration), str(out)], env=env, check=True,
+                         cwd=path, capture_output=True, text=True)
+    package = run.stdout.strip().splitlines()[0]
+    if not Path(package).resolve().is_relative_to(path.resolve()):
+        raise SystemExit(f"the worker imported drake_limit_walk from {package}, not from {path}")
     return dict(np.load(out))
 
 

@@ -25,6 +25,7 @@ REPO = Path(__file__).resolve().parent.parent
 ROBOTS = ("physics", "ideal")
 _WORKER = r"""
 import json, sys, time
+import drake_limit_walk
 from drake_limit_walk.experiments.runner import run_scenario
 from drake_limit_walk.experiments.scenario import load_scenario
 robot, duration = sys.argv[1], sys.argv[2]
@@ -33,15 +34,21 @@ run_scenario(load_scenario("walk_forward", [*overrides, "duration=1"]), progress
 start = time.perf_counter()
 r = run_scenario(load_scenario("walk_forward", [*overrides, f"duration={duration}"]), progress=False)
 print(json.dumps({"sim": r.metrics["wall_time_s"], "run": time.perf_counter() - start,
-                  "distance": r.metrics["distance_x_m"]}))
+                  "distance": r.metrics["distance_x_m"], "package": drake_limit_walk.__file__}))
 """
 
 
 def _run(path: Path, robot: str, duration: float) -> dict:
+    # (In the version's folder: ``python -c`` puts the working directory first on sys.path, so run
+    # from this checkout's root it would import this checkout whatever PYTHONPATH says. Before
+    # this was fixed, every row of this benchmark ran the checkout it was started in.)
     env = dict(os.environ, PYTHONPATH=str(path))
     out = subprocess.run([sys.executable, "-c", _WORKER, robot, str(duration)], env=env, capture_output=True,
-                         text=True, check=True)
-    return json.loads(out.stdout.strip().splitlines()[-1])
+                         text=True, check=True, cwd=path)
+    result = json.loads(out.stdout.strip().splitlines()[-1])
+    if not Path(result["package"]).resolve().is_relative_to(path.resolve()):
+        raise SystemExit(f"the worker imported drake_limit_walk from {result['package']}, not from {path}")
+    return result
 
 
 def main(argv: list[str] | None = None) -> None:
