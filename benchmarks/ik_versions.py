@@ -15,15 +15,12 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import subprocess
 import sys
-import tempfile
 from pathlib import Path
 
 import numpy as np
+from _versions import REPO, run_worker, this_checkout, worktree
 
-HERE = Path(__file__).resolve().parent
-REPO = HERE.parent
 # The modes measured (the first is the walking loop's default).
 MODES = {
     "multiplier/corners + COM x-y (walking default)": dict(com_horizontal_multiplier=True),
@@ -64,7 +61,9 @@ def _worker() -> None:
         else:
             feet = (left, RigidTransform(right.translation() + [dx, 0.0, lift]))
         sequence.append(IkTargets(feet, np.array([centre[0], y, z])))
-    out = {}
+    import drake_limit_walk
+
+    out = {"package": drake_limit_walk.__file__}
     for name, extra in MODES.items():
         try:
             config = IkConfig(**extra)
@@ -87,12 +86,9 @@ def _worker() -> None:
     json.dump(out, sys.stdout)
 
 
-def _run(pythonpath: Path) -> dict:
-    env = {**os.environ, "PYTHONPATH": str(pythonpath), "OMP_NUM_THREADS": "1",
-           "OPENBLAS_NUM_THREADS": "1"}
-    text = subprocess.run([sys.executable, str(Path(__file__).resolve()), "--worker"], env=env,
-                          cwd=pythonpath, check=True, capture_output=True, text=True).stdout
-    return json.loads(text)
+def _run(path: Path) -> dict:
+    env = {**os.environ, "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1"}
+    return run_worker(path, [sys.executable, str(Path(__file__).resolve()), "--worker"], env)
 
 
 def main(argv=None) -> None:
@@ -100,23 +96,12 @@ def main(argv=None) -> None:
     parser.add_argument("rev", help="the git revision to compare against")
     parser.add_argument("--rounds", type=int, default=5)
     args = parser.parse_args(argv)
-    here = subprocess.run(["git", "-C", str(REPO), "rev-parse", "--short", "HEAD"],
-                          capture_output=True, text=True).stdout.strip()
-    dirty = subprocess.run(["git", "-C", str(REPO), "status", "--porcelain", "drake_limit_walk"],
-                           capture_output=True, text=True).stdout.strip()
-    with tempfile.TemporaryDirectory() as tmp:
-        old = Path(tmp) / "rev"
-        subprocess.run(["git", "-C", str(REPO), "worktree", "add", "--detach", str(old), args.rev],
-                       check=True, capture_output=True)
-        try:
-            runs = {"rev": [], "this": []}
-            for _ in range(args.rounds):
-                runs["rev"].append(_run(old))
-                runs["this"].append(_run(REPO))
-        finally:
-            subprocess.run(["git", "-C", str(REPO), "worktree", "remove", "--force", str(old)],
-                           capture_output=True)
-    label = {"rev": f"{args.rev}", "this": f"this checkout ({here}{' + changes' if dirty else ''})"}
+    with worktree(args.rev) as old:
+        runs = {"rev": [], "this": []}
+        for _ in range(args.rounds):
+            runs["rev"].append(_run(old))
+            runs["this"].append(_run(REPO))
+    label = {"rev": f"{args.rev}", "this": f"this checkout ({this_checkout()})"}
     print(f"{len(runs['this'][0][next(iter(MODES))]['times'])} ticks at 200 Hz, {args.rounds} "
           "alternating rounds per version (fastest round per tick; spread = range of the "
           "round medians)\n")

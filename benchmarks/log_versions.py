@@ -14,25 +14,23 @@ touchdown. Usage::
 from __future__ import annotations
 
 import argparse
-import os
-import subprocess
 import sys
-import tempfile
 from pathlib import Path
 
 import numpy as np
+from _versions import REPO, run_worker, short_rev, this_checkout, worktree
 
-REPO = Path(__file__).resolve().parent.parent
 _WORKER = r"""
 import sys
 import numpy as np
 from drake_limit_walk.experiments.runner import run_scenario
 from drake_limit_walk.experiments.scenario import load_scenario
+import json
 import drake_limit_walk
 name, duration, out = sys.argv[1:4]
-print(drake_limit_walk.__file__)
 r = run_scenario(load_scenario(name, ["record.replay=false", f"duration={duration}"]), progress=False)
 np.savez(out, **r.logs, **{f"series_{k}": v for k, v in r.series.items() if isinstance(v, np.ndarray)})
+print(json.dumps({"package": drake_limit_walk.__file__}))
 """
 
 # (log name, column, label [unit], scale) drawn, both versions over each other.
@@ -42,13 +40,7 @@ PANELS = (("com_position", 1, "measured COM y [mm]", 1e3), ("designed_zmp", 1, "
 
 
 def _run(path: Path, scenario: str, duration: float, out: Path) -> dict[str, np.ndarray]:
-    # (In the version's folder: ``python -c`` puts the working directory first on sys.path.)
-    env = dict(os.environ, PYTHONPATH=str(path))
-    run = subprocess.run([sys.executable, "-c", _WORKER, scenario, str(duration), str(out)], env=env, check=True,
-                         cwd=path, capture_output=True, text=True)
-    package = run.stdout.strip().splitlines()[0]
-    if not Path(package).resolve().is_relative_to(path.resolve()):
-        raise SystemExit(f"the worker imported drake_limit_walk from {package}, not from {path}")
+    run_worker(path, [sys.executable, "-c", _WORKER, scenario, str(duration), str(out)])
     return dict(np.load(out))
 
 
@@ -68,19 +60,10 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--window", type=float, nargs=2, default=(4.0, 5.0))
     parser.add_argument("--out", type=Path, default=REPO / "docs" / "images" / "log_versions.png")
     args = parser.parse_args(argv)
-    here = subprocess.run(["git", "-C", str(REPO), "rev-parse", "--short", "HEAD"], capture_output=True,
-                          text=True).stdout.strip()
-    rev = subprocess.run(["git", "-C", str(REPO), "rev-parse", "--short", args.rev], capture_output=True,
-                         text=True, check=True).stdout.strip()
-    with tempfile.TemporaryDirectory() as tmp:
-        old = Path(tmp) / "rev"
-        subprocess.run(["git", "-C", str(REPO), "worktree", "add", "--detach", str(old), args.rev],
-                       check=True, capture_output=True)
-        try:
-            before = _run(old, args.scenario, args.duration, Path(tmp) / "before.npz")
-            after = _run(REPO, args.scenario, args.duration, Path(tmp) / "after.npz")
-        finally:
-            subprocess.run(["git", "-C", str(REPO), "worktree", "remove", "--force", str(old)], capture_output=True)
+    here, rev = this_checkout(), short_rev(args.rev)
+    with worktree(args.rev) as old:
+        before = _run(old, args.scenario, args.duration, old / "before.npz")
+        after = _run(REPO, args.scenario, args.duration, old / "after.npz")
     # Rows by tick time (the later version may lack the last instant: it logs executed ticks only).
     common = np.intersect1d(before["t"], after["t"])
     rows = {k: np.searchsorted(v["t"], common) for k, v in (("before", before), ("after", after))}

@@ -11,9 +11,11 @@ the ideal robot (the paper's kinematic setting: the control loop alone, no plant
 ``--rev``, also the servo as the plant's own PD controllers and a 2 ms plant step, each beside its
 own floor (``--all-variants`` adds them with ``--rev`` too). Last, the sweep throughput: runs per
 minute of walk_forward (the whole run: build, simulate, metrics) on 1 and 2 worker processes
-(BLAS/OpenMP threads pinned to 1), per version and interpreter, and, without ``--rev``, the
-split per block from cProfile on a shorter run (profiling slows Python down, so only the fractions
-are reported). Usage::
+(BLAS/OpenMP threads pinned to 1), per version and interpreter; per version, how often each
+block's law is evaluated per control tick, and for this checkout the split per block, from
+cProfile on a shorter run (profiling slows Python down, so only the counts and fractions are
+reported). Beside each wall time, the same runs' CPU time, which the neighbours' load on a shared
+machine moves less. Usage::
 
     python benchmarks/walk_benchmark.py [--rev main] [--python .venv312/bin/python] [--duration 10]
         [--rounds 3] [--sweep-runs 4] [--all-variants] [--csv OUT.csv]
@@ -26,12 +28,10 @@ import csv
 import json
 import os
 import statistics
-import subprocess
 import sys
-import tempfile
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parent.parent
+from _versions import REPO, run_worker, short_rev, this_checkout, worktree
 
 # Which block a profiled function belongs to (by its file path inside the package).
 BLOCKS = {
@@ -66,10 +66,25 @@ VARIANTS = {
     "stand2": ("stand", 0.002, (), None, "stand, plant step 2 ms"),
 }
 CORE = ("walk", "stand", "walk_ideal")
+# Functions whose calls per control tick the split counts (file suffix, function): how often each
+# block's law is evaluated (the loop needs one a tick; the servo one a plant step, 5 a tick).
+COUNTED = {
+    "the input design (eqs. 1-6)": ("walking/input_design.py", "design"),
+    "the stepping's targets (the tick, and the IK stage after its update)": ("walking/stepping.py", "targets"),
+    "the IK's solve": ("ik/solver.py", "solve"),
+    "the mitigation's target (eqs. 10-12)": ("systems/velocity_mitigation.py", "_compute"),
+    "the balance law": ("walking/balance.py", "balance_com"),
+    "the servo's PD torque and limits": ("systems/joint_servo.py", "_unclipped_and_limits"),
+    "the sole-corner estimator": ("systems/sole_corner_estimator.py", "_calc_positions"),
+    "the contact monitor's pass over the contact pairs": ("systems/contact_monitor.py", "_forces"),
+}
 
 
 # Worker side (runs in the version's process). ------------------------------------------------
-def _timed_run(name: str, duration: float, time_step: float | None = None, overrides=()) -> float:
+def _timed_run(name: str, duration: float, time_step: float | None = None, overrides=()) -> tuple[float, float]:
+    """The simulation's wall time and this process's CPU time over it [s]."""
+    import time
+
     from drake_limit_walk.experiments.runner import build_diagram, simulate
     from drake_limit_walk.experiments.scenario import load_scenario
 
@@ -78,8 +93,9 @@ def _timed_run(name: str, duration: float, time_step: float | None = None, overr
     if time_step is not None:
         sc.robot.plant.time_step = time_step
     built = build_diagram(sc)
+    cpu = time.process_time()
     _, wall = simulate(built, duration)
-    return wall
+    return wall, time.process_time() - cpu
 
 
 def _one_walk(duration: float) -> None:
@@ -110,7 +126,9 @@ def _block_of(filename: str) -> str:
     return "other package code"
 
 
-def _block_split(duration: float) -> dict[str, float]:
+def _block_split(duration: float) -> dict:
+    """The shares of cProfile's internal time by block, and the calls per control tick of
+    `COUNTED` (walk_forward, physics)."""
     import cProfile
     import pstats
 
@@ -127,9 +145,14 @@ def _block_split(duration: float) -> dict[str, float]:
     stats = pstats.Stats(profiler)
     total = sum(v[2] for v in stats.stats.values())  # total internal time
     split: dict[str, float] = {}
-    for (filename, _, _), (_, _, tottime, _, _) in stats.stats.items():
-        split[_block_of(filename)] = split.get(_block_of(filename), 0.0) + tottime
-    return {k: v / total for k, v in split.items()}
+    counts = dict.fromkeys(COUNTED, 0.0)
+    ticks = duration / sc.walking.period
+    for (filename, _, function), (_, calls, tottime, _, _) in stats.stats.items():
+        split[_block_of(filename)] = split.get(_block_of(filename), 0.0) + tottime / total
+        for label, (suffix, name) in COUNTED.items():
+            if function == name and filename.endswith(suffix):
+                counts[label] += calls / ticks
+    return {"split": split, "counts": counts}
 
 
 def _worker(kind: str, args: list[str]) -> None:
@@ -159,20 +182,15 @@ def _drake_version() -> str:
 
 # Driver side. -----------------------------------------------------------------------------------
 def _call(python: str, path: Path, kind: str, args: list[str]) -> dict:
-    env = dict(os.environ, PYTHONPATH=str(path), OMP_NUM_THREADS="1", OPENBLAS_NUM_THREADS="1")
-    out = subprocess.run([python, str(Path(__file__).resolve()), "--worker", kind, *args], env=env,
-                         capture_output=True, text=True)
-    if out.returncode != 0:
-        raise SystemExit(f"{python} ({path}) {kind} {args} failed:\n{out.stderr[-2000:]}")
-    result = json.loads(out.stdout.strip().splitlines()[-1])
-    if not Path(result["package"]).resolve().is_relative_to(path.resolve()):
-        raise SystemExit(f"{python} imported drake_limit_walk from {result['package']}, not from {path}")
-    return result
+    env = dict(os.environ, OMP_NUM_THREADS="1", OPENBLAS_NUM_THREADS="1")
+    return run_worker(path, [python, str(Path(__file__).resolve()), "--worker", kind, *args], env)
 
 
-def _short_rev(rev: str) -> str:
-    return subprocess.run(["git", "-C", str(REPO), "rev-parse", "--short", rev], capture_output=True, text=True,
-                          check=True).stdout.strip()
+def _table(head: list[str], rows: list[list[str]]) -> None:
+    print("| " + " | ".join(head) + " |")
+    print("|" + "---|" * len(head))
+    for cells in rows:
+        print("| " + " | ".join(cells) + " |")
 
 
 def _spread(values: list[float]) -> str:
@@ -190,92 +208,78 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--all-variants", action="store_true", help="with --rev: the plant-PD and 2 ms runs too")
     parser.add_argument("--csv", type=Path, help="also write the tables' rows here")
     args = parser.parse_args(argv)
+    if args.rev:
+        with worktree(args.rev) as old:
+            _measure(args, {short_rev(args.rev): old, f"this checkout ({this_checkout()})": REPO})
+    else:
+        _measure(args, {f"this checkout ({this_checkout()})": REPO})
+
+
+def _measure(args, versions: dict[str, Path]) -> None:
     d = args.duration
     pythons = [sys.executable, *args.python]
-    dirty = subprocess.run(["git", "-C", str(REPO), "status", "--porcelain", "drake_limit_walk"],
-                           capture_output=True, text=True).stdout.strip()
-    here = _short_rev("HEAD") + ("+changes" if dirty else "")
-    variants = list(VARIANTS) if (args.all_variants or not args.rev) else list(CORE)
-    rows = []
-    with tempfile.TemporaryDirectory() as tmp:
-        versions = {f"this checkout ({here})": REPO}
-        if args.rev:
-            old = Path(tmp) / "rev"
-            subprocess.run(["git", "-C", str(REPO), "worktree", "add", "--detach", str(old), args.rev],
-                           check=True, capture_output=True)
-            versions = {_short_rev(args.rev): old, **versions}
-        try:
-            walls: dict[tuple, list[float]] = {}
-            meta: dict[str, tuple[str, str]] = {}
-            for _ in range(args.rounds):  # alternating, so a slow spell hits every run
-                for python in pythons:
-                    for label, path in versions.items():
-                        for key in variants:
-                            name, step, overrides, _, _ = VARIANTS[key]
-                            r = _call(python, path, "run", [name, str(d), "-" if step is None else str(step),
-                                                            *overrides])
-                            walls.setdefault((python, label, key), []).append(r["value"])
-                            meta[python] = (r["python"], r["drake"])
-            throughput: dict[tuple, float] = {}
-            if args.sweep_runs > 0:
-                for python in pythons:
-                    for label, path in versions.items():
-                        for workers in (1, 2):
-                            throughput[(python, label, workers)] = _call(
-                                python, path, "sweep", [str(d), str(workers), str(args.sweep_runs)])["value"]
-            split = None if args.rev else _call(sys.executable, REPO, "split", [str(min(d, 4.0))])["value"]
-        finally:
-            if args.rev:
-                subprocess.run(["git", "-C", str(REPO), "worktree", "remove", "--force", str(old)],
-                               capture_output=True)
     labels = list(versions)
-    print(f"{args.rounds} runs each of {d:g} s simulated, alternating, on this machine\n")
-    print("| Python, drake | version | run | wall time median [s] (min..max) | real-time factor (median) | "
-          f"vs its cost floor |{' vs ' + labels[0] + ' |' if args.rev else ''}")
-    print("|---|---|---|---|---|---|" + ("---|" if args.rev else ""))
+    compared = len(labels) > 1
+    variants = list(VARIANTS) if (args.all_variants or not compared) else list(CORE)
+    walls: dict[tuple, list[float]] = {}
+    cpus: dict[tuple, list[float]] = {}  # the same runs' CPU time (less sensitive to the neighbours' load)
+    meta: dict[str, tuple[str, str]] = {}
+    for _ in range(args.rounds):  # alternating, so a slow spell hits every run
+        for python in pythons:
+            for label, path in versions.items():
+                for key in variants:
+                    name, step, overrides, _, _ = VARIANTS[key]
+                    r = _call(python, path, "run", [name, str(d), "-" if step is None else str(step), *overrides])
+                    walls.setdefault((python, label, key), []).append(r["value"][0])
+                    cpus.setdefault((python, label, key), []).append(r["value"][1])
+                    meta[python] = (r["python"], r["drake"])
+    throughput = {(python, label, workers): _call(python, path, "sweep", [str(d), str(workers),
+                                                                          str(args.sweep_runs)])["value"]
+                  for python in pythons for label, path in versions.items() for workers in (1, 2)
+                  if args.sweep_runs > 0}
+    splits = {label: _call(sys.executable, path, "split", [str(min(d, 4.0))])["value"]
+              for label, path in versions.items()}
+    m = statistics.median
+    vs_rev = [f"vs {labels[0]}"] if compared else []
+    rows, csv_rows = [], []
+
+    def ratio(value: float, base: float) -> list[str]:
+        return [f"{value / base:.2f}x"] if compared else []
+
     for python in pythons:
-        py, drake = meta[python]
         for key in variants:
             for label in labels:
-                w = walls[(python, label, key)]
-                floor = VARIANTS[key][3]
-                vs = "1x"
-                if floor:
-                    vs = f"{statistics.median(w) / statistics.median(walls[(python, label, floor)]):.2f}x"
-                cells = [f"{py}, {drake}", label, VARIANTS[key][4], _spread(w), f"{d / statistics.median(w):.2f}", vs]
-                if args.rev:
-                    base = walls[(python, labels[0], key)]
-                    cells.append(f"{statistics.median(w) / statistics.median(base):.2f}x")
-                rows.append(cells)
-                print("| " + " | ".join(cells) + " |")
+                w, floor = walls[(python, label, key)], VARIANTS[key][3]
+                vs = f"{m(w) / m(walls[(python, label, floor)]):.2f}x" if floor else "1x"
+                c = cpus[(python, label, key)]
+                rows.append([", ".join(meta[python]), label, VARIANTS[key][4], _spread(w),
+                             f"{d / m(w):.2f}", vs, *ratio(m(w), m(walls[(python, labels[0], key)])), _spread(c),
+                             *ratio(m(c), m(cpus[(python, labels[0], key)]))])
+    print(f"{args.rounds} runs each of {d:g} s simulated, alternating, on this machine\n")
+    _table(["Python, drake", "version", "run", "wall time median [s] (min..max)", "real-time factor (median)",
+            "vs its cost floor", *vs_rev, "CPU time median [s] (min..max)", *(f"CPU {v}" for v in vs_rev)], rows)
+    csv_rows += rows
     if throughput:
+        rows = [[", ".join(meta[python]), label, str(workers), f"{throughput[(python, label, workers)]:.2f}",
+                 *ratio(throughput[(python, label, workers)], throughput[(python, labels[0], workers)])]
+                for python in pythons for workers in (1, 2) for label in labels]
         print(f"\nSweep throughput, {args.sweep_runs} walk_forward runs of {d:g} s each (the whole run):\n")
-        print("| Python, drake | version | worker processes | runs per minute |"
-              f"{' vs ' + labels[0] + ' |' if args.rev else ''}")
-        print("|---|---|---|---|" + ("---|" if args.rev else ""))
-        for python in pythons:
-            py, drake = meta[python]
-            for workers in (1, 2):
-                for label in labels:
-                    value = throughput[(python, label, workers)]
-                    cells = [f"{py}, {drake}", label, str(workers), f"{value:.2f}"]
-                    if args.rev:
-                        cells.append(f"{value / throughput[(python, labels[0], workers)]:.2f}x")
-                    print("| " + " | ".join(cells) + " |")
-                    rows.append([cells[0], label, f"sweep throughput, {workers} worker(s) [runs/min]", cells[3],
-                                 "", "", *cells[4:]])
-    if split:
-        print("\nTime split of walk_forward by block (cProfile, internal time):\n")
-        print("| block | share |")
-        print("|---|---|")
-        for block, share in sorted(split.items(), key=lambda kv: -kv[1]):
-            print(f"| {block} | {share * 100:.0f} % |")
+        _table(["Python, drake", "version", "worker processes", "runs per minute", *vs_rev], rows)
+        csv_rows += [[r[0], r[1], f"sweep throughput, {r[2]} worker(s) [runs/min]", r[3], "", "", *r[4:], "",
+                      *([""] if compared else [])] for r in rows]
+    print(f"\nEvaluations per control tick, walk_forward in physics ({min(d, 4.0):g} s, cProfile's call counts):\n")
+    _table(["law", *labels], [[law, *(f"{splits[label]['counts'][law]:.2f}" for label in labels)]
+                              for law in COUNTED])
+    print(f"\nTime split of walk_forward by block (cProfile, internal time; {labels[-1]}):\n")
+    split = splits[labels[-1]]["split"]
+    _table(["block", "share"], [[block, f"{share * 100:.0f} %"]
+                                for block, share in sorted(split.items(), key=lambda kv: -kv[1])])
     if args.csv:
         with open(args.csv, "w", newline="") as f:
             writer = csv.writer(f)
-            writer.writerow(["python_drake", "version", "run", "wall_median_s", "real_time_factor", "vs_floor",
-                             *(["vs_rev"] if args.rev else [])])
-            writer.writerows(rows)
+            writer.writerow(["python_drake", "version", "run", "wall_s", "real_time_factor", "vs_floor",
+                             *(["vs_rev"] if compared else []), "cpu_s", *(["cpu_vs_rev"] if compared else [])])
+            writer.writerows(csv_rows)
 
 
 if __name__ == "__main__":

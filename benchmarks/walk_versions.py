@@ -13,15 +13,12 @@ the behaviour. Usage::
 from __future__ import annotations
 
 import argparse
-import json
-import os
 import statistics
-import subprocess
 import sys
-import tempfile
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parent.parent
+from _versions import REPO, run_worker, this_checkout, worktree
+
 ROBOTS = ("physics", "ideal")
 _WORKER = r"""
 import json, sys, time
@@ -39,16 +36,7 @@ print(json.dumps({"sim": r.metrics["wall_time_s"], "run": time.perf_counter() - 
 
 
 def _run(path: Path, robot: str, duration: float) -> dict:
-    # (In the version's folder: ``python -c`` puts the working directory first on sys.path, so run
-    # from this checkout's root it would import this checkout whatever PYTHONPATH says. Before
-    # this was fixed, every row of this benchmark ran the checkout it was started in.)
-    env = dict(os.environ, PYTHONPATH=str(path))
-    out = subprocess.run([sys.executable, "-c", _WORKER, robot, str(duration)], env=env, capture_output=True,
-                         text=True, check=True, cwd=path)
-    result = json.loads(out.stdout.strip().splitlines()[-1])
-    if not Path(result["package"]).resolve().is_relative_to(path.resolve()):
-        raise SystemExit(f"the worker imported drake_limit_walk from {result['package']}, not from {path}")
-    return result
+    return run_worker(path, [sys.executable, "-c", _WORKER, robot, str(duration)])
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -57,21 +45,13 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--rounds", type=int, default=3)
     parser.add_argument("--duration", type=float, default=10.0)
     args = parser.parse_args(argv)
-    here = subprocess.run(["git", "-C", str(REPO), "rev-parse", "--short", "HEAD"],
-                          capture_output=True, text=True).stdout.strip()
+    here = this_checkout()
     runs: dict[tuple[str, str], list[dict]] = {}
-    with tempfile.TemporaryDirectory() as tmp:
-        old = Path(tmp) / "rev"
-        subprocess.run(["git", "-C", str(REPO), "worktree", "add", "--detach", str(old), args.rev],
-                       check=True, capture_output=True)
-        try:
-            for _ in range(args.rounds):
-                for label, path in ((args.rev, old), (f"this checkout ({here})", REPO)):
-                    for robot in ROBOTS:
-                        runs.setdefault((robot, label), []).append(_run(path, robot, args.duration))
-        finally:
-            subprocess.run(["git", "-C", str(REPO), "worktree", "remove", "--force", str(old)],
-                           capture_output=True)
+    with worktree(args.rev) as old:
+        for _ in range(args.rounds):
+            for label, path in ((args.rev, old), (f"this checkout ({here})", REPO)):
+                for robot in ROBOTS:
+                    runs.setdefault((robot, label), []).append(_run(path, robot, args.duration))
     print(f"walk_forward {args.duration:g} s, {args.rounds} alternating rounds per version\n")
     print("| robot | version | simulation wall time median [s] (min..max) | whole run [s] (min..max) | distance [m] |")
     print("|---|---|---|---|---|")
