@@ -15,30 +15,23 @@ from drake_limit_walk.systems.tick_recorder import TickRecorder
 from drake_limit_walk.walking_diagram import STAGE_OFFSET
 
 
-class IntegratorProbe(ReferenceComIntegrator):
-    """Our integrator, keeping (t, zmp, f_z, actual COM) as its update read them."""
+def _probe(block: type, inputs: tuple[str, ...]) -> type:
+    """Our ``block``, keeping (t, the values of ``inputs``) as each of its updates read them."""
 
-    def __init__(self, *args, **kwargs):
-        super().__init__(*args, **kwargs)
-        self.seen = []
+    class Probe(block):
+        def __init__(self, *args, **kwargs):
+            super().__init__(*args, **kwargs)
+            self.seen = []
 
-    def _update(self, context, discrete_state):
-        self.seen.append((context.get_time(), *(np.array(self.GetInputPort(n).Eval(context)) for n in
-                                                ("zmp", "vertical_force", "actual_com_position"))))
-        super()._update(context, discrete_state)
+        def _update(self, context, discrete_state):
+            self.seen.append((context.get_time(), *(np.array(self.GetInputPort(n).Eval(context)) for n in inputs)))
+            super()._update(context, discrete_state)
+
+    return Probe
 
 
-class IkProbe(PrioritizedIK):
-    """Our IK, keeping (t, COM target, task weights, foot targets) as its update read them."""
-
-    def __init__(self, *args, **kwargs):
-        super().__init__(*args, **kwargs)
-        self.seen = []
-
-    def _update(self, context, discrete_state):
-        self.seen.append((context.get_time(), *(np.array(self.GetInputPort(n).Eval(context)) for n in
-                                                ("desired_com_position", "task_weights", "desired_foot_poses"))))
-        super()._update(context, discrete_state)
+IntegratorProbe = _probe(ReferenceComIntegrator, ("zmp", "vertical_force", "actual_com_position"))
+IkProbe = _probe(PrioritizedIK, ("desired_com_position", "task_weights", "desired_foot_poses"))
 
 
 def _probed_walk(robot: str, duration: float):
