@@ -27,6 +27,7 @@ import argparse
 import csv
 import json
 import os
+import shutil
 import statistics
 import sys
 from pathlib import Path
@@ -217,7 +218,8 @@ def main(argv: list[str] | None = None) -> None:
 
 def _measure(args, versions: dict[str, Path]) -> None:
     d = args.duration
-    pythons = [sys.executable, *args.python]
+    # (Absolute: the workers run in the version's folder.)
+    pythons = [sys.executable, *(os.path.abspath(p) if os.sep in p else shutil.which(p) or p for p in args.python)]
     labels = list(versions)
     compared = len(labels) > 1
     variants = list(VARIANTS) if (args.all_variants or not compared) else list(CORE)

@@ -92,7 +92,8 @@ def measured_at(name: str, page: str) -> str:
     data = _data_file(name)
     meta = json.loads(_meta(name).read_text(encoding="utf-8"))
     if page == "../README.md":  # (the front door names no revisions: the page it summarises does)
-        summarised = "sweeps.md" if name.startswith("pushes") else "claims.md"
+        summarised = ("sweeps.md" if name.startswith("pushes") else "speed.md" if name.startswith("speed")
+                      else "claims.md")
         return (f"Measured on {meta['date']} (Python {meta['python']}, drake {meta['drake']}; the revisions and "
                 f"the data: [docs/{summarised}](docs/{summarised})).")
     link = Path(os.path.relpath(data, DOCS)).as_posix()
