@@ -19,6 +19,13 @@ from drake_limit_walk.robot.description import (
     robot_description,
 )
 from drake_limit_walk.robot.plant import MakeRobotPlant, RobotConfig
+from drake_limit_walk.robot.sizes import (
+    KIND_EXPONENTS,
+    SIZE_RULES,
+    derived_size_defaults,
+    derived_sizes,
+    size_scale,
+)
 
 
 def test_both_robots_are_bundled_and_describe_their_models():
@@ -95,6 +102,8 @@ def _bad_copy(tmp_path: Path, old: str, new: str) -> Path:
     ("name: mighty", "name: mightier", "name='mightier' is not the name of the model in 'mighty.sdf'"),
     ("model: mighty.sdf", "model: missing.sdf", "model='missing.sdf' is not a file in"),
     ("root_body: body", "root_body: body\nfeet: 2", "feet"),
+    ("root_body: body", "root_body: body\nsize_scaling: metric",
+     "size_scaling='metric' is not one of ('none', 'froude')"),
 ])
 def test_a_bad_description_is_refused_at_load_naming_the_field(tmp_path, old, new, message):
     """Each broken field is named, with what is allowed (or the model's nearest names)."""
@@ -155,18 +164,21 @@ def _jvrc1_scenario(tmp_path, text: str) -> Path:
 
 
 def test_a_scenario_naming_jvrc1_gets_its_sizes_under_its_own_fields(tmp_path):
-    """The robot's scenario_defaults go under the file: its initial COM height and height-error
-    saturation apply, a field the file sets wins, and the paper preset's setting wins too."""
+    """The robot's derived sizes and scenario_defaults go under the file: its initial COM height
+    and height-error saturation apply, a field the file sets wins, and the paper preset's
+    setting wins too."""
     from drake_limit_walk.experiments.scenario import load_scenario
 
+    lam = size_scale(description_by_name("jvrc1")).length
     s = load_scenario(str(_jvrc1_scenario(tmp_path, "walking: {controller: {step_height: 0.05}}\n")))
-    assert s.initial_com_height == 0.81
-    assert s.walking.controller.max_height_error == 0.03
+    assert s.initial_com_height == 0.27 * lam  # (the same product: to the bit)
+    assert s.walking.controller.max_height_error == 0.01 * lam
     assert s.walking.controller.foot_distance == 0.192
+    assert s.servo.implementation == "plant"  # its scenario_defaults, over the sizes
     assert s.walking.controller.step_height == 0.05  # the file's own
     paper = load_scenario(str(_jvrc1_scenario(tmp_path, "preset: paper\n")))
     assert paper.walking.controller.max_height_error == 0  # the paper's law, as for mighty
-    assert paper.initial_com_height == 0.81
+    assert paper.initial_com_height == 0.27 * lam
 
 
 def test_set_robot_name_puts_that_robots_sizes_under_the_file(tmp_path):
@@ -178,7 +190,9 @@ def test_set_robot_name_puts_that_robots_sizes_under_the_file(tmp_path):
     plain.write_text("controller: walking\nwalking: {schedule: [{start: 0, vx: 0.1, refz: 0.5}]}\n",
                      encoding="utf-8")
     s = load_scenario(str(plain), ["robot.name=jvrc1"])
-    assert (s.robot.name, s.initial_com_height, s.walking.controller.max_height_error) == ("jvrc1", 0.81, 0.03)
+    lam = size_scale(description_by_name("jvrc1")).length
+    assert (s.robot.name, s.initial_com_height, s.walking.controller.max_height_error) == (
+        "jvrc1", 0.27 * lam, 0.01 * lam)
     mighty = load_scenario(str(plain))
     assert (mighty.initial_com_height, mighty.walking.controller.max_height_error) == (0.27, 0.01)
     with pytest.raises(ScenarioError, match=r"initial_com_height=0.27 must be in \(0.3, 1.2\) m for robot 'jvrc1'"):
@@ -214,3 +228,48 @@ def test_jvrc1_walks_below_its_reach_on_the_kinematic_robot(tmp_path):
     m = result.metrics
     assert m["fell"] is False and m["steps_taken"] >= 2
     assert m["distance_x_m"] > 0.15
+
+
+def test_jvrc1s_sizes_are_derived_from_the_two_models():
+    """lambda and mu come from the models (COM height above the soles at the zero posture, mass),
+    and every size rule is the package's default times lambda^a mu^b of its kind; nothing of
+    JVRC-1's sizes is written in its description."""
+    scale = size_scale(description_by_name("jvrc1"))
+    # The models' own numbers (docs/robots.md): 0.8806 / 0.2929 m and 62.40 / 5.531 kg, to 1e-4.
+    assert scale.model.com_height == pytest.approx(0.8806, abs=1e-4)
+    assert scale.reference.com_height == pytest.approx(0.2929, abs=1e-4)
+    assert scale.length == pytest.approx(3.007, abs=1e-3)
+    assert scale.mass == pytest.approx(62.40 / 5.531, abs=1e-3)
+    rows = {key: (kind, default, value) for key, kind, default, value in derived_sizes(description_by_name("jvrc1"))}
+    assert set(rows) == {key for key, _ in SIZE_RULES}
+    for key, (kind, default, value) in rows.items():
+        if kind == "foot_distance":
+            assert value == 0.192 == foot_spacing(MakeRobotPlant(RobotConfig(name="jvrc1")))
+        elif kind == "foot_separation":  # mighty's 4 mm margin below its spacing, scaled
+            assert value == pytest.approx(0.192 - 0.004 * scale.length, abs=1e-12)
+        else:
+            a, b = KIND_EXPONENTS[kind]
+            assert value == pytest.approx(default * scale.length ** a * scale.mass ** b, rel=1e-12), key
+    # Spot checks against the first hand scaling (lambda 3.0, written to two digits: within 3 %):
+    # a length, a speed, a time, a yaw rate; the force is 1 % of the weight (6.0 N written, 5.64 N).
+    for key, written in (("walking.controller.step_height", 0.045), ("walking.command_limits.max_forward_speed", 0.26),
+                         ("walking.controller.min_swing_time", 0.26), ("walking.command_limits.max_yaw_rate", 0.17)):
+        assert rows[key][2] == pytest.approx(written, rel=0.03), key
+    assert rows["robot.contact_force"][2] == pytest.approx(0.01 * 62.40 * 9.81, rel=0.1)
+    text = (REPO / "models" / "jvrc1" / "robot.yaml").read_text(encoding="utf-8")
+    assert "size_scaling: froude" in text
+    assert not any(key in text for key, _ in SIZE_RULES)
+
+
+def test_mighty_is_the_reference_and_gets_no_derived_sizes():
+    """mighty's own defaults are the package's: no derived override, so its runs do not move; a
+    description that says size_scaling: none gets none either."""
+    mighty = description_by_name("mighty")
+    assert mighty.size_scaling == "none"
+    assert derived_size_defaults(mighty) == []
+    assert size_scale(mighty).length == 1.0 and size_scale(mighty).mass == 1.0
+    jvrc1 = description_by_name("jvrc1")
+    assert len(derived_size_defaults(jvrc1)) == len(SIZE_RULES)
+    import dataclasses as dc
+
+    assert derived_size_defaults(dc.replace(jvrc1, size_scaling="none")) == []

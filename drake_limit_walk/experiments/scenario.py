@@ -20,6 +20,7 @@ from pydrake.common.yaml import yaml_dump_typed, yaml_load_typed
 
 from drake_limit_walk.experiments.presets import PRESETS
 from drake_limit_walk.robot.plant import RobotConfig
+from drake_limit_walk.robot.sizes import derived_size_defaults
 from drake_limit_walk.scenario import (  # noqa: F401 (the schema, re-exported where loading lives)
     ACTUAL_COM_MODES,
     CONTROLLERS,
@@ -123,7 +124,8 @@ def load_scenario_text(text: str, *, source: str = "<string>", robot: RobotConfi
 def _robot_defaults(robot: RobotConfig, source: str) -> Scenario | None:
     """The defaults with the robot's ``scenario_defaults`` applied (None: it has none)."""
     try:
-        overrides = robot.robot_description().scenario_defaults
+        description = robot.robot_description()
+        overrides = derived_size_defaults(description) + list(description.scenario_defaults)
     except ValueError as e:
         raise ScenarioError(f"{source}: {e}") from e
     if not overrides:

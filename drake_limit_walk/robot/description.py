@@ -19,8 +19,11 @@ controller, the IK and the metrics use by their role, so no block names a robot:
   the knee angle for the hip and ankle pitch (their signs are the model's axis conventions);
 - ``com_height_bounds``: the COM heights a scenario may ask for (``initial_com_height``,
   ``refz``): bounds that catch a typo, in the robot's size;
-- ``scenario_defaults`` (ours): the robot's sizes where the package's defaults are mighty's, as
-  ``KEY=VALUE`` overrides under any scenario that names the robot.
+- ``size_scaling`` (ours): ``froude`` derives the robot's sizes from its model (the package's
+  mighty-sized defaults scaled by its COM height and mass: `robot.sizes`); ``none`` (the
+  default) keeps the package's;
+- ``scenario_defaults`` (ours): ``KEY=VALUE`` overrides under any scenario that names the robot,
+  over the derived sizes (what is not a size, e.g. the servo's implementation).
 
 Everything else is derived from the model when a plant is built (`DescribedRobot`): the foot
 spacing (the sole frames' lateral distance in the model's zero posture), the mass; the COM-height
@@ -44,6 +47,8 @@ SIDES = ("left", "right")
 # The six leg joints, in the order `RobotDescription.leg_joint_names` returns them.
 LEG_ROLES = ("hip_pitch", "hip_roll", "hip_yaw", "knee", "ankle_pitch", "ankle_roll")
 CORNERS = ("fl", "fr", "bl", "br")
+# What ``size_scaling`` may be (`robot.sizes`).
+SIZE_SCALINGS = ("none", "froude")
 DESCRIPTION_FILE = "robot.yaml"
 
 
@@ -122,9 +127,12 @@ class RobotDescription:
     right: SideDescription = dc.field(default_factory=SideDescription)
     standing_seed: StandingSeed = dc.field(default_factory=StandingSeed)
     com_height_bounds: ComHeightBounds = dc.field(default_factory=ComHeightBounds)
-    # The robot's own scenario defaults (ours), ``KEY=VALUE`` like ``--set``: its sizes where the
-    # package's defaults are mighty's. Applied under a scenario that names the robot (the
-    # method preset and the scenario's own fields go over them). Empty for mighty.
+    # "froude": the package's mighty-sized defaults scaled to this model (`robot.sizes`, ours);
+    # "none": the package's defaults as they are (mighty's own).
+    size_scaling: str = "none"
+    # The robot's own scenario defaults (ours), ``KEY=VALUE`` like ``--set``, over the derived
+    # sizes. Applied under a scenario that names the robot (the method preset and the
+    # scenario's own fields go over them). Empty for mighty.
     scenario_defaults: list[str] = dc.field(default_factory=list)
     folder: str = ""
 
@@ -189,6 +197,9 @@ class RobotDescription:
             if len(b) != 2 or not 0 < b[0] < b[1]:
                 raise RobotDescriptionError(f"{where}: com_height_bounds.{field}={b!r} must be [low, high] "
                                             "with 0 < low < high [m]")
+        if self.size_scaling not in SIZE_SCALINGS:
+            raise RobotDescriptionError(f"{where}: size_scaling={self.size_scaling!r} is not one of "
+                                        f"{SIZE_SCALINGS}")
         seed = self.standing_seed
         if seed.knee == 0:
             raise RobotDescriptionError(f"{where}: standing_seed.knee is 0; the seed is a bent knee")
