@@ -273,3 +273,13 @@ def test_mighty_is_the_reference_and_gets_no_derived_sizes():
     import dataclasses as dc
 
     assert derived_size_defaults(dc.replace(jvrc1, size_scaling="none")) == []
+
+
+def test_the_docs_table_of_jvrc1s_sizes_is_the_codes():
+    """docs/robots.md shows the derived sizes as `size_table_markdown` prints them, so the page
+    cannot drift from the code."""
+    from drake_limit_walk.robot.sizes import size_table_markdown
+
+    page = (REPO / "docs" / "robots.md").read_text(encoding="utf-8")
+    block = page.split("<!-- sizes:jvrc1 -->\n", 1)[1].split("\n<!-- /sizes:jvrc1 -->", 1)[0]
+    assert block == size_table_markdown(description_by_name("jvrc1"))

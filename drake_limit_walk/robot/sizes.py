@@ -195,3 +195,31 @@ def _yaml_float(value: float) -> str:
     text = repr(value)
     mantissa, e, exponent = text.partition("e")
     return f"{mantissa}.0e{exponent}" if e and "." not in mantissa else text
+
+
+# How each kind is read in the docs' table.
+KIND_TEXT = {
+    "length": "x lambda",
+    "speed": "x sqrt(lambda)",
+    "time": "x sqrt(lambda)",
+    "yaw_rate": "/ sqrt(lambda)",
+    "yaw_acceleration": "/ lambda",
+    "force": "x mu",
+    "stiffness": "x mu lambda",
+    "damping": "x mu lambda sqrt(lambda)",
+    "foot_distance": "the model's sole spacing",
+    "foot_separation": "the sole spacing less mighty's margin x lambda",
+}
+
+
+def size_table_markdown(description: RobotDescription) -> str:
+    """The derived sizes as a markdown table (docs/robots.md shows JVRC-1's; a test keeps the two
+    the same): the key, the rule, the package's (mighty's) value and the robot's, to 4 digits."""
+    scale = size_scale(description)
+    lines = [f"lambda = {scale.model.com_height:.4f} / {scale.reference.com_height:.4f} m = {scale.length:.4f}, "
+             f"mu = {scale.model.mass:.2f} / {scale.reference.mass:.3f} kg = {scale.mass:.3f}.", "",
+             f"| field | rule | {REFERENCE_ROBOT} (the package's default) | {description.name} |",
+             "|---|---|---|---|"]
+    for key, kind, default, value in derived_sizes(description):
+        lines.append(f"| `{key}` | {KIND_TEXT[kind]} | {default:.4g} | {value:.4g} |")
+    return "\n".join(lines)
