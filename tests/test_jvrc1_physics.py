@@ -1,6 +1,7 @@
 """JVRC-1 in MultibodyPlant with contact (issue 25, docs/robots.md): it stands at a referential
 height above its reach without wind-up, and walks below reach, with the package's controller
-unchanged (its sizes: models/jvrc1/robot.yaml's scenario_defaults)."""
+unchanged (its sizes derived from its model: robot/sizes.py); and it walks above its reach with
+the IK's knee bound at its straight leg (ik.knee_bound), where the conventional method falls."""
 
 import pytest
 
@@ -33,3 +34,17 @@ def test_jvrc1_walks_below_its_reach_in_physics():
     assert not m["fell"]
     assert m["steps_taken"] >= 2
     assert m["distance_x_m"] > 0.15
+
+
+def test_jvrc1_walks_above_its_reach_in_physics_where_the_conventional_method_falls():
+    """jvrc1_walk_limit for 6 s (vx 0.17 m/s, refz 0.95 m above its 0.883 m reach): the proposed
+    method does not fall, tracks the command within 15 % and keeps the gap under 2 mm x 3 (its
+    size; measured over 10 s: 0.97 of the command, gap 0.4 mm, 10 steps); the conventional one
+    (the naive integrator) falls within the 6 s (measured at 4.41 s, the gap past 10 m)."""
+    proposed = _run("jvrc1_walk_limit", "duration=6.0")
+    assert not proposed["fell"]
+    assert proposed["forward_tracking_ratio"] == pytest.approx(1.0, abs=0.15)
+    assert proposed["max_com_gap_m"] < 0.006
+    assert proposed["com_height_max_m"] > 0.868  # at its reach, not crouched below it
+    conventional = _run("jvrc1_walk_limit", "duration=6.0", "preset=conventional", "stop_on_fall=true")
+    assert conventional["fell"]

@@ -17,6 +17,7 @@ def test_the_paper_preset_is_the_paper_method_alone():
     assert w.mitigation.previous == "raw"  # eq. 10's dp[k-1]: the desired position, as written
     assert w.task_weights.gap_scaling is False  # technique 3 was not used in the paper's walks
     assert w.ik.com_horizontal_multiplier is False  # ours
+    assert w.ik.knee_bound == "joint"  # ours: the knee bound at the straight leg (mighty: the same)
     assert (w.ik.priority, w.ik.foot_task) == ("multiplier", "corners")
     assert w.controller.swing_foot_weight == 1.0 and w.controller.contact_ramp is False  # every corner high
     assert w.stabilizer.enabled is False  # ours
@@ -39,6 +40,7 @@ def test_the_paper_preset_is_the_paper_method_alone():
     # The package defaults carry the additions the paper setting removes.
     d = load_scenario("walk_forward").walking
     assert d.ik.com_horizontal_multiplier and d.controller.swing_foot_weight < 1 and d.stabilizer.enabled
+    assert d.ik.knee_bound == "straight_leg"
     assert d.controller.reanchor_time > 0 and d.controller.max_height_error > 0 and d.command_limits.enabled
     assert d.controller.support_region == "soles" and d.controller.touchdown == "contact"
     assert d.controller.recovery_step_lateral_gain > 0 and d.controller.standing_step_threshold > 0
@@ -190,8 +192,9 @@ KINEMATIC_TABLE = {
     "walk_height_jumps": (False, 0.1),
     "walk_floor_higher": (False, 0.1),
     "walk_floor_lower": (False, 0.1),
-    # JVRC-1 (its sizes: models/jvrc1/robot.yaml). Measured at 4 s: stand_limit gap 1.6 mm,
-    # walk_limit 0.172, walk 0.163, walk_backward -0.100, walk_crouched 0.100.
+    # JVRC-1 (its sizes derived from its model: robot/sizes.py; the knee bound at its straight
+    # leg). Measured at 4 s: stand_limit gap 0.16 mm, walk_limit 0.163 (gap 0.38 mm), walk 0.163,
+    # walk_backward -0.100, walk_crouched 0.101 (its legs through each other by 3.0 mm).
     "jvrc1_stand_limit": (False, None),
     "jvrc1_walk_limit": (False, 0.17),
     "jvrc1_walk": (False, 0.17),

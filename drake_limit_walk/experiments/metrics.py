@@ -11,6 +11,8 @@ from __future__ import annotations
 import numpy as np
 from pydrake.multibody.plant import MultibodyPlant
 
+from drake_limit_walk.ik.config import IkConfig
+from drake_limit_walk.ik.posture import stretched_knee_angles
 from drake_limit_walk.math.com_zmp import convex_hull, polygon_margin
 from drake_limit_walk.robot.description import SIDES, robot_description
 from drake_limit_walk.systems.command_limiter import AXES as LIMITED_AXES
@@ -25,7 +27,9 @@ CONTACT_FORCE_THRESHOLD = 1e-3
 # A centre of pressure at least this far inside the support polygon counts as inside, not on an
 # edge (a sole pivoting on an edge puts it within the corner spheres' contact spread) [m].
 COP_EDGE_MARGIN = 1e-3
-# Knee angle at or below which a knee counts as stretched [rad].
+# Bend at or below which a knee counts as stretched [rad]: from its most stretched angle under the
+# IK's default knee bound (`ik.posture.stretched_knee_angles`: mighty's 0 deg limit, 2.53 deg
+# from its straight leg; JVRC-1's straight leg at 9.34 deg plus the bound's 2.5 deg margin).
 STRETCHED_KNEE = np.deg2rad(3.0)
 
 METRIC_KEYS = (
@@ -100,8 +104,9 @@ METRIC_KEYS = (
 
 def derived_series(plant: MultibodyPlant, logs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
     """Kinematic series from the logged state: corner positions and heights [m], torso tilt/yaw
-    [rad], knees [rad], and the largest actuated-joint speed at each sample [rad/s] (the ideal robot's state
-    velocity is its finite difference of IK solutions)."""
+    [rad], knees [rad] and their bends from the most stretched knee [rad], and the largest
+    actuated-joint speed at each sample [rad/s] (the ideal robot's state velocity is its finite
+    difference of IK solutions)."""
     context = plant.CreateDefaultContext()
     nq = plant.num_positions()
     corners = [plant.GetFrameByName(n) for n in corner_order(plant)]
@@ -124,6 +129,7 @@ def derived_series(plant: MultibodyPlant, logs: dict[str, np.ndarray]) -> dict[s
         knee[k] = [j.get_angle(context) for j in knees]
     joint_speed = np.abs(logs["state"][:, nq + np.array(actuated, dtype=int)]).max(axis=1)
     out = {"corner_heights": corner_p[:, :, 2], "torso_tilt": tilt, "torso_yaw": yaw, "knee_angles": knee,
+           "knee_bends": knee - stretched_knee_angles(plant, IkConfig().knee_straight_margin),
            "joint_speed_max": joint_speed}
     if "corner_forces" in logs:
         out["cop"], out["cop_margin"] = centre_of_pressure(corner_p, logs["corner_forces"])
@@ -188,17 +194,17 @@ MIN_STANCE_DURATION = 0.2
 
 
 def stretched_knee_min_stance_fraction(t: np.ndarray, stance: np.ndarray,
-                                       knees: np.ndarray) -> float | None:
+                                       bends: np.ndarray) -> float | None:
     """Smallest, over the complete single-support stances of either leg (both ends inside the
     log, at least MIN_STANCE_DURATION long), of the fraction of that stance's ticks with the
-    stance knee <= 3 deg."""
+    stance knee bent at most 3 deg from its most stretched angle (STRETCHED_KNEE)."""
     fractions = []
     for leg in range(2):
         single = stance[:, leg] & ~stance[:, 1 - leg]
         for a, b in _stance_intervals(single):
             if a == 0 or b == len(single) or t[b - 1] - t[a] < MIN_STANCE_DURATION:
                 continue  # incomplete at the ends, or a flicker
-            fractions.append(float(np.mean(knees[a:b, leg] <= STRETCHED_KNEE)))
+            fractions.append(float(np.mean(bends[a:b, leg] <= STRETCHED_KNEE)))
     return min(fractions) if fractions else None
 
 
@@ -388,6 +394,7 @@ def compute_metrics(
     stance = np.stack([in_contact[:, 4 * i : 4 * i + 4].all(axis=1) for i in range(2)], axis=1)
     knees = series["knee_angles"]
     stance_knees = knees[stance]
+    stance_bends = series["knee_bends"][stance]
     m: dict[str, object] = {key: None for key in METRIC_KEYS}
     m.update(
         fell=fall_time is not None,
@@ -407,9 +414,9 @@ def compute_metrics(
         com_max_displacement_m=float(np.linalg.norm(com - com[0], axis=1).max()),
         stance_knee_min_deg=float(np.rad2deg(stance_knees.min())) if stance_knees.size else None,
         stretched_knee_fraction=(
-            float(np.mean(stance_knees <= STRETCHED_KNEE)) if stance_knees.size else None
+            float(np.mean(stance_bends <= STRETCHED_KNEE)) if stance_bends.size else None
         ),
-        stretched_knee_min_stance_fraction=stretched_knee_min_stance_fraction(t, stance, knees),
+        stretched_knee_min_stance_fraction=stretched_knee_min_stance_fraction(t, stance, series["knee_bends"]),
         torso_tilt_max_deg=float(np.rad2deg(tilt.max())),
         peak_joint_speed_radps=float(series["joint_speed_max"][1:].max()) if len(t) > 1 else None,
         # The legs' closest approach (negative: interpenetration, possible with self-collision

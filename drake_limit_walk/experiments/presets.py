@@ -43,6 +43,7 @@ PRESETS: dict[str, list[str]] = {
         "walking.ik.priority=multiplier",
         "walking.ik.foot_task=corners",
         "walking.ik.com_horizontal_multiplier=false",
+        "walking.ik.knee_bound=joint",
         "walking.stabilizer.enabled=false",
         "walking.command_limits.enabled=false",
         "walking.controller.max_height_error=0",

@@ -13,6 +13,8 @@ PRIORITY_MODES = ("weighted", "multiplier")
 # The kinematics backends (drake_limit_walk.ik.kinematics).
 KINEMATICS_BACKENDS = ("compiled", "drake")
 FOOT_TASK_MODES = ("corners", "attitude")
+# The knees' lower bound in the IK (``knee_bound``).
+KNEE_BOUNDS = ("straight_leg", "joint")
 # Order of the task weights (and of the per-task residuals).
 TASKS = ("left_foot", "right_foot", "com", "torso", "posture")
 
@@ -84,18 +86,33 @@ class IkConfig:
     attitude_weight_scale: float = 0.0
     # Largest joint or base step per iteration [rad or m]: a safety net, rarely active.
     max_step: float = 0.5
+    # The knees' lower bound [ours: "straight_leg"; the paper preset: "joint"]: "joint", the
+    # model's joint limit; "straight_leg", the larger of it and the angle at which the leg is
+    # straight (`ik.posture.straight_knee_angles`). The same for mighty, whose straight leg lies
+    # beyond its 0 deg limit (-2.5 deg); JVRC-1's is inside its range (9.34 deg), and below it
+    # the knee folds the other way: the same leg length on two branches, between which the LM
+    # iteration jumped at the reach (docs/robots.md).
+    knee_bound: str = "straight_leg"
+    # How far the "straight_leg" bound stays bent from the straight leg [rad] (ours): at the
+    # straight leg itself the foot's motion along the leg has no first-order term in the knee,
+    # so the LM step cannot bend the knee out of it (measured on JVRC-1: the IK at its cap, the
+    # stance foot 2.2 mm off, when the stretched trailing foot lifts). 2.5 deg, about as far as
+    # mighty's 0 deg limit is from its straight leg (-2.53 deg), which this bound leaves as is.
+    knee_straight_margin: float = 0.0436
 
     def validate(self) -> None:
         if self.priority not in PRIORITY_MODES:
             raise ValueError(f"ik.priority={self.priority!r} is not one of {PRIORITY_MODES}")
         if self.foot_task not in FOOT_TASK_MODES:
             raise ValueError(f"ik.foot_task={self.foot_task!r} is not one of {FOOT_TASK_MODES}")
+        if self.knee_bound not in KNEE_BOUNDS:
+            raise ValueError(f"ik.knee_bound={self.knee_bound!r} is not one of {KNEE_BOUNDS}")
         if self.kinematics not in KINEMATICS_BACKENDS:
             raise ValueError(f"ik.kinematics={self.kinematics!r} is not one of {KINEMATICS_BACKENDS}")
         if not isinstance(self.max_iterations, int) or self.max_iterations < 1:
             raise ValueError(f"ik.max_iterations={self.max_iterations!r} must be an integer >= 1")
         for name in ("energy_tolerance", "step_tolerance", "posture_weight", "torso_weight",
-                     "attitude_weight_scale"):
+                     "attitude_weight_scale", "knee_straight_margin"):
             v = getattr(self, name)
             if not np.isfinite(v) or v < 0:
                 raise ValueError(f"ik.{name}={v!r} must be a finite number >= 0")

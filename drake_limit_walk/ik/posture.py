@@ -36,6 +36,46 @@ def foot_spacing(plant: MultibodyPlant) -> float:
     return round(float(left - right), 9)
 
 
+def straight_knee_angles(plant: MultibodyPlant) -> np.ndarray:
+    """Each knee's angle at which its leg is straight [rad], left then right: where the hip point
+    (the hip pitch joint's origin) and the ankle point (the ankle pitch joint's origin) lie on
+    opposite sides of the knee axis, the hip-ankle distance at its largest, the other joints at
+    zero.
+
+    mighty's is 0, its knee limit, where the paper's robot stretches its leg. A model whose thigh
+    and shank are offset from the knee axis has it inside the knee's range (JVRC-1: 9.33 deg), and
+    the knee then folds the other way below it: two IK branches of the same leg length.
+    """
+    robot = robot_description(plant)
+    context = plant.CreateDefaultContext()
+    out = []
+    for side in SIDES:
+        leg = robot.side(side).leg
+        knee = plant.GetJointByName(leg.knee)
+        f = knee.frame_on_parent()
+        u = np.asarray(knee.revolute_axis(), float)
+        u = u / np.linalg.norm(u)
+        hip = plant.GetJointByName(leg.hip_pitch).frame_on_child()
+        ankle = plant.GetJointByName(leg.ankle_pitch).frame_on_parent()
+        h = plant.CalcRelativeTransform(context, f, hip).translation()
+        a = plant.CalcRelativeTransform(context, f, ankle).translation()
+        q0 = knee.GetOnePosition(context)  # the zero posture's knee angle (0 by the model's convention)
+        h, a = h - (h @ u) * u, a - (a @ u) * u  # across the axis
+        # The rotation about u that takes a to the direction of -h, from the zero posture's angle.
+        out.append(q0 + float(np.arctan2(u @ np.cross(a, -h), a @ -h)))
+    return np.array(out)
+
+
+def stretched_knee_angles(plant: MultibodyPlant, margin: float = 0.0) -> np.ndarray:
+    """Each knee's most stretched angle with the leg not folded backward [rad], left then right:
+    the larger of its joint limit and `straight_knee_angles` plus ``margin`` [rad] (mighty: its
+    0 deg limit; JVRC-1: its straight leg, 9.34 deg, plus the margin). The IK's knee bound
+    (``ik.knee_bound: straight_leg``, with ``ik.knee_straight_margin``)."""
+    robot = robot_description(plant)
+    lower = np.array([plant.GetJointByName(robot.knee_joint_name(s)).position_lower_limits()[0] for s in SIDES])
+    return np.maximum(lower, straight_knee_angles(plant) + margin)
+
+
 def standing_sole_poses(plant: MultibodyPlant) -> dict[str, RigidTransform]:
     """`default_sole_poses` at the plant's own foot spacing."""
     return default_sole_poses(foot_spacing(plant))

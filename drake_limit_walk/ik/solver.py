@@ -72,6 +72,7 @@ from drake_limit_walk.ik.config import (
     IkTargets,
 )
 from drake_limit_walk.ik.kinematics import make_kinematics
+from drake_limit_walk.ik.posture import stretched_knee_angles
 from drake_limit_walk.ik.tasks import (
     ComTask,
     FootCornersTask,
@@ -150,6 +151,9 @@ class PrioritizedIkSolver:
         self.n_var = len(cols)
         self.lower = np.array([j.position_lower_limits()[0] for j in leg_joints])
         self.upper = np.array([j.position_upper_limits()[0] for j in leg_joints])
+        if cfg.knee_bound == "straight_leg":  # (a straight leg beyond the joint limit leaves it)
+            knees = [self.leg_joint_names.index(robot.knee_joint_name(s)) for s in SIDES]
+            self.lower[knees] = stretched_knee_angles(plant, cfg.knee_straight_margin)
         self.q_nominal_legs = np.clip(np.zeros(12), self.lower, self.upper)
         # The kinematics the tasks read (Drake's or the compiled tree: IkConfig.kinematics).
         self.kinematics = ctx = make_kinematics(cfg.kinematics, plant, cols)
