@@ -27,9 +27,11 @@ CONTACT_FORCE_THRESHOLD = 1e-3
 # A centre of pressure at least this far inside the support polygon counts as inside, not on an
 # edge (a sole pivoting on an edge puts it within the corner spheres' contact spread) [m].
 COP_EDGE_MARGIN = 1e-3
-# Bend at or below which a knee counts as stretched [rad]: from its most stretched angle under the
-# IK's default knee bound (`ik.posture.stretched_knee_angles`: mighty's 0 deg limit, 2.53 deg
-# from its straight leg; JVRC-1's straight leg at 9.34 deg plus the bound's 2.5 deg margin).
+# A knee within this of its most stretched angle under the IK's default knee bound counts as
+# stretched [rad], either side (`ik.posture.stretched_knee_angles`: mighty's 0 deg limit, 2.53 deg
+# from its straight leg, which its knee never passes; JVRC-1's straight leg at 9.34 deg plus the
+# bound's 2.5 deg margin, so a JVRC-1 knee folded back past its straight leg, at 0 deg under
+# ``ik.knee_bound: joint``, is not stretched).
 STRETCHED_KNEE = np.deg2rad(3.0)
 
 METRIC_KEYS = (
@@ -197,14 +199,14 @@ def stretched_knee_min_stance_fraction(t: np.ndarray, stance: np.ndarray,
                                        bends: np.ndarray) -> float | None:
     """Smallest, over the complete single-support stances of either leg (both ends inside the
     log, at least MIN_STANCE_DURATION long), of the fraction of that stance's ticks with the
-    stance knee bent at most 3 deg from its most stretched angle (STRETCHED_KNEE)."""
+    stance knee within 3 deg of its most stretched angle (STRETCHED_KNEE)."""
     fractions = []
     for leg in range(2):
         single = stance[:, leg] & ~stance[:, 1 - leg]
         for a, b in _stance_intervals(single):
             if a == 0 or b == len(single) or t[b - 1] - t[a] < MIN_STANCE_DURATION:
                 continue  # incomplete at the ends, or a flicker
-            fractions.append(float(np.mean(bends[a:b, leg] <= STRETCHED_KNEE)))
+            fractions.append(float(np.mean(np.abs(bends[a:b, leg]) <= STRETCHED_KNEE)))
     return min(fractions) if fractions else None
 
 
@@ -414,7 +416,7 @@ def compute_metrics(
         com_max_displacement_m=float(np.linalg.norm(com - com[0], axis=1).max()),
         stance_knee_min_deg=float(np.rad2deg(stance_knees.min())) if stance_knees.size else None,
         stretched_knee_fraction=(
-            float(np.mean(stance_bends <= STRETCHED_KNEE)) if stance_bends.size else None
+            float(np.mean(np.abs(stance_bends) <= STRETCHED_KNEE)) if stance_bends.size else None
         ),
         stretched_knee_min_stance_fraction=stretched_knee_min_stance_fraction(t, stance, series["knee_bends"]),
         torso_tilt_max_deg=float(np.rad2deg(tilt.max())),
