@@ -346,6 +346,27 @@ def jvrc1_table(table: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
+def jvrc1_paper_knee_bound_table(table: pd.DataFrame) -> str:
+    """JVRC-1's built-ins in the paper setting, the knees at their joint limits and at the IK's
+    bound at the straight leg: the outcome, the gap, the stance knee's smallest angle and the
+    stance ticks with the knee stretched."""
+    bounds = [("joint", "paper setting (`ik.knee_bound: joint`)"),
+              ("straight_leg", "paper setting + the knee bound (`straight_leg`)")]
+    lines = ["| scenario | " + " | ".join(label for _, label in bounds) + " |", "|---|" + "---|" * len(bounds)]
+    for name in dict.fromkeys(table["scenario"]):
+        cells = []
+        for bound, _ in bounds:
+            (r,) = [row for _, row in table[(table["scenario"] == name) & (table["knee_bound"] == bound)].iterrows()]
+            ratio = r["yaw_tracking_ratio"] if name.endswith("turn") else r["forward_tracking_ratio"]
+            outcome = (f"falls {r['fall_time_s']:.2f} s" if r["fell"]
+                       else ("stands" if pd.isna(ratio) else f"no fall, tracks {ratio:.2f}"))
+            knee = _fmt(r["stance_knee_min_deg"], ".1f")
+            cells.append(f"{outcome}; gap {r['max_com_gap_m'] * 1e3:.1f} mm; knee ≥ {knee}°; "
+                         f"stretched {_fmt(r['stretched_knee_fraction'], '.0%')}")
+        lines.append(f"| `{name}` | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
 def load_scenario_description(name: str) -> str:
     from drake_limit_walk.experiments.scenario import load_scenario
 
@@ -863,6 +884,7 @@ TABLES = {
     "pushes_limit_lead": ("abrupt_changes.md", pushes_lead_table),
     "terrain_builtins": ("terrain.md", terrain_builtins_table),
     "jvrc1": ("robots.md", jvrc1_table),
+    "jvrc1_paper_knee_bound": ("robots.md", jvrc1_paper_knee_bound_table),
     "envelope_jvrc1": ("robots.md", envelope_table),
     "jvrc1_stabilizer_d": ("robots.md", jvrc1_table),
     "rough_seeds": ("terrain.md", rough_seeds_table),

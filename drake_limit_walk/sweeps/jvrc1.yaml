@@ -1,5 +1,5 @@
 # JVRC-1, the second robot (issue 25, docs/robots.md): its six built-ins, each with the proposed
-# method and the conventional one in physics (its scenario_defaults: models/jvrc1/robot.yaml), and
+# method and the conventional one in physics (its sizes derived from its model: robot/sizes.py), and
 # in the paper's own setting (the paper preset: the kinematic robot, the paper's method alone).
 name: jvrc1
 description: "JVRC-1: its 6 built-ins x proposed, conventional (physics), paper (kinematic)"
