@@ -94,6 +94,11 @@ def measured_at(name: str, page: str) -> str:
     if page == "../README.md":  # (the front door names no revisions: the page it summarises does)
         summarised = ("sweeps.md" if name.startswith("pushes") else "speed.md" if name.startswith("speed")
                       else "claims.md")
+        if name == "claims_summary":  # its JVRC-1 column is claims_jvrc1's (docs/robots.md)
+            other = json.loads(_meta("claims_jvrc1").read_text(encoding="utf-8"))
+            return (f"Measured on {meta['date']}, JVRC-1's column on {other['date']} (Python {meta['python']}, "
+                    f"drake {meta['drake']}; the revisions and the data: [docs/claims.md](docs/claims.md), "
+                    "[docs/robots.md](docs/robots.md)).")
         return (f"Measured on {meta['date']} (Python {meta['python']}, drake {meta['drake']}; the revisions and "
                 f"the data: [docs/{summarised}](docs/{summarised})).")
     link = Path(os.path.relpath(data, DOCS)).as_posix()
@@ -327,8 +332,9 @@ def terrain_builtins_table(table: pd.DataFrame) -> str:
 def jvrc1_table(table: pd.DataFrame) -> str:
     """JVRC-1's built-ins x method: the outcome, the tracking ratio (forward, or yaw for the turn),
     the largest gap, the stance knee's smallest angle (stretched: <= 3 deg)."""
-    methods = [("proposed", "proposed (physics)"), ("conventional", "conventional (physics)"),
-               ("paper", "paper setting (kinematic)")]
+    labels = (("proposed", "proposed (physics)"), ("conventional", "conventional (physics)"),
+              ("paper", "paper setting (kinematic)"))
+    methods = [(m, label) for m, label in labels if m in set(table["method"])]
     lines = ["| scenario | what it asks | " + " | ".join(label for _, label in methods) + " |",
              "|---|---|" + "---|" * len(methods)]
     for name in dict.fromkeys(table["scenario"]):
@@ -885,6 +891,7 @@ TABLES = {
     "terrain_builtins": ("terrain.md", terrain_builtins_table),
     "jvrc1": ("robots.md", jvrc1_table),
     "jvrc1_paper_knee_bound": ("robots.md", jvrc1_paper_knee_bound_table),
+    "jvrc1_effort": ("robots.md", jvrc1_table),
     "envelope_jvrc1": ("robots.md", envelope_table),
     "jvrc1_stabilizer_d": ("robots.md", jvrc1_table),
     "rough_seeds": ("terrain.md", rough_seeds_table),

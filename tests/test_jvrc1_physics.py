@@ -48,3 +48,15 @@ def test_jvrc1_walks_above_its_reach_in_physics_where_the_conventional_method_fa
     assert proposed["com_height_max_m"] > 0.868  # at its reach, not crouched below it
     conventional = _run("jvrc1_walk_limit", "duration=6.0", "preset=conventional", "stop_on_fall=true")
     assert conventional["fell"]
+
+
+def test_jvrc1s_backward_walk_falls_on_the_urdfs_knee_torque_and_walks_without_it():
+    """jvrc1_walk_backward (vx -0.1 m/s, refz 0.80 m, the knees bent 65 deg): with the URDF's
+    100 N m effort limits it falls within 6 s (measured at 4.21 s; its ground forces ask the
+    knee for up to 164 N m, docs/knee_torque.py); lifted (servo.motor_limits=false), 6 s with no
+    fall and the command followed within 15 % (measured over 10 s: 1.00)."""
+    limited = _run("jvrc1_walk_backward", "duration=6.0", "stop_on_fall=true")
+    assert limited["fell"]
+    lifted = _run("jvrc1_walk_backward", "duration=6.0", "servo.motor_limits=false")
+    assert not lifted["fell"]
+    assert lifted["forward_tracking_ratio"] == pytest.approx(1.0, abs=0.15)
