@@ -87,8 +87,9 @@ def load_scenario_text(text: str, *, source: str = "<string>", robot: RobotConfi
                        validate: bool = True) -> Scenario:
     """Parses and validates scenario YAML text (fields not given keep their defaults).
 
-    The layers, each over the one before: the defaults, the robot's own ``scenario_defaults``
-    (its description's: a robot's sizes; mighty has none), the method preset, the text's fields.
+    The layers, each over the one before: the defaults, the robot's sizes derived from its model
+    (`robot.sizes`; mighty has none) and its description's ``scenario_defaults``, the method
+    preset, the text's fields.
     ``robot``: the robot whose defaults to take (None: the one the text names). ``validate``
     False leaves the validation to the caller (overrides still to come).
     """
@@ -122,7 +123,8 @@ def load_scenario_text(text: str, *, source: str = "<string>", robot: RobotConfi
 
 
 def _robot_defaults(robot: RobotConfig, source: str) -> Scenario | None:
-    """The defaults with the robot's ``scenario_defaults`` applied (None: it has none)."""
+    """The defaults with the robot's derived sizes and ``scenario_defaults`` applied (None: it has
+    neither)."""
     try:
         description = robot.robot_description()
         overrides = derived_size_defaults(description) + list(description.scenario_defaults)
@@ -132,7 +134,7 @@ def _robot_defaults(robot: RobotConfig, source: str) -> Scenario | None:
         return None
     base = Scenario()
     base.robot.name, base.robot.description = robot.name, robot.description
-    return _apply(base, overrides, f"{source}: robot {robot.name!r}'s scenario_defaults")
+    return _apply(base, overrides, f"{source}: robot {robot.name!r}'s sizes and scenario_defaults")
 
 
 def _load_typed(text: str, where: str, defaults: Scenario | None = None) -> Scenario:
