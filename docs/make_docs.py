@@ -96,7 +96,7 @@ def measured_at(name: str, page: str) -> str:
                       else "claims.md")
         if name == "claims_summary":  # its JVRC-1 column is claims_jvrc1's (docs/robots.md)
             other = json.loads(_meta("claims_jvrc1").read_text(encoding="utf-8"))
-            return (f"Measured on {meta['date']}, JVRC-1's column on {other['date']} (Python {meta['python']}, "
+            return (f"Measured on {meta['date']} (JVRC-1's column on {other['date']}; Python {meta['python']}, "
                     f"drake {meta['drake']}; the revisions and the data: [docs/claims.md](docs/claims.md), "
                     "[docs/robots.md](docs/robots.md)).")
         return (f"Measured on {meta['date']} (Python {meta['python']}, drake {meta['drake']}; the revisions and "
