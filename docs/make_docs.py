@@ -329,6 +329,15 @@ def terrain_builtins_table(table: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
+def _robot_run_cell(name: str, r) -> str:
+    """One run of a robot's built-in: the outcome (the tracking ratio: yaw for a turn, else
+    forward), the largest gap, the stance knee's smallest angle."""
+    ratio = r["yaw_tracking_ratio"] if name.endswith("turn") else r["forward_tracking_ratio"]
+    outcome = (f"falls {r['fall_time_s']:.2f} s" if r["fell"]
+               else ("stands" if pd.isna(ratio) else f"no fall, tracks {ratio:.2f}"))
+    return f"{outcome}; gap {r['max_com_gap_m'] * 1e3:.1f} mm; knee ≥ {_fmt(r['stance_knee_min_deg'], '.1f')}°"
+
+
 def jvrc1_table(table: pd.DataFrame) -> str:
     """JVRC-1's built-ins x method: the outcome, the tracking ratio (forward, or yaw for the turn),
     the largest gap, the stance knee's smallest angle (stretched: <= 3 deg)."""
@@ -341,11 +350,7 @@ def jvrc1_table(table: pd.DataFrame) -> str:
         cells = []
         for method, _ in methods:
             (r,) = [row for _, row in table[(table["scenario"] == name) & (table["method"] == method)].iterrows()]
-            ratio = r["yaw_tracking_ratio"] if name.endswith("turn") else r["forward_tracking_ratio"]
-            outcome = (f"falls {r['fall_time_s']:.2f} s" if r["fell"]
-                       else ("stands" if pd.isna(ratio) else f"no fall, tracks {ratio:.2f}"))
-            knee = _fmt(r["stance_knee_min_deg"], ".1f")
-            cells.append(f"{outcome}; gap {r['max_com_gap_m'] * 1e3:.1f} mm; knee ≥ {knee}°")
+            cells.append(_robot_run_cell(name, r))
         asks = load_scenario_description(name).removeprefix("JVRC-1: ").split(", bounded")[0]
         lines.append(f"| `{name}` | {asks} | "
                      + " | ".join(cells) + " |")
@@ -363,12 +368,7 @@ def jvrc1_paper_knee_bound_table(table: pd.DataFrame) -> str:
         cells = []
         for bound, _ in bounds:
             (r,) = [row for _, row in table[(table["scenario"] == name) & (table["knee_bound"] == bound)].iterrows()]
-            ratio = r["yaw_tracking_ratio"] if name.endswith("turn") else r["forward_tracking_ratio"]
-            outcome = (f"falls {r['fall_time_s']:.2f} s" if r["fell"]
-                       else ("stands" if pd.isna(ratio) else f"no fall, tracks {ratio:.2f}"))
-            knee = _fmt(r["stance_knee_min_deg"], ".1f")
-            cells.append(f"{outcome}; gap {r['max_com_gap_m'] * 1e3:.1f} mm; knee ≥ {knee}°; "
-                         f"stretched {_fmt(r['stretched_knee_fraction'], '.0%')}")
+            cells.append(_robot_run_cell(name, r) + f"; stretched {_fmt(r['stretched_knee_fraction'], '.0%')}")
         lines.append(f"| `{name}` | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
