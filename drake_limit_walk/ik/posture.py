@@ -42,9 +42,10 @@ def straight_knee_angles(plant: MultibodyPlant) -> np.ndarray:
     opposite sides of the knee axis, the hip-ankle distance at its largest, the other joints at
     zero.
 
-    mighty's is 0, its knee limit, where the paper's robot stretches its leg. A model whose thigh
-    and shank are offset from the knee axis has it inside the knee's range (JVRC-1: 9.33 deg), and
-    the knee then folds the other way below it: two IK branches of the same leg length.
+    mighty's is -2.53 deg, beyond its 0 deg knee limit, so the paper's robot stretches its leg
+    against the limit and never reaches the straight line. A model whose thigh and shank are
+    offset from the knee axis can have it inside the knee's range (JVRC-1: 9.34 deg), and the knee
+    then folds the other way below it: two IK branches of the same leg length.
     """
     robot = robot_description(plant)
     context = plant.CreateDefaultContext()
