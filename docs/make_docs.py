@@ -373,6 +373,26 @@ def jvrc1_paper_knee_bound_table(table: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
+def jvrc1_stance_table(table: pd.DataFrame) -> str:
+    """JVRC-1's walks x the two walking stances: the outcome (the tracking ratio on the walk's
+    main axis), the largest gap and the stance ticks with the knee stretched."""
+    axes = {"sideward": "sideward_tracking_ratio", "turning": "yaw_tracking_ratio"}
+    stances = [("sole_spacing", "feet at the sole spacing, 0.192 m (the default)"),
+               ("sole_gap", "feet at mighty's sole gap scaled, 0.136 m")]
+    lines = ["| walk (refz 0.95 m above the reach; below: 0.80 m) | " + " | ".join(label for _, label in stances)
+             + " |", "|---|" + "---|" * len(stances)]
+    for walk in dict.fromkeys(table["walk"]):
+        cells = []
+        for stance, _ in stances:
+            (r,) = [row for _, row in table[(table["walk"] == walk) & (table["stance"] == stance)].iterrows()]
+            ratio = r[axes.get(walk, "forward_tracking_ratio")]
+            outcome = f"falls {r['fall_time_s']:.2f} s" if r["fell"] else f"no fall, tracks {ratio:.2f}"
+            cells.append(f"{outcome}; gap {r['max_com_gap_m'] * 1e3:.1f} mm; "
+                         f"stretched {_fmt(r['stretched_knee_fraction'], '.0%')}")
+        lines.append(f"| {walk} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
 def load_scenario_description(name: str) -> str:
     from drake_limit_walk.experiments.scenario import load_scenario
 
@@ -892,6 +912,7 @@ TABLES = {
     "jvrc1": ("robots.md", jvrc1_table),
     "jvrc1_paper_knee_bound": ("robots.md", jvrc1_paper_knee_bound_table),
     "jvrc1_effort": ("robots.md", jvrc1_table),
+    "jvrc1_stance": ("robots.md", jvrc1_stance_table),
     "envelope_jvrc1": ("robots.md", envelope_table),
     "jvrc1_stabilizer_d": ("robots.md", jvrc1_table),
     "rough_seeds": ("terrain.md", rough_seeds_table),
