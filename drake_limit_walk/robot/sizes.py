@@ -149,23 +149,28 @@ def size_scale(description: RobotDescription) -> SizeScale:
                      reference=ref)
 
 
-def _default(key: str) -> float:
+def _defaults(keys) -> dict[str, float]:
+    """The package's default of each scenario key (one `Scenario` read for all of them)."""
     from drake_limit_walk.scenario import Scenario
 
-    value = Scenario()
-    for part in key.split("."):
-        value = getattr(value, part)
-    return float(value)
+    scenario, out = Scenario(), {}
+    for key in keys:
+        value = scenario
+        for part in key.split("."):
+            value = getattr(value, part)
+        out[key] = float(value)
+    return out
 
 
 def derived_sizes(description: RobotDescription) -> list[tuple[str, str, float, float]]:
     """(key, kind, the package's default, the robot's value) for every rule of `SIZE_RULES`."""
     scale = size_scale(description)
     spacing = scale.model.foot_spacing
-    margin = _default("walking.controller.foot_distance") - _default("walking.controller.min_foot_separation")
+    defaults = _defaults(key for key, _ in SIZE_RULES)
+    margin = defaults["walking.controller.foot_distance"] - defaults["walking.controller.min_foot_separation"]
     out = []
     for key, kind in SIZE_RULES:
-        default = _default(key)
+        default = defaults[key]
         if kind == "foot_distance":
             value = spacing
         elif kind == "foot_separation":
@@ -177,9 +182,9 @@ def derived_sizes(description: RobotDescription) -> list[tuple[str, str, float, 
 
 
 def derived_size_defaults(description: RobotDescription) -> list[str]:
-    """The robot's sizes as ``KEY=VALUE`` overrides (none for ``size_scaling: none`` or the
-    reference robot itself)."""
-    if description.size_scaling == "none" or description.name == REFERENCE_ROBOT:
+    """The robot's sizes as ``KEY=VALUE`` overrides (none for ``size_scaling: none``, as the
+    reference robot's description says)."""
+    if description.size_scaling == "none":
         return []
     out = []
     for key, _, _, value in derived_sizes(description):
