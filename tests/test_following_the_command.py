@@ -81,3 +81,28 @@ def test_the_sideward_reach_is_not_the_legs_kinematic_reach(sideward):
     soles = {"left": RigidTransform([0, 0.15, 0]), "right": RigidTransform([0, -0.15, 0])}
     _, (z_max, _) = FindComHeightLimits(MakeRobotPlant(), sole_poses=soles)
     assert z_max > 0.28  # refz 0.30 asks for what the legs give at 0.084 m too (0.293)
+
+
+def test_jvrc1s_sideward_walk_follows_vy_when_the_oscillation_spans_its_stance():
+    """JVRC-1 at vy 0.087 m/s (mighty's 0.05 scaled), refz 0.85 m, 6 s, kinematic robot. Its
+    soles are narrow for its sideward stance (0.30 m between the sole centres, each sole 0.10 m
+    wide), so with the paper's constant d (foot_distance 0.192 m) the oscillator's ZMP reaches
+    the inner edges only as the COM drifts: measured 0.62 of the command, 3 steps, the designed
+    ZMP clipped into S on 45 % of the ticks (over 10 s with the return at 5 s: 2.65x the
+    command). With d of the stance walked (the default): measured 0.98, 5 steps, 3.2 % clipped.
+    Tolerances: within 15 % (the package's claim) and under 10 % clipped for the default; below
+    0.8 and above 30 % clipped without it."""
+    def run(on: bool) -> dict:
+        scenario = load_scenario("jvrc1_walk_limit", [
+            "walking.robot=ideal", "duration=6.0", "record.replay=false",
+            "walking.schedule=[{start: 0.0, vy: 0.087, refz: 0.85}]",
+            f"walking.controller.sideward_oscillation_width={str(on).lower()}"])
+        return run_scenario(scenario, progress=False).metrics
+
+    spans = run(True)
+    assert not spans["fell"]
+    assert spans["sideward_tracking_ratio"] == pytest.approx(1.0, abs=0.15)
+    assert spans["zmp_outside_support_fraction"] < 0.10
+    constant = run(False)
+    assert constant["sideward_tracking_ratio"] < 0.8
+    assert constant["zmp_outside_support_fraction"] > 0.30

@@ -85,6 +85,34 @@ def test_design_saturates_at_the_edge_of_s():
     np.testing.assert_allclose(d.bounds, [-0.04, 0.06, -0.08, 0.08], atol=1e-12)
 
 
+def test_the_lateral_oscillation_spans_the_sideward_stance_and_is_unchanged_at_vy_0():
+    """Walking sideward the limit cycle takes d of the widened stance (`stance_width`: 0.08 +
+    1.5 |vy| pi / omega), not foot_distance (the paper's constant d, ``sideward_oscillation_width:
+    false``); at vy = 0 the stance is foot_distance and the two are equal to the bit. The COM
+    2 cm left of c and still: the lateral law's ZMP y + q1 q2 dy + (q1 + q2) / zeta eta dv, with
+    the morphing variable eta from d (the formula written out here)."""
+    x = initial_state(FEET, SOLES)
+    p = np.array([x.c_x, x.c_y + 0.02, 0.27])
+    on, off = WalkingControllerConfig(), WalkingControllerConfig(sideward_oscillation_width=False)
+    for vy in (0.0, 0.05):
+        d_on, d_off = (design(cfg, MASS, G, x[:], np.array([0.0, vy, 0.0, 0.27]), p, np.zeros(3),
+                              corners(), np.ones(8, bool)) for cfg in (on, off))
+        if vy == 0.0:
+            assert d_on.designed_zmp[1] == d_off.designed_zmp[1] and d_on.eta == d_off.eta
+            continue
+        zeta = d_on.zeta
+        width = walking.input_design.stance_width(on, vy, zeta)
+        assert width == pytest.approx(0.08 + 1.5 * vy * math.pi / zeta, rel=1e-12)  # q_y1 q_y2 = 1
+        for d, dist in ((d_on, width), (d_off, on.foot_distance)):
+            r2 = 0.02**2 + vy**2 / zeta**2
+            eta = 1.0 - math.exp(1.0 - (2.0 / (dist / 2)) ** 2 * r2)
+            assert d.eta == pytest.approx(eta, rel=1e-9)
+            assert d.designed_zmp[1] == pytest.approx(x.c_y + 0.02 + 0.02 + 2.0 / zeta * eta * (-vy), abs=1e-12)
+        # The wider cycle: the same state is inside its ring (eta < 0, the oscillator pumps), and
+        # outside the narrow one's (eta > 0, it damps).
+        assert d_on.eta < 0 < d_off.eta
+
+
 def test_a_sole_on_its_toes_is_the_toe_line_for_corners_and_the_whole_sole_for_soles():
     """Both soles touch on their front corners only (a robot tilted forward), the COM still
     over c (x = 0.01 m): "corners" (the paper's reading) makes S the toe line x = 0.06 m, so the

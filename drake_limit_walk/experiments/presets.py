@@ -58,6 +58,7 @@ PRESETS: dict[str, list[str]] = {
         "walking.gravity=9.8",
         # Ours, off where the walks do without them (docs/paper_setting.md, the audit sweep).
         "walking.controller.yaw_aware_separation=false",
+        "walking.controller.sideward_oscillation_width=false",
         "walking.controller.max_target_yaw_speed=1000",
         "walking.ik.multiplier_limit=1000",
     ],

@@ -68,6 +68,14 @@ class WalkingControllerConfig:
     # min_foot_separation away without the clip below when gain >= 1 + the leading/trailing step
     # time difference over T (measured 0.46 / 0.64 s at vy 0.05: gain >= 1.33).
     sideward_width_gain: float = 1.5
+    # Sideward oscillation width [ours; the paper preset: False]: the lateral oscillator's limit
+    # cycle (`com_zmp.lateral_zmp`, its ZMP swinging between the feet, y_ref +- d/2) takes d of
+    # the stance walked (`input_design.stance_width`), so that its ZMP still crosses the inner
+    # edges of the widened sideward stance; False: d = foot_distance, as the paper's oscillator.
+    # The same at vy = 0. Measured on JVRC-1 (docs/robots.md), whose soles are narrow for its
+    # stance: with d = foot_distance at vy 0.087 m/s the ZMP reached the inner edges of its
+    # 0.30 m stance only as the COM drifted (double supports of 0.5-1 s, 2.65x the command).
+    sideward_oscillation_width: bool = True
     # Sideward landing lead [ours]: the swing lands vy T / 2 ahead of where c will be (see
     # `_landing_target`); False: at c + vy t_rem only.
     sideward_landing_lead: bool = True

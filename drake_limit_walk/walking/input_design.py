@@ -68,6 +68,18 @@ def mean_height(corners: np.ndarray, contact: np.ndarray) -> float:
     return total / len(zs)
 
 
+def stance_width(cfg: WalkingControllerConfig, vy: float, zeta: float) -> float:
+    """Lateral distance between the sole centres the stepping aims at for a sideward speed vy
+    [m/s] and the model's zeta [1/s]: ``foot_distance`` when vy = 0, else at least
+    ``min_foot_separation`` plus ``sideward_width_gain`` x |vy| x the nominal step time pi /
+    omega (ours; `Stepping.landing_target`) [m]."""
+    if vy == 0.0:
+        return cfg.foot_distance
+    nominal_step_time = math.pi / (zeta * math.sqrt(cfg.q_y1 * cfg.q_y2))
+    return max(cfg.foot_distance,
+               cfg.min_foot_separation + cfg.sideward_width_gain * abs(vy) * nominal_step_time)
+
+
 def support_corners(region: str, contact: np.ndarray) -> np.ndarray:
     """The 8 flags of the corners that span S: those in contact ("corners"), or every corner of
     each sole with a corner in contact ("soles"; corners in `corner_order`, 4 per sole)."""
@@ -112,8 +124,11 @@ def design(cfg: WalkingControllerConfig, mass: float, gravity: float, x, command
     x_zmp = com_zmp.sagittal_zmp(p_H[0], v_H[0], c_H[0], vx if walking else 0.0, zeta, q_x1, cfg.q_x2)
     v_yd = vy if walking else 0.0
     rho = 1.0 if walking else 0.0
+    # The limit cycle's ZMP swings between the feet: d of the stance walked (ours, with
+    # sideward_oscillation_width; the same as foot_distance at vy = 0), or foot_distance.
+    d = stance_width(cfg, v_yd, zeta) if cfg.sideward_oscillation_width else cfg.foot_distance
     y_zmp, eta = com_zmp.lateral_zmp(p_H[1], v_H[1], c_H[1], v_yd, zeta, cfg.q_y1, cfg.q_y2, rho,
-                                     cfg.k_r, cfg.foot_distance)
+                                     cfg.k_r, d)
     if walking and x.kick > 0.5:
         y_zmp -= cfg.start_kick
     designed_H = np.array([x_zmp, y_zmp])

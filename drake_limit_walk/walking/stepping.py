@@ -59,7 +59,7 @@ from typing import NamedTuple
 import numpy as np
 
 from drake_limit_walk.math import com_zmp
-from drake_limit_walk.walking import reanchoring
+from drake_limit_walk.walking import input_design, reanchoring
 from drake_limit_walk.walking.config import WalkingControllerConfig
 from drake_limit_walk.walking.input_design import InputDesign
 from drake_limit_walk.walking.soles import SoleGeometry, feet_centre, rot
@@ -266,14 +266,8 @@ class Stepping:
             weights=targets.weights)
 
     def stance_width(self, vy: float, zeta: float) -> float:
-        """Lateral distance between the sole centres the stepping aims at, for a sideward speed
-        vy [m/s] (``foot_distance`` when vy = 0; see ``sideward_width_gain``) [m]."""
-        cfg = self.config
-        if vy == 0.0:
-            return cfg.foot_distance
-        nominal_step_time = math.pi / (zeta * math.sqrt(cfg.q_y1 * cfg.q_y2))
-        return max(cfg.foot_distance,
-                   cfg.min_foot_separation + cfg.sideward_width_gain * abs(vy) * nominal_step_time)
+        """Lateral distance between the sole centres the stepping aims at (`input_design.stance_width`) [m]."""
+        return input_design.stance_width(self.config, vy, zeta)
 
     def landing_z(self, x: SteppingState) -> float:
         """The planned landing height of the swing of state x [m]: ``landing_height`` if it
