@@ -475,6 +475,10 @@ def lead_comparison(base: str, second: str | None):
     return render
 
 
+# The grids as they were when a comparison was measured (kept when the grid was re-measured later).
+GRID_SNAPSHOTS = {"builtins": "builtins_dd4c0fa", "directions": "directions_a73c5d2"}
+
+
 def recovery_grids_table(table: pd.DataFrame) -> str:
     """The built-ins and the grids re-run with the recovery step (one table, a ``grid`` column),
     against each as last measured without it (its revision named): the runs, how many are the
@@ -487,7 +491,7 @@ def recovery_grids_table(table: pd.DataFrame) -> str:
             "largest change of a tracking ratio"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for grid, after in table.groupby("grid", sort=False):
-        base = "builtins_dd4c0fa" if grid == "builtins" else grid
+        base = GRID_SNAPSHOTS.get(grid, grid)
         before = load(base)
         revision = json.loads(_meta(base).read_text(encoding="utf-8"))["revision"]
         after = after.dropna(axis=1, how="all")
@@ -902,7 +906,7 @@ TABLES = {
     "feet_stress_runs": ("feet_stress.md", feet_stress_table),
     "floor_contact": ("abrupt_changes.md", floor_contact_table),
     "floor_early_lead": ("abrupt_changes.md", floor_contact_table),
-    "directions_lead": ("abrupt_changes.md", lead_comparison("directions", "sideward_tracking_ratio")),
+    "directions_lead": ("abrupt_changes.md", lead_comparison("directions_a73c5d2", "sideward_tracking_ratio")),
     "directions_turn_lead": ("abrupt_changes.md", lead_comparison("directions_turn", "yaw_tracking_ratio")),
     "crouched_lead": ("abrupt_changes.md", lead_comparison("crouched", "yaw_tracking_ratio")),
     "envelope_lead": ("abrupt_changes.md", lead_comparison("envelope", None)),
