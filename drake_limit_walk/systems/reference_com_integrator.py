@@ -39,10 +39,17 @@ class ReferenceComIntegratorConfig:
     # "naive" (integrates its own state dp, dv: the conventional method) | "bounded" (restarts
     # every tick from the actual COM p, v: eq. 9).
     mode: str = "bounded"
+    # Bounded only [ours; 0: the paper's restart every tick]: restart from the actual state only
+    # when it is more than this from the integrator's own last output [m]; within it the IK met
+    # the reference (its residual, not saturation), and the integrator goes on from its own state.
+    restart_tolerance: float = 0.0
 
     def validate(self) -> None:
         if self.mode not in INTEGRATOR_MODES:
             raise ValueError(f"integrator.mode={self.mode!r} is not one of {INTEGRATOR_MODES}")
+        if not (np.isfinite(self.restart_tolerance) and self.restart_tolerance >= 0):
+            raise ValueError(f"integrator.restart_tolerance={self.restart_tolerance!r} must be a finite number "
+                             ">= 0 [m]")
 
 
 class ReferenceComIntegrator(LeafSystem):
@@ -106,7 +113,9 @@ class ReferenceComIntegrator(LeafSystem):
             zmp, fz: the designed inputs.
         """
         a = com_acceleration(p, zmp, fz, self.mass, self.gravity)
-        p_b, v_b = (dp_prev, dv_prev) if self.mode == "naive" else (p, v)
+        own = self.mode == "naive" or (self.config.restart_tolerance > 0
+                                       and float(np.linalg.norm(dp_prev - p)) <= self.config.restart_tolerance)
+        p_b, v_b = (dp_prev, dv_prev) if own else (p, v)
         dv = v_b + a * self.period
         dp = p_b + dv * self.period
         return dp, dv, a
