@@ -44,7 +44,7 @@ from drake_limit_walk.built_diagram import AddLoggers, AddTickRecorder, BuiltDia
 from drake_limit_walk.hold_diagram import ROBOT_LOGS
 from drake_limit_walk.ik.posture import SolveStandingPosture
 from drake_limit_walk.ik.solver import PrioritizedIkSolver
-from drake_limit_walk.robot.plant import MakeRobotPlant, actuated_joint_names
+from drake_limit_walk.robot.plant import MakeRobotPlant, actuated_joint_names, foot_outlines
 from drake_limit_walk.robot.terrain import TerrainMap
 from drake_limit_walk.robot_diagrams import AddDisturbances, ConnectRobotInputs, MakeIdealRobot, MakePhysicsRobot
 from drake_limit_walk.scenario import Scenario
@@ -196,7 +196,8 @@ def _AddControlBlocks(builder: DiagramBuilder, scenario: Scenario, kin_plant: Mu
             _LOG.warning(message)
     add("walking_controller", lambda: WalkingController(
         kin_plant, w.controller, mass=mass, period=dt, initial_foot_poses=feet0, offset=0.0,
-        gravity=w.gravity, terrain=TerrainMap(scenario.terrain) if scenario.terrain.known else None))
+        gravity=w.gravity, terrain=TerrainMap(scenario.terrain) if scenario.terrain.known else None,
+        foot_outline=foot_outlines(scenario.robot) if scenario.terrain.known else ()))
     # (With ``actual_com: measured`` the laws read the robot already: no recovery offset.)
     if w.robot == "physics" and (w.balance.enabled or (w.controller.recovery_step_on() and w.actual_com == "ik")):
         add("balance_feedback", lambda: BalanceFeedback(w.balance, period=dt, offset=0.0))

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from drake_limit_walk.math.com_zmp import GRAVITY, com_acceleration, vertical_force
-from drake_limit_walk.systems.reference_com_integrator import ReferenceComIntegrator
+from drake_limit_walk.systems.reference_com_integrator import ReferenceComIntegrator, ReferenceComIntegratorConfig
 
 M, DT = 5.531, 0.005
 
@@ -96,3 +96,33 @@ def test_bad_mode_and_nan_input():
         ReferenceComIntegrator("semi", mass=M, period=DT, initial_com=[0, 0, 0.29])
     with pytest.raises(ValueError, match="not finite"):
         _update(_dut("bounded"), np.zeros(6), [0, 0, 0.29], [0, 0, 0], [np.nan, 0, 0], 50.0)
+
+
+def test_a_restart_tolerance_above_the_offset_reaches_refz_and_still_bounds_at_the_limit():
+    """``restart_tolerance`` (ours): the bounded integrator goes on from its own state while the
+    actual COM is within the tolerance of its last output. 2e-5 m, above the IK's steady 5.8 um
+    offset (the test above): the COM settles at refz as with naive (within the offset's size);
+    at the limit (p stuck, a = a_lim) the gap passes the tolerance within two ticks, so the
+    output stays within the tolerance plus a_lim dt^2 of p (no wind-up) over 100 ticks."""
+    config = ReferenceComIntegratorConfig(mode="bounded", restart_tolerance=2e-5)
+    refz, e = 0.28, 5.8e-6
+    dut = ReferenceComIntegrator(config, mass=M, period=DT, initial_com=[0.0, 0.0, 0.29])
+    state = np.array([0.0, 0.0, refz, 0.0, 0.0, 0.0])
+    p_prev = p = state[:3] + [0.0, 0.0, e]
+    for _ in range(2000):
+        v = (p - p_prev) / DT
+        state = _update(dut, state, p, v, np.zeros(3), vertical_force(M, p[2], v[2], refz))
+        p_prev, p = p, state[:3] + [0.0, 0.0, e]
+    assert abs(p[2] - refz) < 1e-5
+    p, v = np.array([0.0, 0.0, 0.2923]), np.zeros(3)
+    zmp, fz = np.zeros(3), 60.0
+    a = com_acceleration(p, zmp, fz, M)
+    state = np.concatenate([p, v])
+    for _ in range(100):
+        state = _update(dut, state, p, v, zmp, fz)
+        assert 0.0 < state[2] - p[2] <= config.restart_tolerance + 2 * a[2] * DT**2
+
+
+def test_a_negative_restart_tolerance_is_refused():
+    with pytest.raises(ValueError, match="integrator.restart_tolerance=-1.0 must be a finite number >= 0"):
+        ReferenceComIntegratorConfig(restart_tolerance=-1.0).validate()

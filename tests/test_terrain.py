@@ -11,13 +11,13 @@ from pydrake.systems.framework import DiagramBuilder
 
 from drake_limit_walk.experiments.cli import main
 from drake_limit_walk.experiments.scenario import ScenarioError, load_scenario
-from drake_limit_walk.robot.plant import AddRobotPlant
+from drake_limit_walk.robot.plant import AddRobotPlant, foot_outlines
 from drake_limit_walk.robot.terrain import RoughFloor, TerrainConfig, TerrainMap, rough_board_heights
 from drake_limit_walk.walking.config import WalkingControllerConfig
 from drake_limit_walk.walking.input_design import design
 from drake_limit_walk.walking.soles import SoleGeometry
 from drake_limit_walk.walking.state import SteppingState
-from drake_limit_walk.walking.stepping import FOOTHOLD_TOLERANCE, Stepping
+from drake_limit_walk.walking.stepping import FOOTHOLD_OUTLINE_MARGIN, FOOTHOLD_TOLERANCE, Stepping
 
 
 def _world_boxes(scenario):
@@ -174,9 +174,9 @@ def test_a_known_edge_moves_the_landing_to_a_level_foothold():
     origin = np.array([0.34, -0.042])
     heights = stepping._foothold_heights(1, origin, 0.0)
     assert max(heights) - min(heights) == pytest.approx(0.02)  # straddles
-    moved = stepping._level_foothold(1, origin, 0.0, 0.0, np.array([0.29, 0.042]))
+    moved, level = stepping._level_foothold(1, origin, 0.0, 0.0, np.array([0.29, 0.042]))
     heights = stepping._foothold_heights(1, moved, 0.0)
-    assert max(heights) - min(heights) <= FOOTHOLD_TOLERANCE
+    assert max(heights) - min(heights) <= FOOTHOLD_TOLERANCE and level == pytest.approx(-0.02)
     assert moved[0] > 0.35 + 0.0426 and moved[0] - origin[0] <= 0.10 and moved[1] == origin[1]
     x = _swinging(+1, 0.0, 0.0, moved[0])
     assert stepping.landing_z(x) == pytest.approx(-0.02)
@@ -186,7 +186,9 @@ def test_a_known_edge_moves_the_landing_to_a_level_foothold():
 
 def test_a_known_step_up_swing_rises_before_its_apex():
     """Told the terrain, a swing up a 2 cm step is at the step's height plus the swing height by
-    mid-swing (the toes clear the edge whatever its place), then descends step_height only."""
+    mid-swing, and earlier if its sole reaches the step before (the toes clear the edge whatever
+    its place: here, from x = 0 with the told swing's horizontal lead, by phase 0.25), then
+    descends step_height only."""
     terrain = TerrainMap(TerrainConfig(boxes=[load_scenario("walk_step_up").terrain.boxes[0]]))
     cfg = WalkingControllerConfig()
     stepping = Stepping(cfg, 0.005, SOLES, terrain)
@@ -196,29 +198,29 @@ def test_a_known_step_up_swing_rises_before_its_apex():
         x.phase = phase
         zs[phase] = stepping.targets(1.2, x[:]).feet[6 + 2]
     assert zs[0.5] == pytest.approx(0.02 + cfg.step_height)
-    assert zs[0.25] == pytest.approx(0.5 * (0.02 + cfg.step_height))
+    assert zs[0.25] > 0.02  # already over the step's height
     assert zs[0.75] == pytest.approx(0.02 + 0.5 * cfg.step_height)
     assert zs[1.0] == pytest.approx(0.02)
 
 
 def test_a_known_step_down_swing_keeps_clear_of_the_edge():
     """Told the terrain, a swing from the platform (x = 0.29 m) to the lower floor (x = 0.40 m,
-    2 cm down) stays above the platform while any of its sole is over it: at phase 0.8 the
-    profile alone would be 8 mm below the platform's top (the sole over its edge), the planned
-    sole is above it; at touchdown it is at the lower floor."""
+    2 cm down) stays above the platform while any of its sole is over it: at phase 0.5 (the
+    horizontal motion led by terrain_swing_lead, the sole over the edge) the planned sole is
+    above the platform; at touchdown (the descent done) it is at the lower floor."""
     terrain = _step_down_terrain()
     cfg = WalkingControllerConfig()
     stepping = Stepping(cfg, 0.005, SOLES, terrain)
     x = _swinging(+1, 0.0, 0.0, 0.40)
     x.swing0_x, x.swing0_y = 0.29, -0.042
-    x.phase = 0.8
+    x.phase = 0.5
     feet = stepping.targets(1.2, x[:]).feet
     sole_x = feet[6]
-    assert sole_x - 0.0426 - 0.003 < 0.35  # the heel (and its margin) still over the platform
+    assert sole_x - 0.0426 - 0.003 < 0.35 < sole_x  # the heel (and its margin) still over the platform
     assert feet[8] >= 0.0
     without = Stepping(cfg, 0.005, SOLES)  # (the same swing, not told: planned to its stance height)
-    assert without.targets(1.2, x[:]).feet[8] == pytest.approx(cfg.step_height * (1 - math.cos(1.6 * math.pi)) / 2)
-    x.phase = 1.0
+    assert without.targets(1.2, x[:]).feet[8] == pytest.approx(cfg.step_height)
+    x.phase, x.swing_z = 1.0, -0.02  # (the last tick's height: the descent done)
     assert stepping.targets(1.2, x[:]).feet[8] == pytest.approx(-0.02)
 
 
@@ -238,3 +240,109 @@ def test_the_replay_draws_the_terrain():
     for name in ("ground", "terrain_box_0", "terrain_box_1", "terrain_box_2"):
         assert meshcat.HasPath(f"/drake/visualizer/{name}_visual"), name
     assert not meshcat.HasPath("/drake/visualizer/terrain_box_3_visual")
+
+
+# A sole 0.10 m long whose ankle box (10.7 mm above the sole, as mighty's) reaches 1.4 cm behind
+# its heel corners: the box's 8 vertices in the sole frame.
+BOX = np.array([[bx, by, bz] for bx in (-0.054, 0.06) for by in (-0.037, 0.037) for bz in (0.0107, 0.0757)])
+SOLES_WITH_BOX = SoleGeometry.from_corner_offsets([SOLES.corner_offsets[0], SOLES.corner_offsets[1]],
+                                                  [BOX, BOX])
+
+
+def test_mightys_foot_outline_is_its_ankle_box_and_shank_from_the_model():
+    """The told-terrain footholds read each leg's collision boxes in its sole frame: mighty's
+    ankle box spans x -0.058..0.058 m (the heel corners are at -0.0426: it reaches 1.5 cm
+    behind them) with its bottom 10.7 mm above the sole; the shank box is higher (3.9 cm)."""
+    left, right = foot_outlines()
+    for outline in (left, right):
+        assert outline.shape == (16, 3)  # two boxes, 8 vertices each
+        assert outline[:, 0].min() == pytest.approx(-0.058, abs=1e-4)
+        assert outline[:, 0].max() == pytest.approx(0.058, abs=1e-4)
+        assert sorted(set(np.round(outline[:, 2], 4)))[:2] == [pytest.approx(0.0107, abs=2e-4),
+                                                               pytest.approx(0.0387, abs=2e-4)]
+
+
+def test_a_foothold_keeps_the_ankle_box_off_the_platform():
+    """Past a 2 cm step down, a sole whose corners (with their 3 mm margin) clear the edge still
+    has its box over the platform until the box's back vertex (with its margin) is past the
+    edge: no foothold there; 1 cm further on, a foothold at the lower floor. Without the box
+    (the corners only), the nearer sole is a foothold too."""
+    terrain = _step_down_terrain()
+    with_box = Stepping(WalkingControllerConfig(), 0.005, SOLES_WITH_BOX, terrain)
+    corners_only = Stepping(WalkingControllerConfig(), 0.005, SOLES, terrain)
+    near = np.array([0.35 + 0.0426 + 0.005, -0.042])  # heel corner 5 mm past the edge
+    assert corners_only.foothold_height(1, near, 0.0) == pytest.approx(-0.02)
+    assert with_box.foothold_height(1, near, 0.0) is None
+    far = np.array([0.35 + 0.054 + FOOTHOLD_OUTLINE_MARGIN + 0.005, -0.042])
+    assert with_box.foothold_height(1, far, 0.0) == pytest.approx(-0.02)
+
+
+def test_a_committed_level_keeps_the_landing_on_it_and_an_edge_ahead_pulls_a_level_landing_to_it():
+    """Told a step down at x = 0.35: a landing estimate on the platform 3 cm before the toe would
+    reach the edge is moved to the last foothold before the edge (FOOTHOLD_SNAP 4 cm), so that
+    the step over the edge is only as long as the foot; an estimate straddling the edge, on the
+    committed platform level, goes back onto the platform, and uncommitted it goes past the
+    edge (the foothold behind would be a step shorter than FOOTHOLD_MIN_STEP)."""
+    terrain = _step_down_terrain()
+    stepping = Stepping(WalkingControllerConfig(), 0.005, SOLES_WITH_BOX, terrain)
+    support = np.array([0.25, 0.042])
+    level_estimate = np.array([0.26, -0.042])  # toe at 0.32 (+ margins): 3 cm before the edge
+    snapped, z = stepping._level_foothold(1, level_estimate, 0.0, 0.0, support)
+    assert z == pytest.approx(0.0) and snapped[0] > level_estimate[0]
+    assert stepping.foothold_height(1, snapped, 0.0) == pytest.approx(0.0)
+    assert stepping.foothold_height(1, snapped + [0.005, 0.0], 0.0) is None  # the next one straddles
+    straddle = np.array([0.33, -0.042])
+    back, z_back = stepping._level_foothold(1, straddle, 0.0, 0.0, support, level=0.0)
+    assert z_back == pytest.approx(0.0) and back[0] <= 0.35 - 0.0564 - 0.003
+    ahead, z_ahead = stepping._level_foothold(1, straddle, 0.0, 0.0, np.array([0.29, 0.042]))
+    assert z_ahead == pytest.approx(-0.02) and ahead[0] > 0.35 + 0.054
+
+
+def test_a_told_step_down_swing_descends_smoothly_as_its_target_moves_past_the_edge():
+    """The swing over a 2 cm step down, its target moving forward past the edge (as a landing
+    estimate does, 2.5 mm a tick) while the phase runs: the planned sole never drops faster than
+    terrain_descent_speed (0.15 m/s: 0.75 mm a 5 ms tick), never comes below the platform while
+    the box is over it, and reaches the lower floor. (Before the rate limit and the edge phases,
+    the target dropped 1.6 cm in one tick when the heel passed the edge: docs/terrain.md.)"""
+    terrain = _step_down_terrain()
+    cfg = WalkingControllerConfig()
+    stepping = Stepping(cfg, 0.005, SOLES_WITH_BOX, terrain)
+    x = _swinging(+1, 0.0, 0.0, 0.40)
+    x.left_x, x.right_x = 0.29, 0.24
+    x.swing0_x, x.swing0_y = 0.24, -0.042
+    x.foothold_set, x.foothold_z = 1.0, -0.02
+    zs = []
+    for k in range(121):  # 0.6 s: past phase 1, the descent rate-limited
+        x.phase = min(k / 100, 1.0)
+        x.target_x = min(0.40 + 0.0025 * k, 0.43)
+        foot = stepping.targets(1.0 + 0.005 * k, x[:]).feet[6:12]
+        z = foot[2]
+        zs.append(z)
+        x.swing_z = z
+        if foot[0] - 0.054 < 0.35:  # the box's back still over the platform: its bottom above it
+            assert z + 0.0107 > 0.0
+    drops = -np.diff(zs)
+    assert drops.max() <= cfg.terrain_descent_speed * 0.005 + 1e-12
+    assert zs[-1] == pytest.approx(-0.02, abs=1e-3)
+
+
+
+def test_the_height_maps_index_answers_as_a_scan_of_every_box():
+    """`TerrainMap` reads only the boxes over a query's cell (and the large ground boxes): on the
+    rough floor (124 boxes) and the stairs, 2000 random points give the same height, to the bit,
+    as a scan of every box's top face."""
+    for name in ("walk_rough", "walk_stairs_down", "walk_slope"):
+        terrain = TerrainMap(load_scenario(name).terrain)
+        points = np.random.default_rng(0).uniform([-0.5, -0.5], [2.5, 0.5], size=(2000, 2))
+        for x, y in points:
+            tops = []
+            for c, R, h in terrain._boxes:
+                n = R[:, 2]
+                if n[2] <= 1e-6:
+                    continue
+                top = c + h[2] * n
+                z = top[2] - (n[0] * (x - top[0]) + n[1] * (y - top[1])) / n[2]
+                local = R.T @ (np.array([x, y, z]) - c)
+                if abs(local[0]) <= h[0] + 1e-12 and abs(local[1]) <= h[1] + 1e-12:
+                    tops.append(z)
+            assert terrain.height_at(x, y) == (float(max(tops)) if tops else terrain._ground_z)

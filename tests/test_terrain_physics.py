@@ -58,16 +58,18 @@ def test_a_blind_landing_across_the_edge_rests_on_its_heel(blind_step_down):
     assert z[:2].max() < z[2:].min() - 0.0005
 
 
-def test_told_the_step_the_landing_is_planned_on_the_lower_floor_but_the_sole_lags():
-    """Told the terrain, the landing past the edge is planned at the lower floor (-0.02 m) with
-    its whole sole beyond the edge. The sole, kept above the platform until its heel is past the
-    edge, then drops 2 cm in the swing's last tenth, faster than the servo follows: 20 ms after
-    the planned touchdown its corners are still nearer the platform's height than the floor
-    below (within half the 2 cm drop of the platform; measured -1.6 .. +0.9 mm with drake 1.51,
-    -0.1 .. +3.5 mm with 1.58), the mechanism of the fall in docs/terrain.md."""
-    result = run_scenario(load_scenario("walk_step_down", ["duration=4.2", "terrain.known=true"]),
+def test_told_the_step_the_landing_clears_the_ankle_box_and_the_swing_descends_at_its_rate():
+    """Told the terrain (physics, 4.4 s): the swing over the edge lands on the lower floor
+    (-0.02 m) with its ankle box past the edge too (the box reaches 5.8 cm behind the sole
+    frame, with an 8 mm margin), and its planned height never drops by more than
+    terrain_descent_speed x dt in a tick (before, it dropped 1.6 cm in one tick when the heel
+    passed the edge: docs/terrain.md). The robot is still up at 4.4 s (it falls later, 4.6 s)."""
+    from drake_limit_walk.walking.config import WalkingControllerConfig
+
+    result = run_scenario(load_scenario("walk_step_down", ["duration=4.4", "terrain.known=true"]),
                           replay=False, progress=False)
     L = result.logs
+    assert not result.metrics["fell"]
     for k in _touchdowns(result):
         feet = L["foot_targets"][k].reshape(2, 6)
         j = int(np.argmin(feet[:, 2]))
@@ -76,20 +78,36 @@ def test_told_the_step_the_landing_is_planned_on_the_lower_floor_but_the_sole_la
     else:
         pytest.fail("no landing was planned on the lower floor")
     assert feet[j, 2] == pytest.approx(-0.02, abs=1e-9)
-    assert feet[j, 0] - 0.0426 > 0.35  # the heel past the edge
-    z = _corner_heights(result, min(k + 4, len(L["t"]) - 1), ("left", "right")[j])
-    assert np.abs(z).max() < 0.01
+    assert feet[j, 0] - 0.058 - 0.008 >= 0.35 - 1e-9  # the box's back, with its margin, past the edge
+    limit = WalkingControllerConfig().terrain_descent_speed * 0.005
+    stepping = L["stepping_state"]
+    for i in range(1, len(L["t"])):
+        if stepping[i, 1] > 0.5 and stepping[i - 1, 1] > 0.5 and stepping[i, 0] == stepping[i - 1, 0]:
+            swing = 1 if stepping[i, 0] > 0 else 0  # left supports: the right swings
+            drop = L["foot_targets"][i - 1, 6 * swing + 2] - L["foot_targets"][i, 6 * swing + 2]
+            assert drop <= limit + 0.1 * 0.005 + 1e-9  # (the late search adds 0.1 m/s after phase 1)
 
 
 @pytest.mark.slow
 def test_a_run_stopped_on_a_fall_is_a_fall_even_when_its_logs_end_just_before_it():
-    """walk_slope told the terrain (`terrain.known`) topples at about 4.8 s; the simulation stops
-    at the end of the 0.1 s chunk in which the torso passed 30°, and its last logged tick was
-    still under it (measured 29.1°). The run is a fall, at the stop (before the fix its metrics
-    said no fall, and the terrain table said the told slope walked)."""
+    """A simulation stopped on a fall (``stop_on_fall``) at the end of the 0.1 s chunk in which
+    the torso passed 30 deg may log its last tick still under 30 deg (found on walk_slope told
+    the terrain, 29.1 deg; before the fix its metrics said no fall). From a real fall
+    (walk_slope told, at about 4.8 s), its logs cut a tick before the first fall criterion held
+    (the tilt past 30 deg or a non-sole contact): with the stop given the metrics say a fall at
+    the stop; without it, none."""
+    from drake_limit_walk.experiments.metrics import CONTACT_FORCE_THRESHOLD, FALL_TILT, compute_metrics
     from drake_limit_walk.experiments.runner import run_scenario
 
     r = run_scenario(load_scenario("walk_slope", ["terrain.known=true", "stop_on_fall=true",
                                                   "record.replay=false"]), progress=False)
-    assert r.metrics["duration_s"] < 6.0  # stopped, not the 12 s
-    assert r.metrics["fell"] and r.metrics["fall_time_s"] == pytest.approx(r.metrics["duration_s"], abs=0.1)
+    assert r.metrics["fell"] and r.metrics["duration_s"] < 6.0
+    fallen = (r.series["torso_tilt"] > FALL_TILT) | (r.logs["non_sole_force"][:, 0] > CONTACT_FORCE_THRESHOLD)
+    k = int(np.argmax(fallen))  # the first tick either fall criterion holds
+    assert k > 0
+    logs = {name: value[:k] for name, value in r.logs.items()}
+    series = {name: value[:k] for name, value in r.series.items()}
+    stop = float(r.logs["t"][k])
+    stopped = compute_metrics(logs, series, evaluation_fraction=0.5, wall_time_s=0.0, stopped_fallen_at=stop)
+    assert stopped["fell"] and stopped["fall_time_s"] == stop
+    assert not compute_metrics(logs, series, evaluation_fraction=0.5, wall_time_s=0.0)["fell"]

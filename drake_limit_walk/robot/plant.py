@@ -200,6 +200,38 @@ def leg_geometries(plant: MultibodyPlant, scene_graph: SceneGraph, instance: Mod
     return ids
 
 
+def foot_outlines(config: RobotConfig | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Per foot (left, right): the vertices of its leg's collision boxes (the description's
+    ``leg_collision`` boxes, e.g. mighty's ankle box and shank) in its sole frame at the zero
+    posture, k x 3 [m]; z is each vertex's height above the sole frame. The told-terrain
+    foothold keeps the ground under each vertex below it (`walking.stepping`): a sole whose
+    corners clear an edge can still land its ankle box on it. From a plant with a scene graph,
+    built here once (the controller's own plant has none)."""
+    config = config or RobotConfig()
+    description = config.robot_description()
+    builder = DiagramBuilder()
+    plant, scene_graph = AddMultibodyPlant(config.plant, builder)
+    instance = load_model(plant, config.resolved_model_file(), description)
+    plant.Finalize()
+    inspector = scene_graph.model_inspector()
+    context = plant.CreateDefaultContext()
+    signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)], float)
+    outlines = []
+    for side in SIDES:
+        X_WS = plant.GetFrameByName(description.sole_frame_name(side)).CalcPoseInWorld(context)
+        vertices = []
+        for gid in leg_geometries(plant, scene_graph, instance, side, description):
+            shape = inspector.GetShape(gid)
+            if not isinstance(shape, Box):
+                continue
+            X_WG = plant.EvalBodyPoseInWorld(context, plant.GetBodyFromFrameId(inspector.GetFrameId(gid))) \
+                @ inspector.GetPoseInFrame(gid)
+            half = np.array([shape.width(), shape.depth(), shape.height()]) / 2
+            vertices.extend((X_WS.inverse() @ X_WG).multiply((signs * half).T).T)
+        outlines.append(np.array(vertices).reshape(-1, 3))
+    return outlines[0], outlines[1]
+
+
 @dc.dataclass
 class RobotHandles:
     """What `AddRobotPlant` returns."""

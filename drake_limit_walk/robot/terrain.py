@@ -198,6 +198,11 @@ def terrain_boxes(config: TerrainConfig) -> list[BoxSpec]:
     return out
 
 
+# The height map's index: its cell [m] and the most cells a box is listed in (`TerrainMap`).
+INDEX_CELL = 0.05
+INDEX_MAX_CELLS = 400
+
+
 class TerrainMap:
     """The height of the ground under a point: the highest top face over it, the ground box's top
     elsewhere (a top face, not a side: a box tilted past vertical has none)."""
@@ -208,10 +213,26 @@ class TerrainMap:
         for spec in terrain_boxes(config):
             R = rpy_matrix(spec.rpy)
             self._boxes.append((np.array(spec.centre), R, 0.5 * np.array(spec.size)))
+        # A grid of INDEX_CELL cells over the boxes' xy extents, so that a query reads the few
+        # boxes over its cell (a rough floor has hundreds of boards); boxes over more than
+        # INDEX_MAX_CELLS cells (the ground) are read by every query.
+        signs = np.array([[a, b, c] for a in (-1, 1) for b in (-1, 1) for c in (-1, 1)], float)
+        self._big, self._cells = [], {}
+        for k, (c, R, h) in enumerate(self._boxes):
+            xy = (c + (signs * h) @ R.T)[:, :2]
+            (i0, j0), (i1, j1) = np.floor(xy.min(axis=0) / INDEX_CELL), np.floor(xy.max(axis=0) / INDEX_CELL)
+            if (i1 - i0 + 1) * (j1 - j0 + 1) > INDEX_MAX_CELLS:
+                self._big.append(k)
+                continue
+            for i in range(int(i0), int(i1) + 1):
+                for j in range(int(j0), int(j1) + 1):
+                    self._cells.setdefault((i, j), []).append(k)
 
     def _top(self, x: float, y: float) -> float | None:
         best = None
-        for c, R, h in self._boxes:
+        cell = (math.floor(x / INDEX_CELL), math.floor(y / INDEX_CELL))
+        for k in (*self._big, *self._cells.get(cell, ())):
+            c, R, h = self._boxes[k]
             n = R[:, 2]  # the top face's normal
             if n[2] <= 1e-6:
                 continue

@@ -52,8 +52,9 @@ __all__ = ["ControllerPlan", "InputDesign", "PlanTargets", "SteppingOutput", "St
            "WalkingControllerConfig", "sole_geometry", "swing_profile"]
 
 
-def sole_geometry(plant: MultibodyPlant) -> SoleGeometry:
-    """Each foot's corner offsets in its sole frame, read from the robot model."""
+def sole_geometry(plant: MultibodyPlant, outline=()) -> SoleGeometry:
+    """Each foot's corner offsets in its sole frame, read from the robot model; ``outline``: each
+    foot's collision-box vertices (`robot.plant.foot_outlines`), or none."""
     context = plant.CreateDefaultContext()
     robot = robot_description(plant)
     offsets = []
@@ -61,7 +62,7 @@ def sole_geometry(plant: MultibodyPlant) -> SoleGeometry:
         sole = plant.GetFrameByName(robot.sole_frame_name(side))
         offsets.append(np.array([plant.GetFrameByName(n).CalcPose(context, sole).translation()
                                  for n in robot.corner_frame_names(side)]))
-    return SoleGeometry.from_corner_offsets(offsets)
+    return SoleGeometry.from_corner_offsets(offsets, outline)
 
 
 class WalkingController(LeafSystem):
@@ -89,12 +90,13 @@ class WalkingController(LeafSystem):
 
     ``terrain``: a height map (an object with ``height_at(x, y)``, e.g. `robot.terrain.TerrainMap`)
     when the controller is told the ground (the scenario's ``terrain.known``); None (default): it
-    finds the ground with its feet.
+    finds the ground with its feet. ``foot_outline``: with a terrain, each foot's collision-box
+    vertices in its sole frame (`robot.plant.foot_outlines`), which its footholds keep clear.
     """
 
     def __init__(self, plant: MultibodyPlant, config: WalkingControllerConfig | None = None, *,
                  mass: float, period: float, initial_foot_poses: np.ndarray, offset: float = 0.0,
-                 gravity: float = com_zmp.GRAVITY, terrain=None):
+                 gravity: float = com_zmp.GRAVITY, terrain=None, foot_outline=()):
         super().__init__()
         self.config = config or WalkingControllerConfig()
         self.config.validate()
@@ -103,7 +105,7 @@ class WalkingController(LeafSystem):
         if not (math.isfinite(gravity) and gravity > 0):
             raise ValueError(f"gravity={gravity!r} must be a positive number [m/s^2]")
         self.mass, self.period, self.gravity = mass, period, gravity
-        self.soles = sole_geometry(plant)
+        self.soles = sole_geometry(plant, foot_outline)
         self.stepping = Stepping(self.config, period, self.soles, terrain)
         self._recovery = self.config.recovery_step_on()
         x0 = initial_state(initial_foot_poses, self.soles)

@@ -119,6 +119,12 @@ class WalkingControllerConfig:
     # ends its horizontal motion this early (as swing_horizontal_lead), so that a plan that
     # keeps aiming below the ground lands where it aims [-, in [0, 0.5)].
     early_touchdown_lead: float = 0.1
+    # The horizontal lead of every swing when the controller is told the terrain (ours; the
+    # terrain's ``known: true`` only): the sole passes an edge earlier, so that its descent after
+    # the edge is slower [-, in [0, 0.5)].
+    terrain_swing_lead: float = 0.3
+    # The fastest descent of a swing when the controller is told the terrain [m/s] (ours).
+    terrain_descent_speed: float = 0.15
     # Touchdown detection [ours; the paper preset: "clock"]. "clock": the swing ends when its
     # phase reaches 1 and the foot is stored where it was planned. "contact": an early contact
     # (phase >= touchdown_min_phase, at least touchdown_corners of the swing sole's corners in
@@ -195,7 +201,7 @@ class WalkingControllerConfig:
             if not np.isfinite(v):
                 raise ValueError(f"controller.{f.name}={v!r} must be finite")
         for name in ("q_x2", "q_y1", "q_y2", "q_z1", "q_z2", "foot_distance", "max_step_length",
-                     "contact_ramp_duration", "max_target_speed",
+                     "contact_ramp_duration", "max_target_speed", "terrain_descent_speed",
                      "max_target_yaw_speed", "standing_step_time"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"controller.{name}={getattr(self, name)!r} must be positive")
@@ -215,7 +221,7 @@ class WalkingControllerConfig:
                              f"{', '.join(COM_HEIGHT_REFERENCES)}")
         if self.touchdown not in TOUCHDOWN_MODES:
             raise ValueError(f"controller.touchdown={self.touchdown!r} must be one of {', '.join(TOUCHDOWN_MODES)}")
-        for name in ("swing_horizontal_lead", "early_touchdown_lead"):
+        for name in ("swing_horizontal_lead", "early_touchdown_lead", "terrain_swing_lead"):
             if not 0 <= getattr(self, name) < 0.5:
                 raise ValueError(f"controller.{name}={getattr(self, name)!r} must be in [0, 0.5)")
         if not 0 <= self.touchdown_min_phase <= 1:

@@ -26,13 +26,17 @@ class SoleGeometry(NamedTuple):
     center: np.ndarray  # the sole centre in the sole frame, xy (the same for both feet) [m]
     half_width: float  # lateral: the inner edge's offset from the centre [m]
     half_length: float  # along the sole [m]
+    # Per foot: k x 3 vertices of the leg's collision boxes in the sole frame, z their height
+    # above the sole [m] (`robot.plant.foot_outlines`); () when the laws are not told the terrain.
+    outline: tuple = ()
 
     @classmethod
-    def from_corner_offsets(cls, offsets) -> SoleGeometry:
-        """From each foot's 4 x 3 corner offsets in its sole frame (left, right)."""
+    def from_corner_offsets(cls, offsets, outline=()) -> SoleGeometry:
+        """From each foot's 4 x 3 corner offsets in its sole frame (left, right) and, optionally,
+        each foot's collision-box vertices (``outline``)."""
         offsets = tuple(np.asarray(o, float) for o in offsets)
         return cls(offsets, offsets[0].mean(axis=0)[:2], float(np.ptp(offsets[0][:, 1]) / 2),
-                   float(np.ptp(offsets[0][:, 0]) / 2))
+                   float(np.ptp(offsets[0][:, 0]) / 2), tuple(np.asarray(o, float) for o in outline))
 
 
 def feet_centre(soles: SoleGeometry, x) -> np.ndarray:

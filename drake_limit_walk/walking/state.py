@@ -42,6 +42,10 @@ FIELDS = (
     # ground found relative to the plan (found - planned sole height; 0 on time) [m].
     "swing_depth", "touchdown_dz",
     "standing_step",  # 1 while the swing is a standing recovery step (its phase on the clock)
+    # Told the terrain: 1 once the swing has committed to the level of a foothold, and its height
+    # (the sole frame's, world) [m].
+    "foothold_set", "foothold_z",
+    "swing_z",  # the swing foot's planned sole height of the last tick (before a late search) [m]
 )
 
 

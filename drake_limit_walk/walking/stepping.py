@@ -28,12 +28,23 @@ the plan), so a plan that keeps aiming below the ground lands where it aims.
 
 Ground [ours]: a swing is planned to land at the support foot's stored height (the ground as
 the last touchdown found it; z = 0 on the flat floor). Told the terrain (a `terrain` height map,
-``terrain.known: true``), the stepping plans each landing at the height under the landing sole
-and moves a landing target that would straddle an edge (its corners more than
-``FOOTHOLD_TOLERANCE`` apart in height) along the heading to the nearest foothold that does
-not (``FOOTHOLD_SEARCH`` either way); the swing then rises to the higher of the two heights
-before its apex and descends to the lower after it, ``step_height`` above both, and never
-lower than ``FOOTHOLD_CLEARANCE`` above the ground under it (an edge it passes over).
+``terrain.known: true``):
+- a foothold (`Stepping.foothold_height`) has its corners within ``FOOTHOLD_TOLERANCE`` in
+  height and its leg's collision boxes (`SoleGeometry.outline`, from the model) above the
+  ground under them: a sole that clears an edge with its corners can still land its ankle box
+  on it;
+- a landing estimate that is no foothold moves along the heading to the nearest one
+  (``FOOTHOLD_SEARCH`` either way; a much shorter step than the estimate only if no longer one
+  exists, ``FOOTHOLD_MIN_STEP``), and a level one with an edge within ``FOOTHOLD_SNAP`` ahead
+  moves to that edge, so that the step over it is only as long as the foot;
+- each swing keeps the level (height) of its first foothold (the state's ``foothold_z``), so
+  that a moving estimate cannot flip its landing from one side of an edge to the other;
+- the swing's horizontal motion leads (``terrain_swing_lead``); it rises before its sole
+  reaches higher ground and descends only after the sole (and its boxes) has left it
+  (`_edge_phases`), ``step_height`` above both heights, never closer than
+  ``FOOTHOLD_CLEARANCE`` to the ground under it, and never faster than
+  ``terrain_descent_speed``, slowing to the landing height (``TERRAIN_LANDING_TIME``); the late
+  touchdown's search starts once it has arrived.
 
 Stopping: when the command returns to zero the sagittal law regulates to c and the oscillator
 becomes a regulator; a swing in progress finishes, then c is the middle of the soles, so the
@@ -95,6 +106,8 @@ class ControllerPlan(InputDesign):
     omega: float = 0.0  # the lateral oscillation frequency [1/s]
     # The swing foot's landing estimate (x, y, yaw), world; None when no foot swings.
     landing_estimate: np.ndarray | None = None
+    # Told the terrain: the landing estimate's foothold height [m]; None: none found, or not told.
+    landing_level: float | None = None
     # The robot's capture point (the balance block's COM), heading frame [m]: the standing
     # step's trigger and landing; None: none.
     capture_point: np.ndarray | None = None
@@ -138,9 +151,10 @@ def initial_state(feet: np.ndarray, soles: SoleGeometry) -> SteppingState:
 
 
 # Known terrain: the largest height difference under one landing sole's corners [m], how far a
-# straddling landing target is moved to find a level foothold, and in what increments [m] (ours).
+# straddling landing target is moved to find a level foothold, and in what increments [m] (ours:
+# 0.15 m, beyond the longest step over an edge, the foot's collision length plus margins).
 FOOTHOLD_TOLERANCE = 0.003
-FOOTHOLD_SEARCH = 0.10
+FOOTHOLD_SEARCH = 0.15
 FOOTHOLD_INCREMENT = 0.005
 # Margin around the sole corners inside which the ground is read for a foothold [m] (ours: the
 # corner spheres' 2 mm radius and 1 mm more: a step across an edge spans the sole's 0.099 m and
@@ -149,6 +163,24 @@ FOOTHOLD_MARGIN = 0.003
 # Known terrain: the swing sole stays this far (times the swing's height fraction, so 0 at
 # touchdown) above the highest ground under it on its way [m] (ours).
 FOOTHOLD_CLEARANCE = 0.005
+# Known terrain: the phase grid on which a swing's path is checked for edges, the earliest phase
+# by which it has risen and the latest at which it starts its descent (ours).
+SWING_GRID = 40
+MIN_RISE_END = 0.2
+MAX_DESCENT_START = 0.9
+# Known terrain: a foothold behind the landing estimate (a shorter step) is taken only if its step
+# from the support sole along the heading is at least this fraction of max_step_length (ours: the
+# step over an edge from a sole at the edge has its only level foothold behind at the support).
+FOOTHOLD_MIN_STEP = 0.25
+# Known terrain: how far ahead of a level landing an edge pulls it to the edge (`_snap_to_edge`),
+# and the horizontal margin around the leg's collision boxes (the sole lands within a few mm of
+# its target) [m] (ours).
+FOOTHOLD_SNAP = 0.04
+# Known terrain: the time constant of a swing's last approach to its landing height [s] (ours).
+TERRAIN_LANDING_TIME = 0.03
+# Known terrain: the late touchdown's search starts once the swing is this close to its plan [m].
+TERRAIN_ARRIVAL = 0.001
+FOOTHOLD_OUTLINE_MARGIN = 0.008
 # Standing step: feet farther apart than this along the heading are staggered [m] (ours).
 STAGGER = 0.01
 
@@ -166,6 +198,14 @@ class Stepping:
             centre = o[:, :2].mean(axis=0)
             d = o[:, :2] - centre
             self._foothold_points.append(centre + d + FOOTHOLD_MARGIN * np.sign(d))
+        # Each foot's collision-box vertices pushed out horizontally by the outline margin.
+        self._outline = []
+        for o in soles.outline:
+            o = np.array(o, float)
+            if len(o):
+                d = o[:, :2] - soles.center
+                o[:, :2] += FOOTHOLD_OUTLINE_MARGIN * np.sign(d)
+            self._outline.append(o)
         # The landing target's largest change per tick: x, y [m] and yaw [rad].
         self._target_step = np.array([config.max_target_speed, config.max_target_speed,
                                       config.max_target_yaw_speed]) * period
@@ -192,25 +232,43 @@ class Stepping:
             lead = cfg.swing_horizontal_lead
             if x.touchdown_dz > cfg.touchdown_early_margin:  # the last touchdown came early (ours)
                 lead = max(lead, cfg.early_touchdown_lead)
+            z0 = feet[j, 2]
+            z_land = self.landing_z(x)
+            if self.terrain is not None:
+                lead = max(lead, cfg.terrain_swing_lead)  # told the terrain (ours)
             f_xy = swing_profile(x.phase / (1.0 - lead))[0] if lead else fh
             xy = x0[:2] + (target[:2] - x0[:2]) * f_xy
             yaw = x0[2] + (target[2] - x0[2]) * f_xy
             # From the lift-off height (the stored pose) to the planned landing height, the apex
             # step_height above that line (on the flat floor both are 0: step_height x fz_frac).
-            z0 = feet[j, 2]
-            z_land = self.landing_z(x)
             if self.terrain is None:
                 z = cfg.step_height * fz_frac + (z0 + (z_land - z0) * fh)
             else:
-                # Told the terrain: up to the higher height by the apex, down to the lower after it.
-                if x.phase < 0.5:
-                    base = z0 + max(z_land - z0, 0.0) * fz_frac
+                # Told the terrain: up to the higher height before the sole reaches higher ground,
+                # at the apex at the latest; down to the lower after the sole has left the higher
+                # ground, after the apex at the earliest (`_edge_phases`).
+                p_up, p_down = self._edge_phases(j, x0, target, lead, z0, z_land)
+                if x.phase < p_up:
+                    q = 0.5 * x.phase / p_up
+                elif x.phase < p_down:
+                    q = 0.5
                 else:
-                    base = z_land + max(z0 - z_land, 0.0) * fz_frac
-                z = cfg.step_height * fz_frac + base
+                    q = 0.5 + 0.5 * (x.phase - p_down) / (1.0 - p_down)
+                fz_q = (1 - math.cos(2 * math.pi * q)) / 2
+                if q < 0.5:
+                    base = z0 + max(z_land - z0, 0.0) * fz_q
+                else:
+                    base = z_land + max(z0 - z_land, 0.0) * fz_q
+                z = cfg.step_height * fz_q + base
                 # Never through the terrain under the sole on its way (an edge it passes over).
-                under = max(self._foothold_heights(j, xy, yaw))
-                z = max(z, under + FOOTHOLD_CLEARANCE * fz_frac)
+                z = max(z, self._clearance(j, xy, yaw) + FOOTHOLD_CLEARANCE * fz_q)
+                # Descending no faster than terrain_descent_speed from the last tick's height (ours:
+                # the descent's start moves with the landing target, and a jump of the swing
+                # foot's target pulls the IK's COM down with it).
+                if x.phase > 0.0:
+                    # (and slowing down to the landing height, time constant TERRAIN_LANDING_TIME)
+                    speed = min(cfg.terrain_descent_speed, max(x.swing_z - z_land, 0.0) / TERRAIN_LANDING_TIME)
+                    z = max(z, x.swing_z - speed * self.period)
             z -= x.swing_depth  # the late touchdown's search below the plan
             poses[j] = [xy[0], xy[1], z, 0.0, 0.0, yaw]
         weights = np.zeros(2)
@@ -249,7 +307,7 @@ class Stepping:
             phase_info[side] = com_zmp.step_phase(u, w, max(u_in, 1e-4), side)
         # The swing uses the phase and the landing target of the state (advanced once per tick
         # by next_state); the estimates here feed that update.
-        landing_estimate = None
+        landing_estimate, landing_level = None, None
         if swinging:
             info = phase_info[support]
             if x.standing_step > 0.5:  # the standing step's phase runs on its own clock
@@ -259,9 +317,17 @@ class Stepping:
             landing_estimate = self.landing_target(
                 x, support, d.p_H, v_H, c_H, zeta, t_rem, v_yd, yaw_rate if walking else 0.0, R, t,
                 capture_offset_H, capture_point_H)
+            if self.terrain is not None:
+                # Told the terrain: to a foothold, on the level this swing committed to if it has.
+                level = float(x.foothold_z) if x.foothold_set > 0.5 else None
+                sup = x[FOOT[support_foot(support)]]
+                origin, landing_level = self._level_foothold(
+                    swing_foot(support), landing_estimate[:2], landing_estimate[2], x.heading, sup[:2], level)
+                landing_estimate = np.array([origin[0], origin[1], landing_estimate[2]])
         # Every field given (no default factories run): the design's, then the stepping's.
         return ControllerPlan(
             **vars(d), phase_info=phase_info, omega=omega, landing_estimate=landing_estimate,
+            landing_level=landing_level,
             capture_point=capture_point_H, phase=x.phase, feet=targets.feet, torso=targets.torso,
             weights=targets.weights)
 
@@ -279,8 +345,10 @@ class Stepping:
             return cfg.landing_height
         support = int(x.support)
         if self.terrain is not None and support != 0:
+            if x.foothold_set > 0.5:
+                return float(x.foothold_z)  # the level this swing committed to
             target = x[TARGET]
-            return max(self._foothold_heights(swing_foot(support), target[:2], target[2]))
+            return self._clearance(swing_foot(support), target[:2], target[2])
         return float(x[FOOT[support_foot(support)]][2])
 
     def _foothold_heights(self, foot: int, origin, yaw: float) -> list[float]:
@@ -288,22 +356,97 @@ class Stepping:
         pts = np.asarray(origin)[:2] + self._foothold_points[foot] @ rot(yaw).T
         return [self.terrain.height_at(float(px), float(py)) for px, py in pts]
 
+    def _edge_phases(self, foot: int, x0: np.ndarray, target: np.ndarray, lead: float, z0: float,
+                     z_land: float) -> tuple[float, float]:
+        """When a told swing must be at its full height (ours): (p_up, p_down), the phases by
+        which it has risen (the first at which the ground under the sole on its path is above the
+        lift-off height, at most the apex 0.5) and after which it descends (the last at which that
+        ground is above the landing height, at least 0.5), on a grid of SWING_GRID phases; (0.5,
+        0.5) on level ground (the profile of the flat floor)."""
+        phases = np.linspace(0.0, 1.0, SWING_GRID + 1)
+        p_up, p_down = 0.5, 0.5
+        for p in phases:
+            f = swing_profile(p / (1.0 - lead))[0] if lead else swing_profile(p)[0]
+            under = self._clearance(foot, x0[:2] + (target[:2] - x0[:2]) * f, x0[2] + (target[2] - x0[2]) * f)
+            if under > z0 + FOOTHOLD_TOLERANCE:
+                p_up = min(p_up, p)
+            if under > z_land + FOOTHOLD_TOLERANCE:
+                p_down = max(p_down, min(p + 1.0 / SWING_GRID, MAX_DESCENT_START))
+        return max(p_up, MIN_RISE_END), p_down
+
+    def _clearance(self, foot: int, origin, yaw: float) -> float:
+        """The lowest height of the sole frame at (origin, yaw) that clears the terrain [m]: above
+        the ground under its corners (with the margin) and under each vertex of its leg's
+        collision boxes (`SoleGeometry.outline`), by the vertex's height above the sole."""
+        z = max(self._foothold_heights(foot, origin, yaw))
+        outline = self._outline[foot] if self._outline else None
+        if outline is not None and len(outline):
+            pts = np.asarray(origin)[:2] + outline[:, :2] @ rot(yaw).T
+            for (px, py), h in zip(pts, outline[:, 2]):
+                z = max(z, self.terrain.height_at(float(px), float(py)) - float(h) + FOOTHOLD_MARGIN)
+        return z
+
+    def foothold_height(self, foot: int, origin, yaw: float) -> float | None:
+        """The height a sole frame lands at on the terrain at (origin, yaw) [m] when that is a
+        foothold: its corners (with the margin) within FOOTHOLD_TOLERANCE in height and its leg's
+        collision boxes clear of the ground; else None."""
+        heights = self._foothold_heights(foot, origin, yaw)
+        z = max(heights)
+        if z - min(heights) > FOOTHOLD_TOLERANCE or self._clearance(foot, origin, yaw) > z + 1e-12:
+            return None
+        return z
+
     def _level_foothold(self, foot: int, origin: np.ndarray, yaw: float, heading: float,
-                        support_xy: np.ndarray) -> np.ndarray:
-        """``origin`` moved along the heading to a foothold whose heights differ by at most
-        FOOTHOLD_TOLERANCE: the nearest further along the step (away from the support foot: a
-        longer step than the capture point asks still stops the COM, a shorter one does not),
-        else the nearest back; unchanged if it is level, or if none is within FOOTHOLD_SEARCH."""
+                        support_xy: np.ndarray, level: float | None = None) -> tuple[np.ndarray, float | None]:
+        """``origin`` moved along the heading to a foothold (`foothold_height`), and its height:
+        unchanged if it is one; on the committed ``level`` the nearest at that height; else the
+        nearest either way, but a foothold behind (a shorter step) only if its step from the
+        support sole is at least FOOTHOLD_MIN_STEP x max_step_length when one ahead exists (a
+        longer step than the capture point asks still stops the COM, a much shorter one does
+        not). Within FOOTHOLD_SEARCH; none: (origin, None)."""
         along = rot(heading)[:, 0]
-        if float(np.dot(origin - support_xy, along)) < 0.0:
-            along = -along
+        forward = 1.0 if float(np.dot(origin - support_xy, along)) >= 0.0 else -1.0
         n = int(round(FOOTHOLD_SEARCH / FOOTHOLD_INCREMENT))
-        for sign in (1.0, -1.0):
-            for k in range(n + 1):
+        found = {}  # sign -> (candidate, height), the nearest each way
+        for k in range(n + 1):
+            for sign in ((1.0,) if k == 0 else (forward, -forward)):
+                if sign in found:
+                    continue
                 candidate = origin + sign * k * FOOTHOLD_INCREMENT * along
-                heights = self._foothold_heights(foot, candidate, yaw)
-                if max(heights) - min(heights) <= FOOTHOLD_TOLERANCE:
-                    return candidate
+                z = self.foothold_height(foot, candidate, yaw)
+                if z is None or (level is not None and abs(z - level) > FOOTHOLD_TOLERANCE):
+                    continue
+                if k == 0:
+                    return self._snap_to_edge(foot, origin, yaw, along * forward, support_xy, z), z
+                found[sign] = (candidate, z)
+            if len(found) == 2 or (found and level is not None):
+                break
+        if not found:
+            return origin, None
+        if level is not None or len(found) == 1:
+            return next(iter(found.values()))
+        ahead, behind = found[forward], found[-forward]
+        step_behind = forward * float(np.dot(behind[0] - support_xy, along))
+        if step_behind < FOOTHOLD_MIN_STEP * self.config.max_step_length:
+            return ahead
+        d_ahead = float(np.linalg.norm(ahead[0] - origin))
+        d_behind = float(np.linalg.norm(behind[0] - origin))
+        return ahead if d_ahead <= d_behind else behind
+
+    def _snap_to_edge(self, foot: int, origin: np.ndarray, yaw: float, ahead: np.ndarray, support_xy: np.ndarray,
+                      z: float) -> np.ndarray:
+        """A foothold ``origin`` at height z moved ahead (unit vector ``ahead``) to the last foothold
+        at that height before an edge within FOOTHOLD_SNAP, if there is one and the step from the
+        support sole stays within max_step_length (ours): the step before an edge ends at it, so
+        that the step over it is only as long as the foot; else ``origin``."""
+        n = int(round(FOOTHOLD_SNAP / FOOTHOLD_INCREMENT))
+        last = origin
+        for k in range(1, n + 1):
+            candidate = origin + k * FOOTHOLD_INCREMENT * ahead
+            other = self.foothold_height(foot, candidate, yaw)
+            if other is None or abs(other - z) > FOOTHOLD_TOLERANCE:
+                return last if float(np.dot(last - support_xy, ahead)) <= self.config.max_step_length else origin
+            last = candidate
         return origin
 
     def landing_target(self, x: SteppingState, support: int, p_H, v_H, c_H, zeta: float, t_rem: float,
@@ -360,8 +503,6 @@ class Stepping:
         centre_W = R @ np.array([x_star, y_star])
         # Sole frame origin = sole centre minus the centre's offset (rotated by the foot yaw).
         origin = centre_W - rot(yaw) @ self.soles.center
-        if self.terrain is not None:
-            origin = self._level_foothold(swing_foot(support), origin, yaw, x.heading, sup[:2])
         return np.array([origin[0], origin[1], yaw])
 
     def next_state(self, t: float, x, plan: ControllerPlan, contact: np.ndarray) -> np.ndarray:
@@ -389,6 +530,7 @@ class Stepping:
         if swinging:
             info = plan.phase_info[support]
             j = swing_foot(support)
+            x.swing_z = plan.feet[6 * j + 2] + x.swing_depth  # this tick's height, before the search
             landed = self._detected_touchdown(x, plan, contact, j)
             if landed is None:
                 if x.standing_step > 0.5:  # the standing step: on its own clock
@@ -399,6 +541,9 @@ class Stepping:
                     rate = self.period / cfg.min_swing_time
                     estimate = info.phase if info is not None else 1.0
                     x.phase = min(max(estimate, x.phase), x.phase + rate, 1.0)
+                if plan.landing_level is not None and x.foothold_set < 0.5:
+                    # Told the terrain: the swing keeps the level of its first foothold (ours).
+                    x.foothold_set, x.foothold_z = 1.0, plan.landing_level
                 target = x[TARGET]
                 if x.swing_depth == 0.0:
                     # Landing target: towards the capture-point estimate at a bounded speed (held
@@ -490,6 +635,8 @@ class Stepping:
         z = self.landing_z(x)
         if cfg.touchdown == "contact":
             if not _touches(contact, foot):
+                if self.terrain is not None and x.swing_depth == 0.0 and x.swing_z > z + TERRAIN_ARRIVAL:
+                    return None  # told the terrain: still descending to the plan (rate-limited)
                 if x.swing_depth < cfg.touchdown_search_depth:
                     x.swing_depth = min(x.swing_depth + cfg.touchdown_search_speed * self.period,
                                         cfg.touchdown_search_depth)
@@ -534,6 +681,7 @@ def _lift_off(x: SteppingState, side: int, plan: ControllerPlan, t: float) -> No
     """Start the swing of the foot opposite support side ``side`` at time t."""
     j = swing_foot(side)
     x.swing, x.support, x.phase = 1.0, float(side), 0.0
+    x.foothold_set = x.foothold_z = 0.0
     foot = x[FOOT[j]]
     x[SWING0] = [foot[0], foot[1], foot[3]]
     # The landing target starts where the foot is and moves to the estimate.
