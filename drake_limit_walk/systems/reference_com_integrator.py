@@ -16,6 +16,11 @@ with the COM-ZMP model's acceleration (eqs. 1-3) at the actual COM p[k-1]:
   a_lim and dp winds up (paper Fig. 3a, c).
 - ``bounded``: dv[k] = v[k-1] + a dt, dp[k] = p[k-1] + dv[k] dt: it restarts from the actual
   state every tick. At the limit v -> 0, so dp stays at p_lim + a_lim dt^2 (eq. 9).
+  ``restart_tolerance`` (ours, 0 by default: the paper's every tick): restart only when
+  |dp[k-1] - p[k-1]| exceeds it, else go on from dp, dv. Within reach the IK meets its target
+  but for a steady few-um residual, which the every-tick restart turns into a height error
+  (6.6 mm at refz 0.28) and a speed loss; above the residual the tolerance removes both but
+  costs stretched knees at the limit (docs/sweeps.md, both measured).
 
 The outputs read the state only (no algebraic loop through the IK). Which "actual COM" is fed in
 (the IK's achieved COM or the measured one) is the diagram's choice (`WalkingConfig.actual_com`).
