@@ -45,10 +45,12 @@ def test_set_merges_into_the_loaded_scenario():
      r"'walking.schedule' must be a list, not 'nonsense'; e.g. \[\{start: 0.0, vx: 0.0, vy: 0.0, "
      r"yaw_rate: 0.0, refz: 0.3\}\]"),
     ("walking.integrator=naive",
-     r"'walking.integrator' must be a mapping of ReferenceComIntegratorConfig's fields \['mode'\], "
+     r"'walking.integrator' must be a mapping of ReferenceComIntegratorConfig's fields "
+     r"\['mode', 'restart_tolerance'\], "
      r"not 'naive'"),
     ("walking.integrator.mod=naive",
-     r"unknown key 'walking.integrator.mod'; allowed keys in 'walking.integrator' are \['mode'\]"),
+     r"unknown key 'walking.integrator.mod'; allowed keys in 'walking.integrator' are "
+     r"\['mode', 'restart_tolerance'\]"),
     ("walking.mitigation.mode=fast",
      r"walking.mitigation.mode='fast' is not one of \('none', 'gap', 'lead', 'recompute'\)"),
     ("simulator.target_realtime_rate=-1", r"simulator.target_realtime_rate=-1.0 must be a finite number >= 0"),

@@ -12,7 +12,7 @@ from pydrake.systems.framework import DiagramBuilder
 from drake_limit_walk.experiments.cli import main
 from drake_limit_walk.experiments.scenario import ScenarioError, load_scenario
 from drake_limit_walk.robot.plant import AddRobotPlant, foot_outlines
-from drake_limit_walk.robot.terrain import RoughFloor, TerrainConfig, TerrainMap, rough_board_heights
+from drake_limit_walk.robot.terrain import RoughFloor, TerrainConfig, TerrainMap, box_top, rough_board_heights
 from drake_limit_walk.walking.config import WalkingControllerConfig
 from drake_limit_walk.walking.input_design import design
 from drake_limit_walk.walking.soles import SoleGeometry
@@ -329,20 +329,11 @@ def test_a_told_step_down_swing_descends_smoothly_as_its_target_moves_past_the_e
 
 def test_the_height_maps_index_answers_as_a_scan_of_every_box():
     """`TerrainMap` reads only the boxes over a query's cell (and the large ground boxes): on the
-    rough floor (124 boxes) and the stairs, 2000 random points give the same height, to the bit,
-    as a scan of every box's top face."""
+    rough floor (124 boxes), the stairs and the slope, 2000 random points give the same height,
+    to the bit, as a scan of every box's top face (`box_top`)."""
     for name in ("walk_rough", "walk_stairs_down", "walk_slope"):
         terrain = TerrainMap(load_scenario(name).terrain)
         points = np.random.default_rng(0).uniform([-0.5, -0.5], [2.5, 0.5], size=(2000, 2))
         for x, y in points:
-            tops = []
-            for c, R, h in terrain._boxes:
-                n = R[:, 2]
-                if n[2] <= 1e-6:
-                    continue
-                top = c + h[2] * n
-                z = top[2] - (n[0] * (x - top[0]) + n[1] * (y - top[1])) / n[2]
-                local = R.T @ (np.array([x, y, z]) - c)
-                if abs(local[0]) <= h[0] + 1e-12 and abs(local[1]) <= h[1] + 1e-12:
-                    tops.append(z)
+            tops = [z for box in terrain._boxes if (z := box_top(*box, x, y)) is not None]
             assert terrain.height_at(x, y) == (float(max(tops)) if tops else terrain._ground_z)

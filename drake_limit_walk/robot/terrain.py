@@ -198,6 +198,20 @@ def terrain_boxes(config: TerrainConfig) -> list[BoxSpec]:
     return out
 
 
+def box_top(c: np.ndarray, R: np.ndarray, h: np.ndarray, x: float, y: float) -> float | None:
+    """The height of a box's top face over (x, y) [m] (centre c, rotation R, half sizes h), or
+    None when the point is not under it (or the box has no top face: tilted past vertical)."""
+    n = R[:, 2]  # the top face's normal
+    if n[2] <= 1e-6:
+        return None
+    top = c + h[2] * n
+    z = top[2] - (n[0] * (x - top[0]) + n[1] * (y - top[1])) / n[2]
+    local = R.T @ (np.array([x, y, z]) - c)
+    if abs(local[0]) <= h[0] + 1e-12 and abs(local[1]) <= h[1] + 1e-12:
+        return z
+    return None
+
+
 # The height map's index: its cell [m] and the most cells a box is listed in (`TerrainMap`).
 INDEX_CELL = 0.05
 INDEX_MAX_CELLS = 400
@@ -232,14 +246,8 @@ class TerrainMap:
         best = None
         cell = (math.floor(x / INDEX_CELL), math.floor(y / INDEX_CELL))
         for k in (*self._big, *self._cells.get(cell, ())):
-            c, R, h = self._boxes[k]
-            n = R[:, 2]  # the top face's normal
-            if n[2] <= 1e-6:
-                continue
-            top = c + h[2] * n
-            z = top[2] - (n[0] * (x - top[0]) + n[1] * (y - top[1])) / n[2]
-            local = R.T @ (np.array([x, y, z]) - c)
-            if abs(local[0]) <= h[0] + 1e-12 and abs(local[1]) <= h[1] + 1e-12:
+            z = box_top(*self._boxes[k], x, y)
+            if z is not None:
                 best = z if best is None else max(best, z)
         return best
 
