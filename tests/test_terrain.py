@@ -337,3 +337,30 @@ def test_the_height_maps_index_answers_as_a_scan_of_every_box():
         for x, y in points:
             tops = [z for box in terrain._boxes if (z := box_top(*box, x, y)) is not None]
             assert terrain.height_at(x, y) == (float(max(tops)) if tops else terrain._ground_z)
+
+
+def test_a_told_swing_starts_its_rate_limit_from_the_foot_it_lifts():
+    """The told descent's rate limit reads the last swing tick's height (``swing_z``). At a
+    lift-off it starts from the lifted foot: after a swing that landed 2 cm up a step, the
+    trailing foot lifting from the lower floor is planned near the lower floor on its first
+    ticks, not dragged up to the last swing's 2 cm."""
+    from drake_limit_walk.walking.state import FOOT
+    from drake_limit_walk.walking.stepping import _lift_off
+
+    terrain = TerrainMap(TerrainConfig(boxes=[load_scenario("walk_step_up").terrain.boxes[0]]))
+    stepping = Stepping(WalkingControllerConfig(), 0.005, SOLES_WITH_BOX, terrain)
+    x = SteppingState.Zero()
+    x[FOOT[0]] = [0.42, 0.042, 0.02, 0.0]  # the left landed on the step
+    x[FOOT[1]] = [0.27, -0.042, 0.0, 0.0]  # the right still on the floor (its ankle box short of the riser)
+    x.swing_z = 0.02  # the last swing's (the left's) final height
+    x.walking = 1.0
+
+    class Plan:
+        weights = np.ones(2)
+
+    _lift_off(x, +1, Plan(), 2.0)  # the left supports: the right lifts
+    assert x.swing_z == 0.0
+    x.target_x, x.target_y = 0.47, -0.042
+    x.phase = 0.02
+    z = stepping.targets(2.01, x[:]).feet[6 + 2]
+    assert z < 0.005  # still near the floor it lifted from

@@ -683,6 +683,7 @@ def _lift_off(x: SteppingState, side: int, plan: ControllerPlan, t: float) -> No
     x.swing, x.support, x.phase = 1.0, float(side), 0.0
     x.foothold_set = x.foothold_z = 0.0
     foot = x[FOOT[j]]
+    x.swing_z = foot[2]  # (the descent's rate limit starts from the lifted foot, not the last swing)
     x[SWING0] = [foot[0], foot[1], foot[3]]
     # The landing target starts where the foot is and moves to the estimate.
     x[TARGET] = [foot[0], foot[1], foot[3]]
