@@ -1,4 +1,5 @@
-"""Two runs of one sweep side by side (e.g. `builtins` before and after a change), by scenario.
+"""Two runs of one sweep side by side (e.g. `builtins` before and after a change), by point: the
+scenario and the sweep's axes (the columns between ``scenario`` and ``status``).
 
 Prints (1) every metric that moved: in how many scenarios it is equal to the bit and its largest
 change, then the metrics equal everywhere; (2) the outcome table: fell, the command followed on
@@ -26,10 +27,21 @@ def _fmt(v, kind: str = "f") -> str:
     return f"{v:.3f}"
 
 
+def _by_point(path: str) -> pd.DataFrame:
+    """A sweep's table indexed by its point's label: the scenario, then each axis as name=value."""
+    table = pd.read_csv(path)
+    cols = list(table.columns)
+    axes = cols[cols.index("scenario") + 1:cols.index("status")]
+    label = table["scenario"].astype(str)
+    for a in axes:
+        label = label + f" {a}=" + table[a].astype(str)
+    return table.set_index(label)
+
+
 def main(argv: list[str]) -> None:
     before_path, after_path = argv
-    after = pd.read_csv(after_path).set_index("scenario")
-    before = pd.read_csv(before_path).set_index("scenario").reindex(after.index)
+    after = _by_point(after_path)
+    before = _by_point(before_path).reindex(after.index)
     print("| metric | scenarios equal | largest change (scenario: before → after) |")
     print("|---|---|---|")
     equal = []
