@@ -12,7 +12,14 @@ from pydrake.systems.framework import DiagramBuilder
 from drake_limit_walk.experiments.cli import main
 from drake_limit_walk.experiments.scenario import ScenarioError, load_scenario
 from drake_limit_walk.robot.plant import AddRobotPlant, foot_outlines
-from drake_limit_walk.robot.terrain import RoughFloor, TerrainConfig, TerrainMap, box_top, rough_board_heights
+from drake_limit_walk.robot.terrain import (
+    RoughFloor,
+    TerrainBox,
+    TerrainConfig,
+    TerrainMap,
+    box_top,
+    rough_board_heights,
+)
 from drake_limit_walk.walking.config import WalkingControllerConfig
 from drake_limit_walk.walking.input_design import design
 from drake_limit_walk.walking.soles import SoleGeometry
@@ -275,6 +282,39 @@ def test_a_foothold_keeps_the_ankle_box_off_the_platform():
     assert with_box.foothold_height(1, near, 0.0) is None
     far = np.array([0.35 + 0.054 + FOOTHOLD_OUTLINE_MARGIN + 0.005, -0.042])
     assert with_box.foothold_height(1, far, 0.0) == pytest.approx(-0.02)
+
+
+def test_a_ramp_is_a_foothold_up_to_the_largest_tilt_and_a_straddled_edge_is_not():
+    """Told walk_slope's 3 deg ramp (up from x = 0.3 m): a sole on it spans 5.5 mm (its 0.105 m
+    with the margins), more than FOOTHOLD_TOLERANCE, so with level footholds only
+    (terrain_max_foothold_tilt 0) it is no foothold; by default (5 deg) it is one, level at the
+    highest ground under it, the toe's margin: 0.0564 + 0.003 m past the origin, up the ramp.
+    A 5 mm step straddled is no foothold at any tilt (its ground is no plane), nor a 7 deg ramp
+    at the default."""
+    config = load_scenario("walk_slope").terrain
+    pitch = -config.boxes[0].pitch  # 0.05236 rad, 3 deg
+    terrain = TerrainMap(config)
+    origin = np.array([0.425, -0.042])
+    level_only = Stepping(WalkingControllerConfig(terrain_max_foothold_tilt=0.0), 0.005, SOLES_WITH_BOX, terrain)
+    sloped = Stepping(WalkingControllerConfig(), 0.005, SOLES_WITH_BOX, terrain)
+    assert level_only.foothold_height(1, origin, 0.0) is None
+    tilt, _ = sloped.foothold_slope(1, origin, 0.0)
+    assert tilt == pytest.approx(pitch, abs=1e-9)  # a plane to rounding
+    toe_x = origin[0] + 0.0564 + 0.003
+    # (the ramp's top passes through z = 0 at x = 0.3 m, 1e-4 m of its box's centring)
+    assert sloped.foothold_height(1, origin, 0.0) == pytest.approx(math.tan(pitch) * (toe_x - 0.3),
+                                                                    abs=2e-4)
+    step = TerrainMap(TerrainConfig(boxes=[TerrainBox(centre=[0.6, 0.0, 0.0025], size=[0.4, 1.0, 0.005])]))
+    straddling = Stepping(WalkingControllerConfig(terrain_max_foothold_tilt=0.5), 0.005, SOLES, step)
+    assert straddling.foothold_slope(1, np.array([0.40, -0.042]), 0.0) is None  # the edge at x = 0.4
+    assert straddling.foothold_height(1, np.array([0.40, -0.042]), 0.0) is None
+    assert straddling.foothold_height(1, np.array([0.50, -0.042]), 0.0) == pytest.approx(0.005)
+    steep = TerrainMap(TerrainConfig(boxes=[TerrainBox(centre=[0.5, 0.0, 0.0], size=[0.4, 1.0, 0.02],
+                                                       pitch=-math.radians(7.0))]))
+    on_steep = np.array([0.5, -0.042])
+    assert Stepping(WalkingControllerConfig(), 0.005, SOLES, steep).foothold_height(1, on_steep, 0.0) is None
+    assert Stepping(WalkingControllerConfig(terrain_max_foothold_tilt=math.radians(8.0)), 0.005, SOLES,
+                    steep).foothold_height(1, on_steep, 0.0) is not None
 
 
 def test_a_committed_level_keeps_the_landing_on_it_and_an_edge_ahead_pulls_a_level_landing_to_it():

@@ -125,6 +125,11 @@ class WalkingControllerConfig:
     terrain_swing_lead: float = 0.3
     # The fastest descent of a swing when the controller is told the terrain [m/s] (ours).
     terrain_descent_speed: float = 0.15
+    # Told the terrain, the steepest ground a foothold may be on [rad] (ours): a sole whose ground
+    # spans more than the level tolerance is still a foothold when that ground is one plane
+    # (within FOOTHOLD_PLANE_RESIDUAL) tilted at most this much; the sole lands level on its
+    # highest point. 0: level footholds only (a 3 deg ramp then has none).
+    terrain_max_foothold_tilt: float = 0.0873
     # Touchdown detection [ours; the paper preset: "clock"]. "clock": the swing ends when its
     # phase reaches 1 and the foot is stored where it was planned. "contact": an early contact
     # (phase >= touchdown_min_phase, at least touchdown_corners of the swing sole's corners in
@@ -209,7 +214,7 @@ class WalkingControllerConfig:
                      "min_foot_separation",
                      "max_height_error", "reanchor_time",
                      "recovery_step_sagittal_gain", "recovery_step_lateral_gain", "recovery_step_deadband",
-                     "standing_step_threshold", "standing_step_rest",
+                     "standing_step_threshold", "standing_step_rest", "terrain_max_foothold_tilt",
                      "min_swing_time", "min_double_support_time"):
             if getattr(self, name) < 0:
                 raise ValueError(f"controller.{name}={getattr(self, name)!r} must be >= 0")

@@ -30,9 +30,10 @@ Ground [ours]: a swing is planned to land at the support foot's stored height (t
 the last touchdown found it; z = 0 on the flat floor). Told the terrain (a `terrain` height map,
 ``terrain.known: true``):
 - a foothold (`Stepping.foothold_height`) has its corners within ``FOOTHOLD_TOLERANCE`` in
-  height and its leg's collision boxes (`SoleGeometry.outline`, from the model) above the
-  ground under them: a sole that clears an edge with its corners can still land its ankle box
-  on it;
+  height, or its ground one plane tilted at most ``terrain_max_foothold_tilt`` (a ramp: the
+  sole lands level on its highest point, as an untold sole meets it), and its leg's collision
+  boxes (`SoleGeometry.outline`, from the model) above the ground under them: a sole that
+  clears an edge with its corners can still land its ankle box on it;
 - a landing estimate that is no foothold moves along the heading to the nearest one
   (``FOOTHOLD_SEARCH`` either way; a much shorter step than the estimate only if no longer one
   exists, ``FOOTHOLD_MIN_STEP``), and a level one with an edge within ``FOOTHOLD_SNAP`` ahead
@@ -181,6 +182,12 @@ TERRAIN_LANDING_TIME = 0.03
 # Known terrain: the late touchdown's search starts once the swing is this close to its plan [m].
 TERRAIN_ARRIVAL = 0.001
 FOOTHOLD_OUTLINE_MARGIN = 0.008
+# Known terrain: a sole whose ground spans more than FOOTHOLD_TOLERANCE is a foothold on a slope
+# when the ground at a grid of FOOTHOLD_PLANE_GRID points (along x across, within its corners and
+# margin) is one plane within this residual [m] and tilted at most terrain_max_foothold_tilt (ours:
+# a plane fits a ramp to rounding; a straddled edge of 3 mm or more leaves residuals above 0.5 mm).
+FOOTHOLD_PLANE_RESIDUAL = 0.0005
+FOOTHOLD_PLANE_GRID = (5, 3)
 # Standing step: feet farther apart than this along the heading are staggered [m] (ours).
 STAGGER = 0.01
 
@@ -198,6 +205,14 @@ class Stepping:
             centre = o[:, :2].mean(axis=0)
             d = o[:, :2] - centre
             self._foothold_points.append(centre + d + FOOTHOLD_MARGIN * np.sign(d))
+        # Each foot's slope test points: a grid over that rectangle, and its plane-fit matrix.
+        self._plane_points, self._plane_fit = [], []
+        for pts in self._foothold_points:
+            gx = np.linspace(pts[:, 0].min(), pts[:, 0].max(), FOOTHOLD_PLANE_GRID[0])
+            gy = np.linspace(pts[:, 1].min(), pts[:, 1].max(), FOOTHOLD_PLANE_GRID[1])
+            grid = np.array([(a, b) for a in gx for b in gy])
+            self._plane_points.append(grid)
+            self._plane_fit.append(np.column_stack([np.ones(len(grid)), grid - grid.mean(axis=0)]))
         # Each foot's collision-box vertices pushed out horizontally by the outline margin.
         self._outline = []
         for o in soles.outline:
@@ -388,13 +403,31 @@ class Stepping:
 
     def foothold_height(self, foot: int, origin, yaw: float) -> float | None:
         """The height a sole frame lands at on the terrain at (origin, yaw) [m] when that is a
-        foothold: its corners (with the margin) within FOOTHOLD_TOLERANCE in height and its leg's
-        collision boxes clear of the ground; else None."""
+        foothold: its corners (with the margin) within FOOTHOLD_TOLERANCE in height, or on one
+        plane tilted at most terrain_max_foothold_tilt (`foothold_slope`), and its leg's collision
+        boxes clear of the ground; else None. The sole lands level at its ground's highest point."""
         heights = self._foothold_heights(foot, origin, yaw)
         z = max(heights)
-        if z - min(heights) > FOOTHOLD_TOLERANCE or self._clearance(foot, origin, yaw) > z + 1e-12:
+        if z - min(heights) > FOOTHOLD_TOLERANCE:
+            slope = self.foothold_slope(foot, origin, yaw)
+            if slope is None or slope[0] > self.config.terrain_max_foothold_tilt:
+                return None
+            z = max(z, slope[1])
+        if self._clearance(foot, origin, yaw) > z + 1e-12:
             return None
         return z
+
+    def foothold_slope(self, foot: int, origin, yaw: float) -> tuple[float, float] | None:
+        """The ground under a sole frame at (origin, yaw) as one plane (ours): (its tilt [rad], the
+        highest ground at the grid points [m]) when the terrain at the FOOTHOLD_PLANE_GRID points
+        within the sole's corners and margin fits a plane within FOOTHOLD_PLANE_RESIDUAL; else
+        None (an edge or a board's side under the sole)."""
+        pts = np.asarray(origin)[:2] + self._plane_points[foot] @ rot(yaw).T
+        h = np.array([self.terrain.height_at(float(px), float(py)) for px, py in pts])
+        coef, *_ = np.linalg.lstsq(self._plane_fit[foot], h, rcond=None)
+        if np.max(np.abs(self._plane_fit[foot] @ coef - h)) > FOOTHOLD_PLANE_RESIDUAL:
+            return None
+        return math.atan(math.hypot(coef[1], coef[2])), float(h.max())
 
     def _level_foothold(self, foot: int, origin: np.ndarray, yaw: float, heading: float,
                         support_xy: np.ndarray, level: float | None = None) -> tuple[np.ndarray, float | None]:
