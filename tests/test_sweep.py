@@ -286,3 +286,24 @@ def test_maps_over_a_mode_axis_label_its_names(tmp_path):
     assert [p.name for p in written if p.suffix == ".png"] == ["fell.png"]
     text = survival_markdown(table, spec)
     assert "| clock | 1 .. 1 |" in text and "| contact | 1 .. 2 |" in text
+
+
+def test_maps_over_an_option_axis_of_signed_numbers_order_and_range_them_as_numbers(tmp_path):
+    """The terrain sweep's x axis is an option axis named "-3" .. "+3" (strings): the map and the
+    survival range order them as numbers, not as text ("+1" < "-1" < "0" as text), and the range
+    grows from "0" (the flat floor)."""
+    from drake_limit_walk.experiments.sweep_plots import axis_values, survival_markdown, write_maps
+    from drake_limit_walk.experiments.sweep_spec import parse_sweep
+
+    options = {name: ["duration=1.0"] for name in ("-2", "-1", "0", "+1", "+2")}
+    spec = parse_sweep("name: steps\nbase: stand\naxes:\n  step_cm:\n    options: " + repr(options).replace("'", '"')
+                       + "\n  walking.schedule[0].vx: [0.05]\nmaps: {x: step_cm, y: 'walking.schedule[0].vx', "
+                       "metrics: [fell]}\n")
+    names = ["+2", "-1", "0", "+1", "-2"]  # the table's order is the sweep's, not the axis's
+    table = pd.DataFrame({"step_cm": names, "walking.schedule[0].vx": [0.05] * 5,
+                          "fell": [True, False, False, False, True], "status": ["ok"] * 5})
+    assert axis_values(table["step_cm"]) == ["-2", "-1", "0", "+1", "+2"]
+    assert axis_values(["clock", "contact"]) == ["clock", "contact"]  # names keep their order
+    assert [p.name for p in write_maps(table, spec, tmp_path) if p.suffix == ".png"] == ["fell.png"]
+    # -1 .. +1 walk, -2 and +2 fall: the range is -1 .. +1 (as text it would be broken by "-2" or "+2").
+    assert "| 0.05 | -1 .. +1 |" in survival_markdown(table, spec)

@@ -60,6 +60,24 @@ def _panels(table, spec):
     return out, others, rows, panel_values
 
 
+def _number(value) -> float | None:
+    """An axis value as a number, or None: option names that read as numbers ("-3", "+1") count."""
+    if isinstance(value, bool):
+        return None
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        return None
+
+
+def axis_values(values) -> list:
+    """An axis's distinct values in the order of their numbers when all are numbers (option names
+    such as the terrain sweep's "-3" .. "+3" included), else as given (mode names)."""
+    distinct = list(dict.fromkeys(values))
+    numbers = [_number(v) for v in distinct]
+    return distinct if None in numbers else [v for _, v in sorted(zip(numbers, distinct), key=lambda nv: nv[0])]
+
+
 def _label(value) -> str:
     """An axis value as a tick label: numbers in %g, anything else (a mode name) as it is."""
     return f"{value:g}" if isinstance(value, (int, float)) and not isinstance(value, bool) else str(value)
@@ -79,8 +97,8 @@ def write_maps(table, spec, out_dir: str | Path) -> list[Path]:
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     panels, others, rows, panel_values = _panels(table, spec)
-    xs = sorted(dict.fromkeys(table[maps.x]))
-    ys = sorted(dict.fromkeys(table[maps.y]))
+    xs = axis_values(table[maps.x])
+    ys = axis_values(table[maps.y])
     grid = spec.sampling == "grid"
     written = []
     for metric in maps.metrics:
@@ -163,9 +181,9 @@ def walking_range(sub, x: str, success: str = "fell") -> tuple[float, float] | N
     """The contiguous range of axis ``x`` that succeeded (no fall, no failure; with
     ``success="push_recovered"`` also settled after the push), grown both ways from the value
     closest to 0 (e.g. a standing command, the smallest push); None if that one did not."""
-    values = sorted(dict.fromkeys(sub[x]))
+    values = axis_values(sub[x])
     walked = [_succeeded(sub[sub[x] == v], success) for v in values]
-    start = int(np.argmin(np.abs(np.asarray(values, dtype=float))))
+    start = int(np.argmin(np.abs(np.asarray([_number(v) for v in values], dtype=float))))
     if not walked[start]:
         return None
     lo = hi = start
@@ -187,9 +205,9 @@ def survival_markdown(table, spec) -> str:
              f"({what}, no failed run); 'none': that point already did not.", "",
              "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for r, p, sub in panels:
-        for y, group in sorted(sub.groupby(maps.y), key=lambda kv: kv[0]):
-            span = walking_range(group, maps.x, maps.success)
-            cells = [f"{v:g}" if isinstance(v, float) else str(v) for v in r] + [
-                str(p), _label(y), "none" if span is None else f"{span[0]:g} .. {span[1]:g}"]
+        for y in axis_values(sub[maps.y]):
+            span = walking_range(sub[sub[maps.y] == y], maps.x, maps.success)
+            cells = [_label(v) for v in r] + [
+                str(p), _label(y), "none" if span is None else f"{_label(span[0])} .. {_label(span[1])}"]
             lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
