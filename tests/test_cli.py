@@ -65,3 +65,17 @@ def test_failed_run_exits_1_and_leaves_nothing(tmp_path, capsys, monkeypatch):
     err = capsys.readouterr().err.strip().splitlines()
     assert err == ["drake-limit-walk: run failed: RuntimeError: simulated solver failure"]
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_folder_named_like_a_built_in_does_not_hide_it(tmp_path, monkeypatch):
+    """A sweep's results folder in the working directory (``--out terrain_told``) has the built-in's
+    name; the next ``sweep terrain_told`` (or ``run stand`` beside a folder ``stand``) still loads
+    the built-in, where it was refused as a missing file."""
+    from drake_limit_walk.experiments.scenario import load_scenario
+    from drake_limit_walk.experiments.sweep_spec import load_sweep
+
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "terrain_told").mkdir()
+    (tmp_path / "stand").mkdir()
+    assert load_sweep("terrain_told").name == "terrain_told"
+    assert load_scenario("stand").name == "stand"

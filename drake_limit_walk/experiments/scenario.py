@@ -295,7 +295,7 @@ def load_scenario(name_or_path: str, overrides: list[str] | tuple[str, ...] = ()
 
 def _scenario_path(name_or_path: str) -> Path:
     path = Path(name_or_path)
-    if path.suffix in (".yaml", ".yml") or path.exists():
+    if path.suffix in (".yaml", ".yml") or path.is_file():
         if not path.is_file():
             raise ScenarioError(f"scenario file {name_or_path!r} does not exist")
     else:

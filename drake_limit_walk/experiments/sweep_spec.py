@@ -115,7 +115,7 @@ def builtin_sweeps() -> list[str]:
 def load_sweep(name_or_path: str) -> SweepSpec:
     """A built-in sweep by name, or a YAML file by path; raises SweepError on any bad field."""
     path = Path(name_or_path)
-    if not (path.suffix in (".yaml", ".yml") or path.exists()):
+    if not (path.suffix in (".yaml", ".yml") or path.is_file()):
         path = SWEEP_DIR / f"{name_or_path}.yaml"
         if not path.is_file():
             raise SweepError(f"unknown sweep {name_or_path!r}; built-in sweeps are {builtin_sweeps()}, "
