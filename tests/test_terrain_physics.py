@@ -93,14 +93,15 @@ def test_a_run_stopped_on_a_fall_is_a_fall_even_when_its_logs_end_just_before_it
     """A simulation stopped on a fall (``stop_on_fall``) at the end of the 0.1 s chunk in which
     the torso passed 30 deg may log its last tick still under 30 deg (found on walk_slope told
     the terrain, 29.1 deg; before the fix its metrics said no fall). From a real fall
-    (walk_slope told, at about 4.8 s), its logs cut a tick before the first fall criterion held
-    (the tilt past 30 deg or a non-sole contact): with the stop given the metrics say a fall at
-    the stop; without it, none."""
+    (walk_slope told with level footholds only, terrain_max_foothold_tilt 0, at about 4.8 s;
+    with the footholds on a slope it walks), its logs cut a tick before the first fall criterion
+    held (the tilt past 30 deg or a non-sole contact): with the stop given the metrics say a fall
+    at the stop; without it, none."""
     from drake_limit_walk.experiments.metrics import CONTACT_FORCE_THRESHOLD, FALL_TILT, compute_metrics
     from drake_limit_walk.experiments.runner import run_scenario
 
-    r = run_scenario(load_scenario("walk_slope", ["terrain.known=true", "stop_on_fall=true",
-                                                  "record.replay=false"]), progress=False)
+    r = run_scenario(load_scenario("walk_slope", ["terrain.known=true", "stop_on_fall=true", "record.replay=false",
+                                                  "walking.controller.terrain_max_foothold_tilt=0"]), progress=False)
     assert r.metrics["fell"] and r.metrics["duration_s"] < 6.0
     fallen = (r.series["torso_tilt"] > FALL_TILT) | (r.logs["non_sole_force"][:, 0] > CONTACT_FORCE_THRESHOLD)
     k = int(np.argmax(fallen))  # the first tick either fall criterion holds
