@@ -4,7 +4,7 @@ A scenario's ``terrain:`` lists boxes (centre, size, yaw, and pitch/roll for a s
 optional ``rough`` floor: a grid of square boards whose tops are drawn uniformly in
 [-height_range, +height_range] from ``seed``. This module is Drake-free: it validates the
 config, turns it into the boxes the plant registers (`terrain_boxes`) and answers the height of
-the ground at a point (`TerrainMap.height_at`), e.g. for the metrics and the tests.
+the ground at points (`TerrainMap.heights_at`, `height_at`), e.g. for the metrics and the tests.
 `robot.plant.AddRobotPlant` registers the boxes as collision and visual geometry, so Meshcat
 and the replay draw them.
 
@@ -198,18 +198,26 @@ def terrain_boxes(config: TerrainConfig) -> list[BoxSpec]:
     return out
 
 
-def box_top(c: np.ndarray, R: np.ndarray, h: np.ndarray, x: float, y: float) -> float | None:
-    """The height of a box's top face over (x, y) [m] (centre c, rotation R, half sizes h), or
-    None when the point is not under it (or the box has no top face: tilted past vertical)."""
+def box_tops(c: np.ndarray, R: np.ndarray, h: np.ndarray, xy: np.ndarray) -> np.ndarray:
+    """The height of a box's top face over each point of ``xy`` (k x 2) [m] (centre c, rotation R,
+    half sizes h): NaN where the point is not under it, everywhere when the box has no top face
+    (tilted past vertical)."""
+    xy = np.asarray(xy, dtype=float).reshape(-1, 2)
     n = R[:, 2]  # the top face's normal
     if n[2] <= 1e-6:
-        return None
+        return np.full(len(xy), np.nan)
     top = c + h[2] * n
-    z = top[2] - (n[0] * (x - top[0]) + n[1] * (y - top[1])) / n[2]
-    local = R.T @ (np.array([x, y, z]) - c)
-    if abs(local[0]) <= h[0] + 1e-12 and abs(local[1]) <= h[1] + 1e-12:
-        return z
-    return None
+    z = top[2] - (n[0] * (xy[:, 0] - top[0]) + n[1] * (xy[:, 1] - top[1])) / n[2]
+    local = (np.column_stack([xy, z]) - c) @ R  # (row-wise R.T @ (p - c))
+    inside = (np.abs(local[:, 0]) <= h[0] + 1e-12) & (np.abs(local[:, 1]) <= h[1] + 1e-12)
+    return np.where(inside, z, np.nan)
+
+
+def box_top(c: np.ndarray, R: np.ndarray, h: np.ndarray, x: float, y: float) -> float | None:
+    """The height of a box's top face over (x, y) [m], or None when the point is not under it
+    (`box_tops` for one point)."""
+    z = float(box_tops(c, R, h, np.array([[x, y]]))[0])
+    return None if math.isnan(z) else z
 
 
 # The height map's index: its cell [m] and the most cells a box is listed in (`TerrainMap`).
@@ -242,21 +250,33 @@ class TerrainMap:
                 for j in range(int(j0), int(j1) + 1):
                     self._cells.setdefault((i, j), []).append(k)
 
-    def _top(self, x: float, y: float) -> float | None:
-        best = None
-        cell = (math.floor(x / INDEX_CELL), math.floor(y / INDEX_CELL))
-        for k in (*self._big, *self._cells.get(cell, ())):
-            z = box_top(*self._boxes[k], x, y)
-            if z is not None:
-                best = z if best is None else max(best, z)
-        return best
+    def heights_at(self, xy: np.ndarray) -> np.ndarray:
+        """The ground's height at each point of ``xy`` (k x 2) [m]: the highest top face over it
+        (the boxes listed in its index cell and the big ones), the ground box's top elsewhere."""
+        xy = np.asarray(xy, dtype=float).reshape(-1, 2)
+        best = np.full(len(xy), np.nan)
+
+        def over(rows: np.ndarray, boxes) -> None:
+            for k in boxes:
+                z = box_tops(*self._boxes[k], xy[rows])
+                best[rows] = np.fmax(best[rows], z)  # (NaN: not under this box)
+
+        everything = np.arange(len(xy))
+        over(everything, self._big)
+        if self._cells:
+            cells = np.floor(xy / INDEX_CELL).astype(int)
+            keys, which = np.unique(cells, axis=0, return_inverse=True)
+            for key, (i, j) in enumerate(keys):
+                boxes = self._cells.get((int(i), int(j)))
+                if boxes:
+                    over(everything[which.reshape(-1) == key], boxes)
+        return np.where(np.isnan(best), self._ground_z, best)
 
     def height_at(self, x: float, y: float) -> float:
-        """The ground's height at (x, y) [m]."""
-        z = self._top(x, y)
-        return self._ground_z if z is None else float(z)
+        """The ground's height at (x, y) [m] (`heights_at` for one point)."""
+        return float(self.heights_at(np.array([[x, y]]))[0])
 
     def landing_height(self, corners_xy: np.ndarray) -> float:
         """The height a sole lands at with its corners over ``corners_xy`` (k x 2): the highest
         ground under any of them [m]."""
-        return max(self.height_at(float(px), float(py)) for px, py in corners_xy)
+        return float(self.heights_at(corners_xy).max())

@@ -194,7 +194,8 @@ STAGGER = 0.01
 
 class Stepping:
     """The stepping laws for one robot: its config, control period [s], sole geometry and, when
-    the controller is told the terrain, its height map (an object with ``height_at(x, y)``)."""
+    the controller is told the terrain, its height map (an object with ``height_at(x, y)``, and
+    optionally ``heights_at(xy)`` for many points at once)."""
 
     def __init__(self, config: WalkingControllerConfig, period: float, soles: SoleGeometry,
                  terrain=None):
@@ -366,10 +367,17 @@ class Stepping:
             return self._clearance(swing_foot(support), target[:2], target[2])
         return float(x[FOOT[support_foot(support)]][2])
 
-    def _foothold_heights(self, foot: int, origin, yaw: float) -> list[float]:
+    def _heights(self, pts: np.ndarray) -> np.ndarray:
+        """The terrain's heights at the points ``pts`` (k x 2) [m], in one query where the height
+        map answers many points at once (``heights_at``, as `robot.terrain.TerrainMap`)."""
+        many = getattr(self.terrain, "heights_at", None)
+        if many is not None:
+            return np.asarray(many(pts), dtype=float)
+        return np.array([self.terrain.height_at(float(px), float(py)) for px, py in pts])
+
+    def _foothold_heights(self, foot: int, origin, yaw: float) -> np.ndarray:
         """The terrain's heights under a sole frame at (origin, yaw): its corners and margin [m]."""
-        pts = np.asarray(origin)[:2] + self._foothold_points[foot] @ rot(yaw).T
-        return [self.terrain.height_at(float(px), float(py)) for px, py in pts]
+        return self._heights(np.asarray(origin)[:2] + self._foothold_points[foot] @ rot(yaw).T)
 
     def _edge_phases(self, foot: int, x0: np.ndarray, target: np.ndarray, lead: float, z0: float,
                      z_land: float) -> tuple[float, float]:
@@ -379,13 +387,14 @@ class Stepping:
         ground is above the landing height, at least 0.5), on a grid of SWING_GRID phases; (0.5,
         0.5) on level ground (the profile of the flat floor)."""
         phases = np.linspace(0.0, 1.0, SWING_GRID + 1)
+        fractions = [swing_profile(p / (1.0 - lead))[0] if lead else swing_profile(p)[0] for p in phases]
+        under = self._clearances(foot, [x0[:2] + (target[:2] - x0[:2]) * f for f in fractions],
+                                 [x0[2] + (target[2] - x0[2]) * f for f in fractions])
         p_up, p_down = 0.5, 0.5
-        for p in phases:
-            f = swing_profile(p / (1.0 - lead))[0] if lead else swing_profile(p)[0]
-            under = self._clearance(foot, x0[:2] + (target[:2] - x0[:2]) * f, x0[2] + (target[2] - x0[2]) * f)
-            if under > z0 + FOOTHOLD_TOLERANCE:
+        for p, u in zip(phases, under):
+            if u > z0 + FOOTHOLD_TOLERANCE:
                 p_up = min(p_up, p)
-            if under > z_land + FOOTHOLD_TOLERANCE:
+            if u > z_land + FOOTHOLD_TOLERANCE:
                 p_down = max(p_down, min(p + 1.0 / SWING_GRID, MAX_DESCENT_START))
         return max(p_up, MIN_RISE_END), p_down
 
@@ -393,12 +402,24 @@ class Stepping:
         """The lowest height of the sole frame at (origin, yaw) that clears the terrain [m]: above
         the ground under its corners (with the margin) and under each vertex of its leg's
         collision boxes (`SoleGeometry.outline`), by the vertex's height above the sole."""
-        z = max(self._foothold_heights(foot, origin, yaw))
+        return float(self._clearances(foot, [origin], [yaw])[0])
+
+    def _clearances(self, foot: int, origins, yaws) -> np.ndarray:
+        """`_clearance` at each of the sole frames (origins[i], yaws[i]), in one terrain query [m]."""
         outline = self._outline[foot] if self._outline else None
-        if outline is not None and len(outline):
-            pts = np.asarray(origin)[:2] + outline[:, :2] @ rot(yaw).T
-            for (px, py), h in zip(pts, outline[:, 2]):
-                z = max(z, self.terrain.height_at(float(px), float(py)) - float(h) + FOOTHOLD_MARGIN)
+        if outline is not None and not len(outline):
+            outline = None
+        pts = []
+        for origin, yaw in zip(origins, yaws):
+            pts.append(np.asarray(origin)[:2] + self._foothold_points[foot] @ rot(yaw).T)
+            if outline is not None:
+                pts.append(np.asarray(origin)[:2] + outline[:, :2] @ rot(yaw).T)
+        per = len(self._foothold_points[foot]) + (len(outline) if outline is not None else 0)
+        h = self._heights(np.concatenate(pts)).reshape(len(origins), per)
+        n = len(self._foothold_points[foot])
+        z = h[:, :n].max(axis=1)
+        if outline is not None:
+            z = np.maximum(z, (h[:, n:] - outline[:, 2] + FOOTHOLD_MARGIN).max(axis=1))
         return z
 
     def foothold_height(self, foot: int, origin, yaw: float) -> float | None:
@@ -407,8 +428,8 @@ class Stepping:
         plane tilted at most terrain_max_foothold_tilt (`foothold_slope`), and its leg's collision
         boxes clear of the ground; else None. The sole lands level at its ground's highest point."""
         heights = self._foothold_heights(foot, origin, yaw)
-        z = max(heights)
-        if z - min(heights) > FOOTHOLD_TOLERANCE:
+        z = float(heights.max())
+        if z - float(heights.min()) > FOOTHOLD_TOLERANCE:
             slope = self.foothold_slope(foot, origin, yaw)
             if slope is None or slope[0] > self.config.terrain_max_foothold_tilt:
                 return None
@@ -423,7 +444,7 @@ class Stepping:
         within the sole's corners and margin fits a plane within FOOTHOLD_PLANE_RESIDUAL; else
         None (an edge or a board's side under the sole)."""
         pts = np.asarray(origin)[:2] + self._plane_points[foot] @ rot(yaw).T
-        h = np.array([self.terrain.height_at(float(px), float(py)) for px, py in pts])
+        h = self._heights(pts)
         coef, *_ = np.linalg.lstsq(self._plane_fit[foot], h, rcond=None)
         if np.max(np.abs(self._plane_fit[foot] @ coef - h)) > FOOTHOLD_PLANE_RESIDUAL:
             return None
