@@ -9,7 +9,8 @@ The runs (10 s simulated each): walk_forward in physics (the whole loop of Fig. 
 logging); stand, the same plant and servo holding a posture (the cost floor); and walk_forward on
 the ideal robot (the paper's kinematic setting: the control loop alone, no plant). Without
 ``--rev``, also the servo as the plant's own PD controllers and a 2 ms plant step, each beside its
-own floor (``--all-variants`` adds them with ``--rev`` too). Last, the sweep throughput: runs per
+own floor (``--all-variants`` adds them with ``--rev`` too); with ``--terrain``, walk_slope told
+the terrain beside the same walk not told (its floor). Last, the sweep throughput: runs per
 minute of walk_forward (the whole run: build, simulate, metrics) on 1 and 2 worker processes
 (BLAS/OpenMP threads pinned to 1), per version and interpreter; per version, how often each
 block's law is evaluated per control tick, and for this checkout the split per block, from
@@ -18,7 +19,7 @@ reported). Beside each wall time, the same runs' CPU time, which the neighbours'
 machine moves less. Usage::
 
     python benchmarks/walk_benchmark.py [--rev main] [--python .venv312/bin/python] [--duration 10]
-        [--rounds 3] [--sweep-runs 4] [--all-variants] [--csv OUT.csv]
+        [--rounds 3] [--sweep-runs 4] [--all-variants] [--terrain] [--csv OUT.csv]
 """
 
 from __future__ import annotations
@@ -65,7 +66,11 @@ VARIANTS = {
     "stand_pd": ("stand", None, ("servo.implementation=plant",), None, "stand, servo = plant PD"),
     "walk2": ("walk_forward", 0.002, (), "stand2", "walk_forward, plant step 2 ms"),
     "stand2": ("stand", 0.002, (), None, "stand, plant step 2 ms"),
+    "walk_told": ("walk_slope", None, ("terrain.known=true",), "walk_not_told",
+                  "walk_slope told the terrain (the told footholds and swing)"),
+    "walk_not_told": ("walk_slope", None, (), None, "walk_slope not told: the floor of the told one"),
 }
+TERRAIN = ("walk_told", "walk_not_told")
 CORE = ("walk", "stand", "walk_ideal")
 # Functions whose calls per control tick the split counts (file suffix, function): how often each
 # block's law is evaluated (the loop needs one a tick; the servo one a plant step, 5 a tick).
@@ -207,6 +212,8 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--rounds", type=int, default=3)
     parser.add_argument("--sweep-runs", type=int, default=4, help="walks per throughput measurement (0: skip)")
     parser.add_argument("--all-variants", action="store_true", help="with --rev: the plant-PD and 2 ms runs too")
+    parser.add_argument("--terrain", action="store_true",
+                        help="also walk_slope told the terrain, beside the same walk not told")
     parser.add_argument("--csv", type=Path, help="also write the tables' rows here")
     args = parser.parse_args(argv)
     if args.rev:
@@ -222,7 +229,8 @@ def _measure(args, versions: dict[str, Path]) -> None:
     pythons = [sys.executable, *(os.path.abspath(p) if os.sep in p else shutil.which(p) or p for p in args.python)]
     labels = list(versions)
     compared = len(labels) > 1
-    variants = list(VARIANTS) if (args.all_variants or not compared) else list(CORE)
+    variants = [k for k in VARIANTS if k not in TERRAIN] if (args.all_variants or not compared) else list(CORE)
+    variants += list(TERRAIN) if args.terrain else []
     walls: dict[tuple, list[float]] = {}
     cpus: dict[tuple, list[float]] = {}  # the same runs' CPU time (less sensitive to the neighbours' load)
     meta: dict[str, tuple[str, str]] = {}
