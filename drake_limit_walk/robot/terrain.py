@@ -264,10 +264,12 @@ class TerrainMap:
         everything = np.arange(len(xy))
         over(everything, self._big)
         if self._cells:
-            cells = np.floor(xy / INDEX_CELL).astype(int)
-            keys, which = np.unique(cells, axis=0, return_inverse=True)
-            for key, (i, j) in enumerate(keys):
-                boxes = self._cells.get((int(i), int(j)))
+            cells = np.floor(xy / INDEX_CELL).astype(np.int64)
+            # (One integer per cell, for a fast 1-D unique: cells within +/-2^20 of the origin.)
+            _, first, which = np.unique(cells[:, 0] * (1 << 21) + cells[:, 1], return_index=True,
+                                        return_inverse=True)
+            for key, row in enumerate(first):
+                boxes = self._cells.get((int(cells[row, 0]), int(cells[row, 1])))
                 if boxes:
                     over(everything[which.reshape(-1) == key], boxes)
         return np.where(np.isnan(best), self._ground_z, best)
