@@ -1,5 +1,6 @@
 """Two runs of one sweep side by side (e.g. `builtins` before and after a change), by point: the
-scenario and the sweep's axes (the columns between ``scenario`` and ``status``).
+scenario and the sweep's axes (the columns between ``seed`` and ``status``; a sweep over one base
+scenario, such as `terrain`, has no scenario column).
 
 Prints (1) every metric that moved: in how many scenarios it is equal to the bit and its largest
 change, then the metrics equal everywhere; (2) the outcome table: fell, the command followed on
@@ -28,14 +29,15 @@ def _fmt(v, kind: str = "f") -> str:
 
 
 def _by_point(path: str) -> pd.DataFrame:
-    """A sweep's table indexed by its point's label: the scenario, then each axis as name=value."""
+    """A sweep's table indexed by its point's label: the scenario (if an axis), then each axis as
+    name=value."""
     table = pd.read_csv(path)
     cols = list(table.columns)
-    axes = cols[cols.index("scenario") + 1:cols.index("status")]
-    label = table["scenario"].astype(str)
-    for a in axes:
+    axes = cols[cols.index("seed") + 1:cols.index("status")]
+    label = table["scenario"].astype(str) if "scenario" in axes else pd.Series("", index=table.index)
+    for a in (a for a in axes if a != "scenario"):
         label = label + f" {a}=" + table[a].astype(str)
-    return table.set_index(label)
+    return table.set_index(label.str.strip())
 
 
 def main(argv: list[str]) -> None:
