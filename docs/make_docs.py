@@ -40,7 +40,8 @@ table; the page's per-cell tables in docs/data are rewritten from it too):
   of the swing's end;
 - ``terrain_builtins``, ``rough_seeds``, ``rough_heights``, ``terrain`` (docs/terrain.md): the
   terrain built-ins told or not told the terrain, walk_rough over 20 seeds and over board
-  heights, the step sweep;
+  heights, the step sweep; ``terrain_told`` (docs/terrain.md): the step sweep told the terrain,
+  against the not-told one;
 - ``feet_stress_runs`` (docs/feet_stress.md): the outcome and worst landing tilt per feet task;
   rewrites data/feet_stress.md (its sweep run with ``--keep-runs`` for the touchdown logs).
 - ``balance_pushes`` (docs/balance.md): the pushes at refz 0.30 with S of the corners or the
@@ -399,26 +400,38 @@ def load_scenario_description(name: str) -> str:
     return load_scenario(name).description
 
 
+def _told_groups(table: pd.DataFrame):
+    """(label, rows) per ``terrain.known`` value, not told first; one group if the sweep has no
+    such axis (its tables from before the axis)."""
+    if "terrain.known" not in table:
+        return [("not told", table)]
+    return [("told" if k else "not told", g) for k, g in table.groupby(table["terrain.known"].astype(bool), sort=True)]
+
+
 def rough_seeds_table(table: pd.DataFrame) -> str:
-    """walk_rough over seeds: how many walk the 20 s, and when the others fall."""
-    rows = table.sort_values("terrain.rough.seed")
-    fell = rows[rows["fell"].astype(bool)]
-    times = ", ".join(f"{t:.2f}" for t in sorted(fell["fall_time_s"]))
-    lines = ["| seeds | walk 20 s | fall | fall times [s] (sorted) | steps before the fall (median) |",
-             "|---|---|---|---|---|",
-             f"| {len(rows)} | {len(rows) - len(fell)} | {len(fell)} | {times or '–'} | "
-             f"{_fmt(fell['steps_taken'].median() if len(fell) else None, '.0f')} |"]
+    """walk_rough over seeds, not told / told: how many walk the 20 s, and when the others fall."""
+    lines = ["| terrain | seeds | walk 20 s | fall | fall times [s] (sorted) | steps before the fall (median) |",
+             "|---|---|---|---|---|---|"]
+    for told, group in _told_groups(table):
+        rows = group.sort_values("terrain.rough.seed")
+        fell = rows[rows["fell"].astype(bool)]
+        times = ", ".join(f"{t:.2f}" for t in sorted(fell["fall_time_s"]))
+        lines.append(f"| {told} | {len(rows)} | {len(rows) - len(fell)} | {len(fell)} | {times or '–'} | "
+                     f"{_fmt(fell['steps_taken'].median() if len(fell) else None, '.0f')} |")
     return "\n".join(lines)
 
 
 def rough_heights_table(table: pd.DataFrame) -> str:
-    """walk_rough per board height range: how many seeds walk the 20 s, when the others fall."""
+    """walk_rough per board height range, not told / told: how many seeds walk the 20 s, when the
+    others fall."""
     h = "terrain.rough.height_range"
-    lines = ["| boards within | seeds | walk 20 s | fall times [s] (sorted) |", "|---|---|---|---|"]
-    for value, group in table.groupby(h, sort=True):
-        fell = group[group["fell"].astype(bool)]
-        times = ", ".join(f"{t:.2f}" for t in sorted(fell["fall_time_s"]))
-        lines.append(f"| ±{value * 1e3:g} mm | {len(group)} | {len(group) - len(fell)} | {times or '–'} |")
+    lines = ["| boards within | terrain | seeds | walk 20 s | fall times [s] (sorted) |", "|---|---|---|---|---|"]
+    for value, by_height in table.groupby(h, sort=True):
+        for told, group in _told_groups(by_height):
+            fell = group[group["fell"].astype(bool)]
+            times = ", ".join(f"{t:.2f}" for t in sorted(fell["fall_time_s"]))
+            lines.append(f"| ±{value * 1e3:g} mm | {told} | {len(group)} | {len(group) - len(fell)} | "
+                         f"{times or '–'} |")
     return "\n".join(lines)
 
 
@@ -436,6 +449,26 @@ def terrain_table(table: pd.DataFrame) -> str:
         flat = group[group["step_cm"].astype(float) == 0.0]
         lines.append(f"\n{m}: {walked} of {len(group)} walk; on the flat floor (0) "
                      f"{int((~flat['fell'].astype(bool)).sum())} of {len(flat)}.")
+    return "\n".join(lines)
+
+
+def terrain_told_table(table: pd.DataFrame) -> str:
+    """The step sweep told the terrain (the same layout as the not-told map), and per method how
+    its fall times compare with the not-told map's (the revision that map was measured at named)."""
+    lines = [terrain_table(table)]
+    before = load("terrain")
+    revision = json.loads(_meta("terrain").read_text(encoding="utf-8"))["revision"]
+    axes = ["method", "walking.schedule[0].vx", "walking.schedule[0].refz", "step_cm"]
+    m = table.merge(before, on=axes, suffixes=("", "_not_told"))
+    for method, group in m.groupby("method", sort=False):
+        steps = group[group["step_cm"].astype(float) != 0.0]
+        both = steps[steps["fell"].astype(bool) & steps["fell_not_told"].astype(bool)]
+        later = int((both["fall_time_s"] > both["fall_time_s_not_told"] + 1e-9).sum())
+        earlier = int((both["fall_time_s"] < both["fall_time_s_not_told"] - 1e-9).sum())
+        change = (both["fall_time_s"] - both["fall_time_s_not_told"]).median() if len(both) else float("nan")
+        lines.append(f"\n{method}, the steps against the not-told map (at {revision}): of the {len(both)} that "
+                     f"fall both ways, {later} fall later told and {earlier} earlier (median "
+                     f"{_fmt(change, '+.2f')} s).")
     return "\n".join(lines)
 
 
@@ -922,6 +955,7 @@ TABLES = {
     "rough_seeds": ("terrain.md", rough_seeds_table),
     "rough_heights": ("terrain.md", rough_heights_table),
     "terrain": ("terrain.md", terrain_table),
+    "terrain_told": ("terrain.md", terrain_told_table),
     "pushes": ("sweeps.md", pushes_table),
     "pushes_limit": ("sweeps.md", pushes_table),
     ("pushes_limit", "README"): ("../README.md", pushes_readme_table),
