@@ -1,18 +1,22 @@
 # Terrain (docs/terrain.md, issue 24): walk_rough (10 cm boards +/-1 cm from x = 0.15 m, vx 0.08
-# m/s, refz 0.28, not told to the controller) on 20 seeds of the boards, 20 s each (physics).
+# m/s, refz 0.28) on 20 seeds of the boards, 20 s each (physics), not told to the controller
+# and told (terrain.known: the told footholds and swing, ours).
 name: rough_seeds
-description: "walk_rough on 20 seeds of the boards (+/-1 cm, not told), 20 s (physics)"
+description: "walk_rough on 20 seeds of the boards (+/-1 cm), not told / told, 20 s (physics)"
 base: walk_rough
 set:
 - stop_on_fall=true
 axes:
+  terrain.known: [false, true]
   terrain.rough.seed: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19]
 timeout_s: 900
 quick:
   set: [duration=1.0]
   axes:
+    terrain.known: [false]
     terrain.rough.seed: [0]
 maps:
   x: terrain.rough.seed
+  y: terrain.known
   metrics: [fell, fall_time_s]
   success: fell
