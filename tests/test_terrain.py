@@ -179,10 +179,10 @@ def test_a_known_edge_moves_the_landing_to_a_level_foothold():
     terrain = _step_down_terrain()
     stepping = Stepping(WalkingControllerConfig(), 0.005, SOLES, terrain)
     origin = np.array([0.34, -0.042])
-    heights = stepping._foothold_heights(1, origin, 0.0)
+    heights = stepping._ground_under(1, [origin], [0.0])[0][0]
     assert max(heights) - min(heights) == pytest.approx(0.02)  # straddles
     moved, level = stepping._level_foothold(1, origin, 0.0, 0.0, np.array([0.29, 0.042]))
-    heights = stepping._foothold_heights(1, moved, 0.0)
+    heights = stepping._ground_under(1, [moved], [0.0])[0][0]
     assert max(heights) - min(heights) <= FOOTHOLD_TOLERANCE and level == pytest.approx(-0.02)
     assert moved[0] > 0.35 + 0.0426 and moved[0] - origin[0] <= 0.10 and moved[1] == origin[1]
     x = _swinging(+1, 0.0, 0.0, moved[0])

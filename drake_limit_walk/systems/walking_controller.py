@@ -88,8 +88,8 @@ class WalkingController(LeafSystem):
         stepping_state: `SteppingOutput`: [support side, swing, phase, steps, heading, c_x, c_y,
             walking].
 
-    ``terrain``: a height map (an object with ``height_at(x, y)``, optionally ``heights_at(xy)``
-    for many points at once, e.g. `robot.terrain.TerrainMap`) when the controller is told the
+    ``terrain``: a height map (an object with ``heights_at(xy)``, the heights at k x 2 points,
+    e.g. `robot.terrain.TerrainMap`) when the controller is told the
     ground (the scenario's ``terrain.known``); None (default): it finds the ground with its feet.
     ``foot_outline``: with a terrain, each foot's collision-box vertices in its sole frame
     (`robot.plant.foot_outlines`), which its footholds keep clear.

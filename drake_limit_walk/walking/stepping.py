@@ -194,8 +194,8 @@ STAGGER = 0.01
 
 class Stepping:
     """The stepping laws for one robot: its config, control period [s], sole geometry and, when
-    the controller is told the terrain, its height map (an object with ``height_at(x, y)``, and
-    optionally ``heights_at(xy)`` for many points at once)."""
+    the controller is told the terrain, its height map (an object with ``heights_at(xy)``, the
+    heights at k x 2 points at once, as `robot.terrain.TerrainMap`)."""
 
     def __init__(self, config: WalkingControllerConfig, period: float, soles: SoleGeometry,
                  terrain=None):
@@ -367,18 +367,6 @@ class Stepping:
             return self._clearance(swing_foot(support), target[:2], target[2])
         return float(x[FOOT[support_foot(support)]][2])
 
-    def _heights(self, pts: np.ndarray) -> np.ndarray:
-        """The terrain's heights at the points ``pts`` (k x 2) [m], in one query where the height
-        map answers many points at once (``heights_at``, as `robot.terrain.TerrainMap`)."""
-        many = getattr(self.terrain, "heights_at", None)
-        if many is not None:
-            return np.asarray(many(pts), dtype=float)
-        return np.array([self.terrain.height_at(float(px), float(py)) for px, py in pts])
-
-    def _foothold_heights(self, foot: int, origin, yaw: float) -> np.ndarray:
-        """The terrain's heights under a sole frame at (origin, yaw): its corners and margin [m]."""
-        return self._heights(np.asarray(origin)[:2] + self._foothold_points[foot] @ rot(yaw).T)
-
     def _edge_phases(self, foot: int, x0: np.ndarray, target: np.ndarray, lead: float, z0: float,
                      z_land: float) -> tuple[float, float]:
         """When a told swing must be at its full height (ours): (p_up, p_down), the phases by
@@ -388,8 +376,8 @@ class Stepping:
         0.5) on level ground (the profile of the flat floor)."""
         phases = np.linspace(0.0, 1.0, SWING_GRID + 1)
         fractions = [swing_profile(p / (1.0 - lead))[0] if lead else swing_profile(p)[0] for p in phases]
-        under = self._clearances(foot, [x0[:2] + (target[:2] - x0[:2]) * f for f in fractions],
-                                 [x0[2] + (target[2] - x0[2]) * f for f in fractions])
+        _, under = self._ground_under(foot, [x0[:2] + (target[:2] - x0[:2]) * f for f in fractions],
+                                      [x0[2] + (target[2] - x0[2]) * f for f in fractions])
         p_up, p_down = 0.5, 0.5
         for p, u in zip(phases, under):
             if u > z0 + FOOTHOLD_TOLERANCE:
@@ -402,10 +390,12 @@ class Stepping:
         """The lowest height of the sole frame at (origin, yaw) that clears the terrain [m]: above
         the ground under its corners (with the margin) and under each vertex of its leg's
         collision boxes (`SoleGeometry.outline`), by the vertex's height above the sole."""
-        return float(self._clearances(foot, [origin], [yaw])[0])
+        return float(self._ground_under(foot, [origin], [yaw])[1][0])
 
-    def _clearances(self, foot: int, origins, yaws) -> np.ndarray:
-        """`_clearance` at each of the sole frames (origins[i], yaws[i]), in one terrain query [m]."""
+    def _ground_under(self, foot: int, origins, yaws) -> tuple[np.ndarray, np.ndarray]:
+        """At each sole frame (origins[i], yaws[i]), in one terrain query: the ground's heights
+        under its corners pushed out by the margin (one row a frame) and its clearance
+        (`_clearance`) [m]."""
         outline = self._outline[foot] if self._outline else None
         if outline is not None and not len(outline):
             outline = None
@@ -415,26 +405,27 @@ class Stepping:
             if outline is not None:
                 pts.append(np.asarray(origin)[:2] + outline[:, :2] @ rot(yaw).T)
         per = len(self._foothold_points[foot]) + (len(outline) if outline is not None else 0)
-        h = self._heights(np.concatenate(pts)).reshape(len(origins), per)
+        h = self.terrain.heights_at(np.concatenate(pts)).reshape(len(origins), per)
         n = len(self._foothold_points[foot])
         z = h[:, :n].max(axis=1)
         if outline is not None:
             z = np.maximum(z, (h[:, n:] - outline[:, 2] + FOOTHOLD_MARGIN).max(axis=1))
-        return z
+        return h[:, :n], z
 
     def foothold_height(self, foot: int, origin, yaw: float) -> float | None:
         """The height a sole frame lands at on the terrain at (origin, yaw) [m] when that is a
         foothold: its corners (with the margin) within FOOTHOLD_TOLERANCE in height, or on one
         plane tilted at most terrain_max_foothold_tilt (`foothold_slope`), and its leg's collision
         boxes clear of the ground; else None. The sole lands level at its ground's highest point."""
-        heights = self._foothold_heights(foot, origin, yaw)
+        corners, clearance = self._ground_under(foot, [origin], [yaw])
+        heights = corners[0]
         z = float(heights.max())
         if z - float(heights.min()) > FOOTHOLD_TOLERANCE:
             slope = self.foothold_slope(foot, origin, yaw)
             if slope is None or slope[0] > self.config.terrain_max_foothold_tilt:
                 return None
             z = max(z, slope[1])
-        if self._clearance(foot, origin, yaw) > z + 1e-12:
+        if float(clearance[0]) > z + 1e-12:
             return None
         return z
 
@@ -444,7 +435,7 @@ class Stepping:
         within the sole's corners and margin fits a plane within FOOTHOLD_PLANE_RESIDUAL; else
         None (an edge or a board's side under the sole)."""
         pts = np.asarray(origin)[:2] + self._plane_points[foot] @ rot(yaw).T
-        h = self._heights(pts)
+        h = self.terrain.heights_at(pts)
         coef, *_ = np.linalg.lstsq(self._plane_fit[foot], h, rcond=None)
         if np.max(np.abs(self._plane_fit[foot] @ coef - h)) > FOOTHOLD_PLANE_RESIDUAL:
             return None
