@@ -117,6 +117,7 @@ def design(cfg: WalkingControllerConfig, mass: float, gravity: float, x, command
     z_ground = mean_height(corners, contact)
     # refz over the stored feet ("feet", ours) or over z = 0 ("world", the paper's flat floor).
     z_ref = refz + 0.5 * (x.left_z + x.right_z) if cfg.com_height_reference == "feet" else refz
+    z_ref -= x.crouch  # told the terrain, near an edge (ours; 0 otherwise)
     fz = com_zmp.vertical_force(mass, p[2], v[2], z_ref, cfg.q_z1, cfg.q_z2, g=gravity,
                                 max_error=cfg.max_height_error)
     zeta = math.sqrt(max(com_zmp.zeta_squared(mass, fz, p[2], z_ground), 1e-2))
@@ -127,8 +128,14 @@ def design(cfg: WalkingControllerConfig, mass: float, gravity: float, x, command
     # The limit cycle's ZMP swings between the feet: d of the stance walked (ours, with
     # sideward_oscillation_width; the same as foot_distance at vy = 0), or foot_distance.
     d = stance_width(cfg, v_yd, zeta) if cfg.sideward_oscillation_width else cfg.foot_distance
-    y_zmp, eta = com_zmp.lateral_zmp(p_H[1], v_H[1], c_H[1], v_yd, zeta, cfg.q_y1, cfg.q_y2, rho,
-                                     cfg.k_r, d)
+    if x.crossing > 0.5:
+        # A told crossing swing (ours): the lateral law regulates the COM to rest over its hold
+        # point on the support sole (rho = 0), until the touchdown.
+        y_hold = float((R.T @ np.array([x.hold_x, x.hold_y]))[1])
+        y_zmp, eta = com_zmp.lateral_zmp(p_H[1], v_H[1], y_hold, 0.0, zeta, cfg.q_y1, cfg.q_y2, 0.0, cfg.k_r, d)
+    else:
+        y_zmp, eta = com_zmp.lateral_zmp(p_H[1], v_H[1], c_H[1], v_yd, zeta, cfg.q_y1, cfg.q_y2, rho,
+                                         cfg.k_r, d)
     if walking and x.kick > 0.5:
         y_zmp -= cfg.start_kick
     designed_H = np.array([x_zmp, y_zmp])

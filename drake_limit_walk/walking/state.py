@@ -46,6 +46,12 @@ FIELDS = (
     # (the sole frame's, world) [m].
     "foothold_set", "foothold_z",
     "swing_z",  # the swing foot's planned sole height of the last tick (before a late search) [m]
+    # Told the terrain, a crossing swing (`Stepping._start_crossing`): 1 while it swings, the
+    # point the lateral law holds the COM over (world [m]) and its phase per tick [-]; after its
+    # touchdown, the support side (+1, -1) that may not lift again before the oscillation has
+    # left its single support (0: none).
+    "crossing", "hold_x", "hold_y", "crossing_rate", "crossing_block",
+    "crouch",  # told the terrain: how far refz is lowered near an edge (rate-limited) [m]
 )
 
 

@@ -109,6 +109,9 @@ class ControllerPlan(InputDesign):
     landing_estimate: np.ndarray | None = None
     # Told the terrain: the landing estimate's foothold height [m]; None: none found, or not told.
     landing_level: float | None = None
+    # Told the terrain: how far the foothold moved the landing estimate forward along the
+    # heading [m] (0: not told, or no foot swings).
+    foothold_shift: float = 0.0
     # The robot's capture point (the balance block's COM), heading frame [m]: the standing
     # step's trigger and landing; None: none.
     capture_point: np.ndarray | None = None
@@ -190,6 +193,15 @@ FOOTHOLD_PLANE_RESIDUAL = 0.0005
 FOOTHOLD_PLANE_GRID = (5, 3)
 # Standing step: feet farther apart than this along the heading are staggered [m] (ours).
 STAGGER = 0.01
+# Known terrain, the crossing swing: where the lateral law holds the COM, as a fraction of the
+# way from the support sole's centre to its inner edge [-] (ours: midway; 0 and 1 measured worse,
+# docs/terrain.md).
+CROSSING_HOLD = 0.5
+# Known terrain, the refz preview: how far behind the COM an edge still counts [m], the spacing
+# of the heights read along the heading [m], and the rate of the crouch [m/s] (ours).
+PREVIEW_BEHIND = 0.1
+PREVIEW_SPACING = 0.01
+CROUCH_SPEED = 0.05
 
 
 class Stepping:
@@ -323,7 +335,7 @@ class Stepping:
             phase_info[side] = com_zmp.step_phase(u, w, max(u_in, 1e-4), side)
         # The swing uses the phase and the landing target of the state (advanced once per tick
         # by next_state); the estimates here feed that update.
-        landing_estimate, landing_level = None, None
+        landing_estimate, landing_level, foothold_shift = None, None, 0.0
         if swinging:
             info = phase_info[support]
             if x.standing_step > 0.5:  # the standing step's phase runs on its own clock
@@ -339,11 +351,12 @@ class Stepping:
                 sup = x[FOOT[support_foot(support)]]
                 origin, landing_level = self._level_foothold(
                     swing_foot(support), landing_estimate[:2], landing_estimate[2], x.heading, sup[:2], level)
+                foothold_shift = float((R.T @ (origin[:2] - landing_estimate[:2]))[0])
                 landing_estimate = np.array([origin[0], origin[1], landing_estimate[2]])
         # Every field given (no default factories run): the design's, then the stepping's.
         return ControllerPlan(
             **vars(d), phase_info=phase_info, omega=omega, landing_estimate=landing_estimate,
-            landing_level=landing_level,
+            landing_level=landing_level, foothold_shift=foothold_shift,
             capture_point=capture_point_H, phase=x.phase, feet=targets.feet, torso=targets.torso,
             weights=targets.weights)
 
@@ -584,8 +597,13 @@ class Stepping:
                     # Monotone, rate-limited phase: the estimate when single support goes on; once
                     # the ZMP has left it, run out at the fastest rate so the foot lands smoothly.
                     rate = self.period / cfg.min_swing_time
-                    estimate = info.phase if info is not None else 1.0
-                    x.phase = min(max(estimate, x.phase), x.phase + rate, 1.0)
+                    if x.crossing < 0.5 and self.terrain is not None and cfg.terrain_crossing:
+                        self._start_crossing(x, plan, support)
+                    if x.crossing > 0.5:  # a told crossing swing: on its own clock
+                        x.phase = min(x.phase + min(rate, x.crossing_rate), 1.0)
+                    else:
+                        estimate = info.phase if info is not None else 1.0
+                        x.phase = min(max(estimate, x.phase), x.phase + rate, 1.0)
                 if plan.landing_level is not None and x.foothold_set < 0.5:
                     # Told the terrain: the swing keeps the level of its first foothold (ours).
                     x.foothold_set, x.foothold_z = 1.0, plan.landing_level
@@ -601,14 +619,22 @@ class Stepping:
             if landed is not None:
                 self._touch_down(t, x, plan, contact, support, landed)
         elif walking and since >= cfg.min_double_support_time:
+            if x.crossing_block != 0.0 and plan.phase_info[int(x.crossing_block)] is None:
+                x.crossing_block = 0.0
             for side in (+1, -1):
                 info = plan.phase_info[side]
+                if side == x.crossing_block:
+                    continue  # (after a crossing: its support does not lift the crossed foot again)
                 if info is not None and info.phase < 0.5 and _touches(contact, support_foot(side)):
                     _lift_off(x, side, plan, t)
                     break
         elif since >= cfg.min_double_support_time and (side := self._standing_step_side(t, x, plan, contact)):
             x.standing_step = 1.0
             _lift_off(x, side, plan, t)
+        if self.terrain is not None and cfg.terrain_preview_crouch > 0.0:
+            target = cfg.terrain_preview_crouch if self._edge_near(plan) else 0.0
+            step = CROUCH_SPEED * self.period
+            x.crouch += min(max(target - x.crouch, -step), step)
         if cfg.reanchor_time > 0:
             reanchoring.apply(x, min(1.0, self.period / cfg.reanchor_time))
         if x.walking < 0.5 and x.stopping < 0.5 and x.swing < 0.5:
@@ -621,6 +647,34 @@ class Stepping:
             landed[FOOT[swing_foot(int(x.support))]] = [x.target_x, x.target_y, 0.0, x.target_yaw]
             x[C] = feet_centre(self.soles, landed)
         return x[:]
+
+    def _start_crossing(self, x: SteppingState, plan: ControllerPlan, support: int) -> None:
+        """Told the terrain: make the swing a crossing swing (``x.crossing``) when its foothold
+        lies more than ``terrain_crossing_shift`` beyond the capture point's landing along the
+        heading and it travels more than ``terrain_crossing_travel``: the step over an edge,
+        which the oscillation's timing would land late and in a hurry (ours; docs/terrain.md).
+        Its phase then runs on its own clock, the foot's horizontal motion at
+        ``terrain_crossing_speed`` on average, and the lateral law holds the COM over the
+        support sole, CROSSING_HOLD of the way from its centre to its inner edge."""
+        cfg = self.config
+        travel = float(np.linalg.norm(plan.landing_estimate[:2] - x[SWING0][:2]))
+        if plan.foothold_shift <= cfg.terrain_crossing_shift or travel <= cfg.terrain_crossing_travel:
+            return
+        sup = x[FOOT[support_foot(support)]]
+        inward = plan.R @ np.array([0.0, -support * CROSSING_HOLD * self.soles.half_width])
+        x.crossing = 1.0
+        x.hold_x, x.hold_y = sup[:2] + rot(sup[3]) @ self.soles.center + inward
+        lead = max(cfg.swing_horizontal_lead, cfg.terrain_swing_lead)
+        x.crossing_rate = self.period * cfg.terrain_crossing_speed * (1.0 - lead) / travel
+
+    def _edge_near(self, plan: ControllerPlan) -> bool:
+        """Told the terrain: whether an edge (the ground's height changing by more than
+        FOOTHOLD_TOLERANCE within PREVIEW_SPACING) lies on the heading's line through the COM,
+        from PREVIEW_BEHIND behind it to ``terrain_preview_ahead`` ahead."""
+        s = np.arange(-PREVIEW_BEHIND, self.config.terrain_preview_ahead + 1e-9, PREVIEW_SPACING)
+        along = np.vstack([plan.p_H[0] + s, np.full_like(s, plan.p_H[1])])
+        z = self.terrain.heights_at((plan.R @ along).T)
+        return bool(np.any(np.abs(np.diff(z)) > FOOTHOLD_TOLERANCE))
 
     def _standing_step_side(self, t: float, x: SteppingState, plan: ControllerPlan, contact: np.ndarray) -> int:
         """The support side (+1 left, -1 right) of a standing recovery step to start now, else 0:
@@ -697,6 +751,8 @@ class Stepping:
         j = swing_foot(support)
         x.touchdown_dz = pose[2] - self.landing_z(x)
         x.swing_depth = 0.0
+        x.crossing_block = float(support) if x.crossing > 0.5 else 0.0
+        x.crossing = 0.0
         x.standing_step = 0.0
         x[FOOT[j]] = pose
         x.swing, x.support, x.steps = 0.0, 0.0, x.steps + 1
