@@ -129,15 +129,16 @@ def design(cfg: WalkingControllerConfig, mass: float, gravity: float, x, command
     # sideward_oscillation_width; the same as foot_distance at vy = 0), or foot_distance.
     d = stance_width(cfg, v_yd, zeta) if cfg.sideward_oscillation_width else cfg.foot_distance
     if x.crossing > 0.5:
-        # A told crossing swing (ours): the lateral law regulates the COM to rest over its hold
-        # point on the support sole (rho = 0), until the touchdown.
-        y_hold = float((R.T @ np.array([x.hold_x, x.hold_y]))[1])
+        # A told crossing (ours): the lateral law regulates the COM to rest (rho = 0) over its
+        # hold point on the support sole while the foot swings, and at c in the double support
+        # after it, until the capture point is over the new sole (`Stepping._end_crossing`).
+        y_hold = float((R.T @ np.array([x.hold_x, x.hold_y]))[1]) if x.crossing < 1.5 else float(c_H[1])
         y_zmp, eta = com_zmp.lateral_zmp(p_H[1], v_H[1], y_hold, 0.0, zeta, cfg.q_y1, cfg.q_y2, 0.0, cfg.k_r, d)
     else:
         y_zmp, eta = com_zmp.lateral_zmp(p_H[1], v_H[1], c_H[1], v_yd, zeta, cfg.q_y1, cfg.q_y2, rho,
                                          cfg.k_r, d)
-    if walking and x.kick > 0.5:
-        y_zmp -= cfg.start_kick
+    if walking and abs(x.kick) > 0.5:
+        y_zmp -= cfg.start_kick * x.kick  # (-1 after a crossing whose trailing foot is the left)
     designed_H = np.array([x_zmp, y_zmp])
     designed = np.array([*(R @ designed_H), z_ground])
     # Support region S: hull of the corners in contact ("soles": of every corner of each sole

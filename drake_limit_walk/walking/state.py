@@ -30,7 +30,7 @@ FIELDS = (
     "left_x", "left_y", "left_z", "left_yaw", "right_x", "right_y", "right_z", "right_yaw",
     # Per foot: the weight at the last switch and the switch time [s] (contact ramps).
     "left_ramp_weight", "left_ramp_time", "right_ramp_weight", "right_ramp_time",
-    "kick",  # 1: apply the lateral start-up kick on the next update
+    "kick",  # 1 (-1: mirrored): apply the lateral start-up kick on the next update
     "target_x", "target_y", "target_yaw",  # the swing foot's landing target, rate-limited
     "stopping",  # 1 from a stop command until the next touchdown
     "t_touchdown",  # time of the last touchdown [s] (the sideward placement's step time)
@@ -46,10 +46,11 @@ FIELDS = (
     # (the sole frame's, world) [m].
     "foothold_set", "foothold_z",
     "swing_z",  # the swing foot's planned sole height of the last tick (before a late search) [m]
-    # Told the terrain, a crossing swing (`Stepping._start_crossing`): 1 while it swings, the
-    # point the lateral law holds the COM over (world [m]) and its phase per tick [-]; after its
-    # touchdown, the support side (+1, -1) that may not lift again before the oscillation has
-    # left its single support (0: none).
+    # Told the terrain, a crossing (`Stepping._start_crossing`): 1 while its swing lasts, 2 in the
+    # double support after it (until `Stepping._end_crossing`), the point the lateral law holds
+    # the COM over during the swing (world [m]) and its phase per tick [-]; after it, the support
+    # side (+1, -1) that may not lift again before the oscillation has left its single support
+    # (0: none).
     "crossing", "hold_x", "hold_y", "crossing_rate", "crossing_block",
     "crouch",  # told the terrain: how far refz is lowered near an edge (rate-limited) [m]
 )

@@ -618,6 +618,8 @@ class Stepping:
                     landed = self._late_touchdown(x, plan, contact, j, target)
             if landed is not None:
                 self._touch_down(t, x, plan, contact, support, landed)
+        elif x.crossing > 1.5:
+            self._end_crossing(x, plan)
         elif walking and since >= cfg.min_double_support_time:
             if x.crossing_block != 0.0 and plan.phase_info[int(x.crossing_block)] is None:
                 x.crossing_block = 0.0
@@ -657,15 +659,28 @@ class Stepping:
         ``terrain_crossing_speed`` on average, and the lateral law holds the COM over the
         support sole, CROSSING_HOLD of the way from its centre to its inner edge."""
         cfg = self.config
-        travel = float(np.linalg.norm(plan.landing_estimate[:2] - x[SWING0][:2]))
-        if plan.foothold_shift <= cfg.terrain_crossing_shift or travel <= cfg.terrain_crossing_travel:
-            return
         sup = x[FOOT[support_foot(support)]]
+        step = float((plan.R.T @ (plan.landing_estimate[:2] - sup[:2]))[0])
+        if plan.foothold_shift <= cfg.terrain_crossing_shift or step <= cfg.max_step_length:
+            return
+        travel = float(np.linalg.norm(plan.landing_estimate[:2] - x[SWING0][:2]))
         inward = plan.R @ np.array([0.0, -support * CROSSING_HOLD * self.soles.half_width])
         x.crossing = 1.0
         x.hold_x, x.hold_y = sup[:2] + rot(sup[3]) @ self.soles.center + inward
         lead = max(cfg.swing_horizontal_lead, cfg.terrain_swing_lead)
         x.crossing_rate = self.period * cfg.terrain_crossing_speed * (1.0 - lead) / travel
+
+    def _end_crossing(self, x: SteppingState, plan: ControllerPlan) -> None:
+        """The double support after a crossing swing ends (``x.crossing`` 2 -> 0) once the
+        capture point (the laws' COM, x + x' / zeta along the heading) has passed the new
+        sole's centre (or the walk has stopped); the oscillation then restarts with the start-up
+        kick, mirrored so that the trailing foot lifts first (ours)."""
+        trailing = int(x.crossing_block)  # the support side of the crossing: the trailing foot's
+        new = x[FOOT[swing_foot(trailing)]]
+        centre_H = plan.R.T @ (new[:2] + rot(new[3]) @ self.soles.center)
+        if not plan.walking or plan.p_H[0] + plan.v_H[0] / plan.zeta >= centre_H[0]:
+            x.crossing = 0.0
+            x.kick = -float(trailing)
 
     def _edge_near(self, plan: ControllerPlan) -> bool:
         """Told the terrain: whether an edge (the ground's height changing by more than
@@ -752,7 +767,7 @@ class Stepping:
         x.touchdown_dz = pose[2] - self.landing_z(x)
         x.swing_depth = 0.0
         x.crossing_block = float(support) if x.crossing > 0.5 else 0.0
-        x.crossing = 0.0
+        x.crossing = 2.0 if x.crossing > 0.5 else 0.0
         x.standing_step = 0.0
         x[FOOT[j]] = pose
         x.swing, x.support, x.steps = 0.0, 0.0, x.steps + 1
