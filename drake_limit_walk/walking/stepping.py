@@ -197,6 +197,9 @@ STAGGER = 0.01
 # way from the support sole's centre to its inner edge [-] (ours: midway; 0 and 1 measured worse,
 # docs/terrain.md).
 CROSSING_HOLD = 0.5
+# Known terrain: the longest double support after a crossing swing [s] (ours: the told step down
+# at 0.05 m/s has not brought its capture point over the new sole's centre by then, and walks on).
+CROSSING_DOUBLE_SUPPORT = 2.0
 # Known terrain, the refz preview: how far behind the COM an edge still counts [m], the spacing
 # of the heights read along the heading [m], and the rate of the crouch [m/s] (ours).
 PREVIEW_BEHIND = 0.1
@@ -619,7 +622,7 @@ class Stepping:
             if landed is not None:
                 self._touch_down(t, x, plan, contact, support, landed)
         elif x.crossing > 1.5:
-            self._end_crossing(x, plan)
+            self._end_crossing(t, x, plan)
         elif walking and since >= cfg.min_double_support_time:
             if x.crossing_block != 0.0 and plan.phase_info[int(x.crossing_block)] is None:
                 x.crossing_block = 0.0
@@ -670,15 +673,17 @@ class Stepping:
         lead = max(cfg.swing_horizontal_lead, cfg.terrain_swing_lead)
         x.crossing_rate = self.period * cfg.terrain_crossing_speed * (1.0 - lead) / travel
 
-    def _end_crossing(self, x: SteppingState, plan: ControllerPlan) -> None:
+    def _end_crossing(self, t: float, x: SteppingState, plan: ControllerPlan) -> None:
         """The double support after a crossing swing ends (``x.crossing`` 2 -> 0) once the
-        capture point (the laws' COM, x + x' / zeta along the heading) has passed the new
-        sole's centre (or the walk has stopped); the oscillation then restarts with the start-up
-        kick, mirrored so that the trailing foot lifts first (ours)."""
+        capture point (the laws' COM, x + x' / zeta along the heading) has passed the new sole's
+        centre, or after CROSSING_DOUBLE_SUPPORT (the legs' reach can stop the COM short of it),
+        or when the walk has stopped; the oscillation then restarts with the start-up kick,
+        mirrored so that the trailing foot lifts first (ours)."""
         trailing = int(x.crossing_block)  # the support side of the crossing: the trailing foot's
         new = x[FOOT[swing_foot(trailing)]]
         centre_H = plan.R.T @ (new[:2] + rot(new[3]) @ self.soles.center)
-        if not plan.walking or plan.p_H[0] + plan.v_H[0] / plan.zeta >= centre_H[0]:
+        if (not plan.walking or t - x.t_touchdown >= CROSSING_DOUBLE_SUPPORT
+                or plan.p_H[0] + plan.v_H[0] / plan.zeta >= centre_H[0]):
             x.crossing = 0.0
             x.kick = -float(trailing)
 
