@@ -125,21 +125,16 @@ class WalkingControllerConfig:
     terrain_swing_lead: float = 0.3
     # The fastest descent of a swing when the controller is told the terrain [m/s] (ours).
     terrain_descent_speed: float = 0.15
-    # Told the terrain, the crossing step (ours): a swing whose foothold lies more than
-    # terrain_crossing_shift [m] beyond the capture point's landing along the heading (the step
-    # over an edge) and which travels more than terrain_crossing_travel [m] swings on its own
-    # clock, its foot at terrain_crossing_speed [m/s] on average, while the lateral law holds
-    # the COM over the support sole (`Stepping._start_crossing`). False: the oscillation times
-    # it, as every other swing.
+    # Told the terrain, the crossing (ours; docs/terrain.md): a swing whose foothold lies more
+    # than terrain_crossing_shift [m] beyond the capture point's landing along the heading, a
+    # step longer than max_step_length (the step over an edge), swings on its own clock, its
+    # foot at terrain_crossing_speed [m/s] on average, while the lateral law holds the COM over
+    # the support sole; the double support after it lasts until the capture point is over the
+    # new sole (`Stepping._start_crossing`, `_end_crossing`). False: the oscillation times it,
+    # as every other swing.
     terrain_crossing: bool = True
     terrain_crossing_shift: float = 0.02
-    terrain_crossing_travel: float = 0.15
     terrain_crossing_speed: float = 0.25
-    # Told the terrain, refz lowered by this much [m] while an edge lies within
-    # terrain_preview_ahead [m] ahead of the COM along the heading (or PREVIEW_BEHIND behind it),
-    # at CROUCH_SPEED (ours; 0: off, the default).
-    terrain_preview_crouch: float = 0.0
-    terrain_preview_ahead: float = 0.3
     # Told the terrain, the steepest ground a foothold may be on [rad] (ours): a sole whose ground
     # spans more than the level tolerance is still a foothold when that ground is one plane
     # (within FOOTHOLD_PLANE_RESIDUAL) tilted at most this much; the sole lands level on its
@@ -231,8 +226,7 @@ class WalkingControllerConfig:
                      "max_height_error", "reanchor_time",
                      "recovery_step_sagittal_gain", "recovery_step_lateral_gain", "recovery_step_deadband",
                      "standing_step_threshold", "standing_step_rest", "terrain_max_foothold_tilt",
-                     "terrain_crossing_shift", "terrain_crossing_travel", "terrain_preview_crouch",
-                     "terrain_preview_ahead",
+                     "terrain_crossing_shift",
                      "min_swing_time", "min_double_support_time"):
             if getattr(self, name) < 0:
                 raise ValueError(f"controller.{name}={getattr(self, name)!r} must be >= 0")

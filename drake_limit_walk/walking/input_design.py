@@ -117,7 +117,6 @@ def design(cfg: WalkingControllerConfig, mass: float, gravity: float, x, command
     z_ground = mean_height(corners, contact)
     # refz over the stored feet ("feet", ours) or over z = 0 ("world", the paper's flat floor).
     z_ref = refz + 0.5 * (x.left_z + x.right_z) if cfg.com_height_reference == "feet" else refz
-    z_ref -= x.crouch  # told the terrain, near an edge (ours; 0 otherwise)
     fz = com_zmp.vertical_force(mass, p[2], v[2], z_ref, cfg.q_z1, cfg.q_z2, g=gravity,
                                 max_error=cfg.max_height_error)
     zeta = math.sqrt(max(com_zmp.zeta_squared(mass, fz, p[2], z_ground), 1e-2))

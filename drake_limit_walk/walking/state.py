@@ -52,7 +52,6 @@ FIELDS = (
     # side (+1, -1) that may not lift again before the oscillation has left its single support
     # (0: none).
     "crossing", "hold_x", "hold_y", "crossing_rate", "crossing_block",
-    "crouch",  # told the terrain: how far refz is lowered near an edge (rate-limited) [m]
 )
 
 

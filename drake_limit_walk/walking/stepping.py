@@ -200,11 +200,7 @@ CROSSING_HOLD = 0.5
 # Known terrain: the longest double support after a crossing swing [s] (ours: the told step down
 # at 0.05 m/s has not brought its capture point over the new sole's centre by then, and walks on).
 CROSSING_DOUBLE_SUPPORT = 2.0
-# Known terrain, the refz preview: how far behind the COM an edge still counts [m], the spacing
-# of the heights read along the heading [m], and the rate of the crouch [m/s] (ours).
-PREVIEW_BEHIND = 0.1
-PREVIEW_SPACING = 0.01
-CROUCH_SPEED = 0.05
+
 
 
 class Stepping:
@@ -636,10 +632,6 @@ class Stepping:
         elif since >= cfg.min_double_support_time and (side := self._standing_step_side(t, x, plan, contact)):
             x.standing_step = 1.0
             _lift_off(x, side, plan, t)
-        if self.terrain is not None and cfg.terrain_preview_crouch > 0.0:
-            target = cfg.terrain_preview_crouch if self._edge_near(plan) else 0.0
-            step = CROUCH_SPEED * self.period
-            x.crouch += min(max(target - x.crouch, -step), step)
         if cfg.reanchor_time > 0:
             reanchoring.apply(x, min(1.0, self.period / cfg.reanchor_time))
         if x.walking < 0.5 and x.stopping < 0.5 and x.swing < 0.5:
@@ -656,9 +648,9 @@ class Stepping:
     def _start_crossing(self, x: SteppingState, plan: ControllerPlan, support: int) -> None:
         """Told the terrain: make the swing a crossing swing (``x.crossing``) when its foothold
         lies more than ``terrain_crossing_shift`` beyond the capture point's landing along the
-        heading and it travels more than ``terrain_crossing_travel``: the step over an edge,
-        which the oscillation's timing would land late and in a hurry (ours; docs/terrain.md).
-        Its phase then runs on its own clock, the foot's horizontal motion at
+        heading and its step from the support sole is longer than ``max_step_length``: the step
+        over an edge, which the oscillation's timing would land late and in a hurry (ours;
+        docs/terrain.md). Its phase then runs on its own clock, the foot's horizontal motion at
         ``terrain_crossing_speed`` on average, and the lateral law holds the COM over the
         support sole, CROSSING_HOLD of the way from its centre to its inner edge."""
         cfg = self.config
@@ -686,15 +678,6 @@ class Stepping:
                 or plan.p_H[0] + plan.v_H[0] / plan.zeta >= centre_H[0]):
             x.crossing = 0.0
             x.kick = -float(trailing)
-
-    def _edge_near(self, plan: ControllerPlan) -> bool:
-        """Told the terrain: whether an edge (the ground's height changing by more than
-        FOOTHOLD_TOLERANCE within PREVIEW_SPACING) lies on the heading's line through the COM,
-        from PREVIEW_BEHIND behind it to ``terrain_preview_ahead`` ahead."""
-        s = np.arange(-PREVIEW_BEHIND, self.config.terrain_preview_ahead + 1e-9, PREVIEW_SPACING)
-        along = np.vstack([plan.p_H[0] + s, np.full_like(s, plan.p_H[1])])
-        z = self.terrain.heights_at((plan.R @ along).T)
-        return bool(np.any(np.abs(np.diff(z)) > FOOTHOLD_TOLERANCE))
 
     def _standing_step_side(self, t: float, x: SteppingState, plan: ControllerPlan, contact: np.ndarray) -> int:
         """The support side (+1 left, -1 right) of a standing recovery step to start now, else 0:
