@@ -41,7 +41,8 @@ table; the page's per-cell tables in docs/data are rewritten from it too):
 - ``terrain_builtins``, ``rough_seeds``, ``rough_heights``, ``terrain`` (docs/terrain.md): the
   terrain built-ins told or not told the terrain, walk_rough over 20 seeds and over board
   heights, the step sweep; ``terrain_told`` (docs/terrain.md): the step sweep told the terrain,
-  against the not-told one;
+  against the not-told one and the told one before the crossing; ``terrain_told_long``: its
+  proposed runs for 12 s;
 - ``feet_stress_runs`` (docs/feet_stress.md): the outcome and worst landing tilt per feet task;
   rewrites data/feet_stress.md (its sweep run with ``--keep-runs`` for the touchdown logs).
 - ``balance_pushes`` (docs/balance.md): the pushes at refz 0.30 with S of the corners or the
@@ -452,6 +453,10 @@ def terrain_table(table: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
+# The told step sweep before the crossing (ours, terrain_crossing) was built.
+TOLD_BEFORE_CROSSING = "terrain_told_1d40202"
+
+
 def terrain_told_table(table: pd.DataFrame) -> str:
     """The step sweep told the terrain (the same layout as the not-told map), and per method how
     its fall times compare with the not-told map's (the revision that map was measured at named)."""
@@ -469,6 +474,16 @@ def terrain_told_table(table: pd.DataFrame) -> str:
         lines.append(f"\n{method}, the steps against the not-told map (at {revision}): of the {len(both)} that "
                      f"fall both ways, {later} fall later told and {earlier} earlier (median "
                      f"{_fmt(change, '+.2f')} s).")
+    # Against the told map before the crossing (TOLD_BEFORE_CROSSING, docs/terrain.md).
+    before = load(TOLD_BEFORE_CROSSING)
+    revision = json.loads(_meta(TOLD_BEFORE_CROSSING).read_text(encoding="utf-8"))["revision"]
+    m = table.merge(before, on=axes, suffixes=("", "_before"))
+    for method, group in m.groupby("method", sort=False):
+        steps = group[group["step_cm"].astype(float) != 0.0]
+        walks = int((~steps["fell"].astype(bool)).sum())
+        walked = int((~steps["fell_before"].astype(bool)).sum())
+        lines.append(f"\n{method}, the steps against the told map before the crossing (at {revision}): "
+                     f"{walks} of {len(steps)} walk, against {walked}.")
     return "\n".join(lines)
 
 
@@ -956,6 +971,7 @@ TABLES = {
     "rough_heights": ("terrain.md", rough_heights_table),
     "terrain": ("terrain.md", terrain_table),
     "terrain_told": ("terrain.md", terrain_told_table),
+    "terrain_told_long": ("terrain.md", terrain_table),
     "pushes": ("sweeps.md", pushes_table),
     "pushes_limit": ("sweeps.md", pushes_table),
     ("pushes_limit", "README"): ("../README.md", pushes_readme_table),
