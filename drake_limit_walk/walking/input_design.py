@@ -4,7 +4,8 @@
 heading psi of the stepping state): the vertical force f_z from the height error (eq. 3, with
 the error saturated at ``max_height_error``, ours), the COM-ZMP model's zeta from f_z and the
 ground under the robot, the sagittal ZMP (eq. 4: velocity regulation while walking, position
-regulation to c standing) and the lateral one (the morphing oscillator about c), then projects
+regulation to c standing) and the lateral one (the morphing oscillator about c; during a told
+crossing, ours, a regulator to rest at the stepping state's hold point), then projects
 the ZMP into S (eq. 5): the convex hull of the sole corners in contact, or (``support_region:
 soles``, ours, the default) of every corner of each sole with a corner in contact; f_z >= 0
 (eq. 6) is the law's clamp. A function of the inputs and the stepping state only (not of time).

@@ -45,7 +45,13 @@ the last touchdown found it; z = 0 on the flat floor). Told the terrain (a `terr
   (`_edge_phases`), ``step_height`` above both heights, never closer than
   ``FOOTHOLD_CLEARANCE`` to the ground under it, and never faster than
   ``terrain_descent_speed``, slowing to the landing height (``TERRAIN_LANDING_TIME``); the late
-  touchdown's search starts once it has arrived.
+  touchdown's search starts once it has arrived;
+- the crossing (``terrain_crossing``): a swing whose foothold lies beyond the capture point's
+  landing and whose step is longer than ``max_step_length`` (the step over an edge) runs on its
+  own clock at ``terrain_crossing_speed`` while the lateral law holds the COM over the support
+  sole, and the double support after it lasts until the capture point is over the new sole
+  (`Stepping._start_crossing`, `Stepping._end_crossing`; the input design's lateral law reads
+  the state's ``crossing``).
 
 Stopping: when the command returns to zero the sagittal law regulates to c and the oscillator
 becomes a regulator; a swing in progress finishes, then c is the middle of the soles, so the
@@ -200,7 +206,6 @@ CROSSING_HOLD = 0.5
 # Known terrain: the longest double support after a crossing swing [s] (ours: the told step down
 # at 0.05 m/s has not brought its capture point over the new sole's centre by then, and walks on).
 CROSSING_DOUBLE_SUPPORT = 2.0
-
 
 
 class Stepping:
