@@ -39,14 +39,15 @@ class SoleGeometry(NamedTuple):
                    float(np.ptp(offsets[0][:, 0]) / 2), tuple(np.asarray(o, float) for o in outline))
 
 
+def sole_centre(soles: SoleGeometry, foot) -> np.ndarray:
+    """The sole centre (world xy) of a stored foot pose [x, y, z, yaw] (a state's ``FOOT[i]``)."""
+    return foot[:2] + rot(foot[3]) @ soles.center
+
+
 def feet_centre(soles: SoleGeometry, x) -> np.ndarray:
     """Middle of the two sole centres (world xy) for the landed foot targets of state x."""
     x = SteppingState(x) if not isinstance(x, SteppingState) else x
-    pts = []
-    for i in range(2):
-        fx, fy, _, yaw = x[FOOT[i]]
-        pts.append(np.array([fx, fy]) + rot(yaw) @ soles.center)
-    return 0.5 * (pts[0] + pts[1])
+    return 0.5 * (sole_centre(soles, x[FOOT[0]]) + sole_centre(soles, x[FOOT[1]]))
 
 
 def measured_sole_pose(soles: SoleGeometry, corners: np.ndarray, foot: int) -> tuple[float, float, float]:

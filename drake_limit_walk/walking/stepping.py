@@ -80,7 +80,7 @@ from drake_limit_walk.math import com_zmp
 from drake_limit_walk.walking import input_design, reanchoring
 from drake_limit_walk.walking.config import WalkingControllerConfig
 from drake_limit_walk.walking.input_design import InputDesign
-from drake_limit_walk.walking.soles import SoleGeometry, feet_centre, rot
+from drake_limit_walk.walking.soles import SoleGeometry, feet_centre, rot, sole_centre
 from drake_limit_walk.walking.state import (
     FEET,
     FOOT,
@@ -329,7 +329,7 @@ class Stepping:
         u = d.designed_H[1] - c_H[1]
         w = (1 + cfg.q_y1 * cfg.q_y2) * (v_H[1] - v_yd) / omega
         feet = x[FEET].reshape(2, 4)
-        feet_H_y = [(R.T @ (feet[i, :2] + rot(feet[i, 3]) @ self.soles.center))[1] for i in range(2)]
+        feet_H_y = [(R.T @ sole_centre(self.soles, feet[i]))[1] for i in range(2)]
         support = int(x.support)
         swinging = x.swing > 0.5
         phase_info = {}
@@ -521,7 +521,7 @@ class Stepping:
         point for the standing step (heading frame [m]; None: none)."""
         cfg = self.config
         sup = x[FOOT[support_foot(support)]]
-        sup_H = R.T @ (sup[:2] + rot(sup[3]) @ self.soles.center)
+        sup_H = R.T @ sole_centre(self.soles, sup)
         standing = x.standing_step > 0.5
         # The recovery step's offset (ours): what exceeds the dead band, per axis.
         offset = (None if capture_offset_H is None
@@ -666,7 +666,7 @@ class Stepping:
         travel = float(np.linalg.norm(plan.landing_estimate[:2] - x[SWING0][:2]))
         inward = plan.R @ np.array([0.0, -support * CROSSING_HOLD * self.soles.half_width])
         x.crossing = 1.0
-        x.hold_x, x.hold_y = sup[:2] + rot(sup[3]) @ self.soles.center + inward
+        x.hold_x, x.hold_y = sole_centre(self.soles, sup) + inward
         lead = max(cfg.swing_horizontal_lead, cfg.terrain_swing_lead)
         x.crossing_rate = self.period * cfg.terrain_crossing_speed * (1.0 - lead) / travel
 
@@ -677,8 +677,7 @@ class Stepping:
         or when the walk has stopped; the oscillation then restarts with the start-up kick,
         mirrored so that the trailing foot lifts first (ours)."""
         trailing = int(x.crossing_block)  # the support side of the crossing: the trailing foot's
-        new = x[FOOT[swing_foot(trailing)]]
-        centre_H = plan.R.T @ (new[:2] + rot(new[3]) @ self.soles.center)
+        centre_H = plan.R.T @ sole_centre(self.soles, x[FOOT[swing_foot(trailing)]])
         if (not plan.walking or t - x.t_touchdown >= CROSSING_DOUBLE_SUPPORT
                 or plan.p_H[0] + plan.v_H[0] / plan.zeta >= centre_H[0]):
             x.crossing = 0.0
@@ -698,7 +697,7 @@ class Stepping:
         offset = np.asarray(plan.capture_point, float) - plan.c_H
         if abs(float(offset[0])) <= cfg.standing_step_threshold:
             return 0
-        ahead = [(plan.R.T @ (x[FOOT[i]][:2] + rot(x[FOOT[i]][3]) @ self.soles.center))[0] for i in range(2)]
+        ahead = [(plan.R.T @ sole_centre(self.soles, x[FOOT[i]]))[0] for i in range(2)]
         if abs(ahead[0] - ahead[1]) > STAGGER:
             # The foot behind along the offset swings: left (0) behind -> the right supports (-1).
             behind = 0 if (ahead[0] - ahead[1]) * float(offset[0]) < 0 else 1
