@@ -2,10 +2,15 @@
 of each of mighty's runs, and the claims' length thresholds scaled by the robot's size. The runs
 themselves: `drake-limit-walk figures --robot jvrc1` (docs/robots.md)."""
 
+import json
+from pathlib import Path
+
 import pytest
 
 from drake_limit_walk.experiments.figures import CLAIMS, ROBOT_RUNS, RUNS
 from drake_limit_walk.experiments.scenario import load_scenario
+
+DOCS_DATA = Path(__file__).resolve().parents[1] / "docs" / "data"
 
 
 @pytest.mark.parametrize("name", sorted(RUNS))
@@ -37,3 +42,34 @@ def test_the_claims_length_thresholds_scale_with_the_robot():
     c["length_scale"] = 3.0
     assert claims["fig3_bounded_stays"](c)
     assert not claims["fig3_naive_winds_up"](c) and not claims["fig3_bounded_not_still"](c)
+
+
+
+def test_the_crouched_claims_note_names_each_robots_own_height_error_saturation(monkeypatch):
+    """The crouched walk's physics note names the saturation the run used: 1 cm on mighty (the
+    text its claims data stores), 3 cm on JVRC-1 (0.01 m x lambda 3.007); the paper setting has
+    none (its preset turns the saturation off, and the note is only physics')."""
+    import drake_limit_walk.experiments.figures as figures
+
+    crouched = next(c for c in CLAIMS if c[0] == "fig9_crouched_walks")
+    notes = crouched[5]
+    for robot, cm in (("mighty", "1 cm"), ("jvrc1", "3 cm")):
+        c = {"walk_crouched_max_height_error_m":
+             figures._scenario("walk_crouched", False, "physics", robot).walking.controller.max_height_error}
+        assert f"saturated at {cm} (controller.max_height_error)" in notes["physics"](c)
+        if robot == "mighty":  # the text mighty's claims data stores
+            stored = json.loads((DOCS_DATA / "claims.json").read_text(encoding="utf-8"))["claims"]
+            assert notes["physics"](c) == next(r["note"] for r in stored if r["claim"] == "fig9_crouched_walks"
+                                               and r["setting"] == "physics")
+    assert figures._scenario("walk_crouched", False, "paper", "jvrc1").walking.controller.max_height_error == 0.0
+    assert "paper" not in notes
+    # claim_table calls a note that is a function (here the crouched claim alone, whose numbers
+    # this test gives).
+    monkeypatch.setattr(figures, "CLAIMS", [crouched])
+    run = {"walk_crouched": 1.0}
+    c = {"walk_crouched_max_height_error_m": 0.03, "fell": {"walk_crouched": False},
+         "forward_tracking_ratio": run, "sideward_tracking_ratio": run, "yaw_tracking_ratio": run,
+         "zmp_outside_support_fraction": {"walk_crouched": 0.0}, "cop_inside_fraction": run,
+         "cop_margin_median_m": {"walk_crouched": 0.01}}
+    (row,) = figures.claim_table({"physics": c})
+    assert "saturated at 3 cm (controller.max_height_error)" in row["note"]

@@ -84,13 +84,17 @@ def setting_overrides(name: str, setting: str, overrides: list[str] | tuple = ()
             f"walking.mitigation.mode={w.mitigation.mode}", f"walking.ik.foot_task={w.ik.foot_task}"]
 
 
-def _run(name: str, short: bool, progress: bool, setting: str = "physics", robot: str = "mighty") -> RunResult:
+def _scenario(name: str, short: bool, setting: str = "physics", robot: str = "mighty"):
+    """The loaded scenario of the run ``name`` on ``robot`` in ``setting``."""
     full, brief = RUNS[name]
     scenario, overrides = ROBOT_RUNS[robot][name]
     # The preset first (it comes first on a command line), then the run's own differences.
-    scenario = load_scenario(scenario, setting_overrides(scenario, setting, overrides) + overrides
-                             + [f"duration={brief if short else full}"])
-    return run_scenario(scenario, progress=progress)
+    return load_scenario(scenario, setting_overrides(scenario, setting, overrides) + overrides
+                         + [f"duration={brief if short else full}"])
+
+
+def _run(name: str, short: bool, progress: bool, setting: str = "physics", robot: str = "mighty") -> RunResult:
+    return run_scenario(_scenario(name, short, setting, robot), progress=progress)
 
 
 # A walk "holds" only if it follows its command: the main axis's achieved / commanded (heading
@@ -125,7 +129,8 @@ def _walk_text(c: dict, run: str, axis: str) -> str:
 
 
 # (key, what the paper says, the walk it rests on and its main axis (None: not a walk),
-#  holds?(claims), the number shown, a note on what the setting adds to the paper's method)
+#  holds?(claims), the number shown, a note on what the setting adds to the paper's method: a text, or a
+#  function of the claims' numbers)
 CLAIMS = [
     ("fig3_naive_winds_up", "Fig. 3(a, c): without bounding, the desired COM diverges from the actual one", None,
      lambda c: _last(c["fig3_naive_gap_m"]) > 0.02 * _scale(c),
@@ -166,9 +171,10 @@ CLAIMS = [
      and c["zmp_outside_support_fraction"]["walk_crouched"] <= 0.05,
      lambda c: f"{_walk_text(c, 'walk_crouched', 'forward')}, designed ZMP clipped "
                f"{c['zmp_outside_support_fraction']['walk_crouched']:.1%}",
-     {"physics": "with two of our additions: the COM's x-y rows at their own priority level "
-                 "(ik.com_horizontal_multiplier) and the height error saturated at 1 cm "
-                 "(controller.max_height_error); docs/paper_setting.md, docs/sweeps.md"}),
+     {"physics": lambda c: "with two of our additions: the COM's x-y rows at their own priority level "
+                           "(ik.com_horizontal_multiplier) and the height error saturated at "
+                           f"{c['walk_crouched_max_height_error_m'] * 100:.0f} cm "
+                           "(controller.max_height_error); docs/paper_setting.md, docs/sweeps.md"}),
     ("backward_walks", "backward walk, similar results", ("walk_backward", "forward"),
      lambda c: _tracks(c, "walk_backward", "forward"), lambda c: _walk_text(c, "walk_backward", "forward"), None),
     ("sideward_walks", "sideward walk, similar results", ("walk_sideward", "sideward"),
@@ -191,9 +197,10 @@ def claim_table(per_setting: dict[str, dict]) -> list[dict]:
     for key, text, walk, holds, number, notes in CLAIMS:
         for setting, c in per_setting.items():
             held = holds(c)
+            note = (notes or {}).get(setting)
             row = {"claim": key, "paper": text, "setting": setting, "holds": None if held is None else bool(held),
                    "measured": number(c),
-                   "note": (notes or {}).get(setting)}
+                   "note": note(c) if callable(note) else note}
             if walk is not None:
                 run, axis = walk
                 row.update(walk=run, main_axis=axis, fell=c["fell"][run],
@@ -405,6 +412,9 @@ def make_figures(out_dir: str | Path, *, short: bool = False, progress: bool = F
         for setting in settings:
             runs = {name: _run(name, short, progress, setting, robot) for name in RUNS}
             per_setting[setting] = _claims(runs, short, length_scale)
+            # (the crouched claim's note names the robot's own height-error saturation)
+            per_setting[setting]["walk_crouched_max_height_error_m"] = (
+                _scenario("walk_crouched", short, setting, robot).walking.controller.max_height_error)
             figures.update({f"{setting}/{k}": v for k, v in
                             _figures(runs, z_min_standing, setting, robot, length_scale).items()})
         table = claim_table(per_setting)
