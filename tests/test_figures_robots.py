@@ -55,13 +55,13 @@ def test_the_crouched_claims_note_names_each_robots_own_height_error_saturation(
     notes = crouched[5]
     for robot, cm in (("mighty", "1 cm"), ("jvrc1", "3 cm")):
         c = {"walk_crouched_max_height_error_m":
-             figures._scenario("walk_crouched", False, "physics", robot).walking.controller.max_height_error}
+             figures.figure_scenario("walk_crouched", False, "physics", robot).walking.controller.max_height_error}
         assert f"saturated at {cm} (controller.max_height_error)" in notes["physics"](c)
         if robot == "mighty":  # the text mighty's claims data stores
             stored = json.loads((DOCS_DATA / "claims.json").read_text(encoding="utf-8"))["claims"]
             assert notes["physics"](c) == next(r["note"] for r in stored if r["claim"] == "fig9_crouched_walks"
                                                and r["setting"] == "physics")
-    assert figures._scenario("walk_crouched", False, "paper", "jvrc1").walking.controller.max_height_error == 0.0
+    assert figures.figure_scenario("walk_crouched", False, "paper", "jvrc1").walking.controller.max_height_error == 0.0
     assert "paper" not in notes
     # claim_table calls a note that is a function (here the crouched claim alone, whose numbers
     # this test gives).
@@ -73,3 +73,19 @@ def test_the_crouched_claims_note_names_each_robots_own_height_error_saturation(
          "cop_margin_median_m": {"walk_crouched": 0.01}}
     (row,) = figures.claim_table({"physics": c})
     assert "saturated at 3 cm (controller.max_height_error)" in row["note"]
+
+
+def test_figures_set_overrides_every_run_after_its_own():
+    """`figures --set` (ours): the caller's overrides reach every run, after the run's own
+    differences and the setting's preset, so they can change either (the duration stays the
+    figure's)."""
+    from drake_limit_walk.experiments.figures import figure_scenario
+
+    for name in RUNS:
+        s = figure_scenario(name, True, "paper", "jvrc1", ["walking.ik.step_tolerance=1e-6"])
+        assert s.walking.ik.step_tolerance == 1e-6
+        assert s.duration == RUNS[name][1]
+    # JVRC-1's crouched run sets its own vx (0.17); a later override wins.
+    s = figure_scenario("walk_crouched", False, "physics", "jvrc1", ["walking.schedule[0].vx=0.1"])
+    assert s.walking.schedule[0].vx == 0.1
+    assert figure_scenario("walk_crouched", False, "physics", "jvrc1").walking.schedule[0].vx == 0.17

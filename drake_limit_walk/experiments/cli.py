@@ -5,6 +5,7 @@
                          [--no-replay] [--meshcat] [--meshcat-host HOST]
     drake-limit-walk compare [SCENARIO ...] [--out DIR] [--duration S] [--set KEY=VALUE ...]
     drake-limit-walk figures [--out DIR] [--short] [--setting both|physics|paper] [--robot mighty|jvrc1]
+                             [--set KEY=VALUE ...]
     drake-limit-walk sweep SPEC [--out DIR] [--jobs N | --scheduler ADDRESS [--connect-timeout S]] [--quick]
                            [--timeout S] [--keep-runs] [--retry-failed] [--plot] [--no-progress]
     drake-limit-walk ablate [--out DIR] [the sweep's engine and run options]
@@ -79,6 +80,9 @@ def make_parser() -> argparse.ArgumentParser:
                      help="physics (proposed), the paper setting (kinematic robot), or both (default)")
     fig.add_argument("--robot", choices=("mighty", "jvrc1"), default="mighty",
                      help="the paper's robot (default), or the same claims on JVRC-1's analog runs")
+    fig.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+                     help="override a field of every run, after its own, e.g. walking.ik.step_tolerance=1e-6 "
+                          "(repeatable; claims.json records them)")
     sw = sub.add_parser("sweep", help="run a parameter sweep (built-in: envelope, directions, pushes, ...)")
     sw.add_argument("spec", help="a built-in sweep name or a sweep YAML file")
     sw.add_argument("--out", default=None, help="results folder (default: results/sweeps/NAME); reused to resume")
@@ -212,21 +216,27 @@ def _figures(args) -> int:
     out = Path(args.out)
     if (code := _check_out(out)) is not None:
         return code
-    from drake_limit_walk.experiments.figures import SETTINGS, claims_markdown, make_figures
+    from drake_limit_walk.experiments.figures import RUNS, SETTINGS, claims_markdown, figure_scenario, make_figures
     from drake_limit_walk.ik.posture import FindComHeightLimits
     from drake_limit_walk.robot.plant import MakeRobotPlant, RobotConfig
 
     settings = SETTINGS if args.setting == "both" else (args.setting,)
+    for setting in settings:  # a bad --set is refused before any run
+        for name in RUNS:
+            try:
+                figure_scenario(name, args.short, setting, args.robot, args.overrides)
+            except ScenarioError as e:
+                return _error(str(e))
     try:
         (z_min, _), (z_max, _) = FindComHeightLimits(MakeRobotPlant(RobotConfig(name=args.robot)))
         # The claims' lengths scale with the robot's COM-height reach (ours; mighty: 1).
         scale = 1.0 if args.robot == "mighty" else z_max / FindComHeightLimits(MakeRobotPlant())[1][0]
         result = make_figures(out, short=args.short, z_min_standing=z_min, settings=settings,
-                              robot=args.robot, length_scale=scale)
+                              robot=args.robot, length_scale=scale, overrides=args.overrides)
     except Exception as e:
         sys.stderr.write(f"{PROG}: figures failed: {type(e).__name__}: {e}\n")
         return 1
-    print(claims_markdown(result["claims"], args.short, args.robot, scale))
+    print(claims_markdown(result["claims"], args.short, args.robot, scale, args.overrides))
     print(f"figures in {out}/{{{','.join(settings)}}}")
     return 0
 

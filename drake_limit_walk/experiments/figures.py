@@ -84,17 +84,19 @@ def setting_overrides(name: str, setting: str, overrides: list[str] | tuple = ()
             f"walking.mitigation.mode={w.mitigation.mode}", f"walking.ik.foot_task={w.ik.foot_task}"]
 
 
-def _scenario(name: str, short: bool, setting: str = "physics", robot: str = "mighty"):
-    """The loaded scenario of the run ``name`` on ``robot`` in ``setting``."""
+def figure_scenario(name: str, short: bool, setting: str = "physics", robot: str = "mighty", extra: tuple | list = ()):
+    """The loaded scenario of the run ``name`` on ``robot`` in ``setting``; ``extra``: the
+    caller's ``KEY=VALUE`` overrides, applied to every run after its own (`figures --set`)."""
     full, brief = RUNS[name]
     scenario, overrides = ROBOT_RUNS[robot][name]
     # The preset first (it comes first on a command line), then the run's own differences.
-    return load_scenario(scenario, setting_overrides(scenario, setting, overrides) + overrides
+    return load_scenario(scenario, setting_overrides(scenario, setting, overrides) + overrides + list(extra)
                          + [f"duration={brief if short else full}"])
 
 
-def _run(name: str, short: bool, progress: bool, setting: str = "physics", robot: str = "mighty") -> RunResult:
-    return run_scenario(_scenario(name, short, setting, robot), progress=progress)
+def _run(name: str, short: bool, progress: bool, setting: str = "physics", robot: str = "mighty",
+         extra: tuple | list = ()) -> RunResult:
+    return run_scenario(figure_scenario(name, short, setting, robot, extra), progress=progress)
 
 
 # A walk "holds" only if it follows its command: the main axis's achieved / commanded (heading
@@ -226,11 +228,14 @@ def claims_rows_markdown(table: list[dict]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def claims_markdown(table: list[dict], short: bool, robot: str = "mighty", length_scale: float = 1.0) -> str:
+def claims_markdown(table: list[dict], short: bool, robot: str = "mighty", length_scale: float = 1.0,
+                    overrides: tuple | list = ()) -> str:
     on = "" if robot == "mighty" else (
         f"\n\nOn {robot}: each run is the analog of mighty's (`figures.ROBOT_RUNS`), and the claims' lengths "
         f"(the gaps, the stand-still travel) are scaled by its reach over mighty's, {length_scale:.2f}; the "
         "numbers in the claims' texts are mighty's.")
+    if overrides:
+        on += "\n\nEvery run with " + ", ".join(f"`{o}`" for o in overrides) + " (`figures --set`)."
     return ("# The paper's claims, measured in each setting" + (" (short runs)" if short else "") + on + "\n\n"
             + claims_rows_markdown(table))
 
@@ -398,11 +403,13 @@ def _figures(runs: dict[str, RunResult], z_min_standing: float | None, setting: 
 
 def make_figures(out_dir: str | Path, *, short: bool = False, progress: bool = False,
                  z_min_standing: float | None = None, settings: tuple[str, ...] = SETTINGS,
-                 robot: str = "mighty", length_scale: float = 1.0) -> dict:
+                 robot: str = "mighty", length_scale: float = 1.0, overrides: tuple | list = ()) -> dict:
     """Runs every scenario of `RUNS` (on ``robot``: its analogs, `ROBOT_RUNS`) in each setting,
     draws the figures into ``<setting>/``, writes claims.json (``settings``: the numbers per
-    setting; ``claims``: `claim_table`; ``robot``) and claims.md. ``length_scale``: the robot's
-    size against mighty's, which the claims' length thresholds scale with (`_scale`).
+    setting; ``claims``: `claim_table`; ``robot``; ``overrides`` when given) and claims.md.
+    ``length_scale``: the robot's size against mighty's, which the claims' length thresholds
+    scale with (`_scale`). ``overrides``: ``KEY=VALUE`` fields set in every run, after its own
+    (`figures --set`).
 
     Returns:
         The contents of claims.json.
@@ -410,15 +417,17 @@ def make_figures(out_dir: str | Path, *, short: bool = False, progress: bool = F
     per_setting, figures = {}, {}
     try:
         for setting in settings:
-            runs = {name: _run(name, short, progress, setting, robot) for name in RUNS}
+            runs = {name: _run(name, short, progress, setting, robot, overrides) for name in RUNS}
             per_setting[setting] = _claims(runs, short, length_scale)
             # (the crouched claim's note names the robot's own height-error saturation)
             per_setting[setting]["walk_crouched_max_height_error_m"] = (
-                _scenario("walk_crouched", short, setting, robot).walking.controller.max_height_error)
+                figure_scenario("walk_crouched", short, setting, robot, overrides).walking.controller.max_height_error)
             figures.update({f"{setting}/{k}": v for k, v in
                             _figures(runs, z_min_standing, setting, robot, length_scale).items()})
         table = claim_table(per_setting)
         result = {"settings": per_setting, "claims": table, "short": short, "robot": robot}
+        if overrides:
+            result["overrides"] = list(overrides)
 
         def writer(tmp: Path) -> None:
             for setting in settings:
@@ -426,7 +435,8 @@ def make_figures(out_dir: str | Path, *, short: bool = False, progress: bool = F
             for fname, fig in figures.items():
                 fig.savefig(tmp / fname, dpi=100)
             (tmp / "claims.json").write_text(json_text(result), encoding="utf-8")
-            (tmp / "claims.md").write_text(claims_markdown(table, short, robot, length_scale), encoding="utf-8")
+            (tmp / "claims.md").write_text(claims_markdown(table, short, robot, length_scale, overrides),
+                                           encoding="utf-8")
 
         write_folder(out_dir, writer)
     finally:
