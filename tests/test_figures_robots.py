@@ -44,7 +44,6 @@ def test_the_claims_length_thresholds_scale_with_the_robot():
     assert not claims["fig3_naive_winds_up"](c) and not claims["fig3_bounded_not_still"](c)
 
 
-
 def test_the_crouched_claims_note_names_each_robots_own_height_error_saturation(monkeypatch):
     """The crouched walk's physics note names the saturation the run used: 1 cm on mighty (the
     text its claims data stores), 3 cm on JVRC-1 (0.01 m x lambda 3.007); the paper setting has

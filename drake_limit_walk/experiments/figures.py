@@ -94,11 +94,6 @@ def figure_scenario(name: str, short: bool, setting: str = "physics", robot: str
                          + [f"duration={brief if short else full}"])
 
 
-def _run(name: str, short: bool, progress: bool, setting: str = "physics", robot: str = "mighty",
-         extra: tuple | list = ()) -> RunResult:
-    return run_scenario(figure_scenario(name, short, setting, robot, extra), progress=progress)
-
-
 # A walk "holds" only if it follows its command: the main axis's achieved / commanded (heading
 # frame, whole strides) within this band (ours; the ablation's "off command" band).
 WALK_TRACKING_BAND = (0.7, 1.3)
@@ -341,7 +336,8 @@ def fig_crouched(r: RunResult, z_min_standing: float | None):
     return fig
 
 
-def _claims(runs: dict[str, RunResult], short: bool, length_scale: float = 1.0) -> dict:
+def _claims(runs: dict[str, RunResult], short: bool, length_scale: float = 1.0,
+            crouched_max_height_error: float = 0.0) -> dict:
     naive, bounded = runs["stand_limit_naive"], runs["stand_limit"]
     att, cor = runs["walk_forward_attitude"], runs["walk_forward"]
     g_naive, t_naive = _gap(naive), naive.logs["t"]
@@ -368,6 +364,8 @@ def _claims(runs: dict[str, RunResult], short: bool, length_scale: float = 1.0) 
                        "cop_margin_median_m")},
         "short": short,
         "length_scale": length_scale,
+        # (the crouched claim's note names the robot's own height-error saturation)
+        "walk_crouched_max_height_error_m": crouched_max_height_error,
     }
 
 
@@ -417,11 +415,10 @@ def make_figures(out_dir: str | Path, *, short: bool = False, progress: bool = F
     per_setting, figures = {}, {}
     try:
         for setting in settings:
-            runs = {name: _run(name, short, progress, setting, robot, overrides) for name in RUNS}
-            per_setting[setting] = _claims(runs, short, length_scale)
-            # (the crouched claim's note names the robot's own height-error saturation)
-            per_setting[setting]["walk_crouched_max_height_error_m"] = (
-                figure_scenario("walk_crouched", short, setting, robot, overrides).walking.controller.max_height_error)
+            scenarios = {name: figure_scenario(name, short, setting, robot, overrides) for name in RUNS}
+            runs = {name: run_scenario(s, progress=progress) for name, s in scenarios.items()}
+            per_setting[setting] = _claims(
+                runs, short, length_scale, scenarios["walk_crouched"].walking.controller.max_height_error)
             figures.update({f"{setting}/{k}": v for k, v in
                             _figures(runs, z_min_standing, setting, robot, length_scale).items()})
         table = claim_table(per_setting)
