@@ -38,6 +38,7 @@ from drake_limit_walk.walking import input_design
 from drake_limit_walk.walking.balance import capture_point_offset
 from drake_limit_walk.walking.config import WalkingControllerConfig
 from drake_limit_walk.walking.input_design import InputDesign
+from drake_limit_walk.walking.legs import LegGeometry
 from drake_limit_walk.walking.soles import SoleGeometry, measured_sole_pose
 from drake_limit_walk.walking.state import SteppingOutput, SteppingState, stepping_vector
 from drake_limit_walk.walking.stepping import (
@@ -49,7 +50,7 @@ from drake_limit_walk.walking.stepping import (
 )
 
 __all__ = ["ControllerPlan", "InputDesign", "PlanTargets", "SteppingOutput", "SteppingState", "WalkingController",
-           "WalkingControllerConfig", "sole_geometry", "swing_profile"]
+           "WalkingControllerConfig", "leg_geometry", "sole_geometry", "swing_profile"]
 
 
 def sole_geometry(plant: MultibodyPlant, outline=()) -> SoleGeometry:
@@ -63,6 +64,28 @@ def sole_geometry(plant: MultibodyPlant, outline=()) -> SoleGeometry:
         offsets.append(np.array([plant.GetFrameByName(n).CalcPose(context, sole).translation()
                                  for n in robot.corner_frame_names(side)]))
     return SoleGeometry.from_corner_offsets(offsets, outline)
+
+
+def leg_geometry(plant: MultibodyPlant) -> LegGeometry:
+    """The legs' straight hip-to-ankle length, the ankle pitch axis's height above the sole and
+    the COM's height above the hip pitch axes, read from the robot model at its zero posture
+    (the left leg's lengths; the hips' mean height)."""
+    context = plant.CreateDefaultContext()
+    robot = robot_description(plant)
+
+    def joint(name):
+        return plant.GetJointByName(name).frame_on_child().CalcPoseInWorld(context).translation()
+
+    hips = []
+    for side in SIDES:
+        hip_pitch, _, _, knee, ankle_pitch, _ = robot.leg_joint_names(side)
+        hips.append(joint(hip_pitch)[2])
+        if side == SIDES[0]:
+            hip, kn, ankle = joint(hip_pitch), joint(knee), joint(ankle_pitch)
+            sole = plant.GetFrameByName(robot.sole_frame_name(side)).CalcPoseInWorld(context).translation()
+    com = plant.CalcCenterOfMassPositionInWorld(context)
+    return LegGeometry(length=float(np.linalg.norm(kn - hip) + np.linalg.norm(ankle - kn)),
+                       ankle_height=float(ankle[2] - sole[2]), com_above_hip=float(com[2] - np.mean(hips)))
 
 
 class WalkingController(LeafSystem):
@@ -107,7 +130,8 @@ class WalkingController(LeafSystem):
             raise ValueError(f"gravity={gravity!r} must be a positive number [m/s^2]")
         self.mass, self.period, self.gravity = mass, period, gravity
         self.soles = sole_geometry(plant, foot_outline)
-        self.stepping = Stepping(self.config, period, self.soles, terrain)
+        self.legs = leg_geometry(plant)
+        self.stepping = Stepping(self.config, period, self.soles, terrain, self.legs)
         self._recovery = self.config.recovery_step_on()
         x0 = initial_state(initial_foot_poses, self.soles)
         self._command = self.DeclareVectorInputPort("walking_command", 4)
