@@ -1,6 +1,7 @@
-"""The told crossing (ours, ``terrain_crossing``; docs/terrain.md): which swings are crossings,
-the lateral law that holds the COM while one swings and in the double support after it, when
-that double support ends, and the told step down at refz 0.25 that it walks (physics)."""
+"""The told crossing (ours, ``terrain_crossing``; docs/terrain.md), its dynamic form
+(``terrain_crossing_mode: dynamic``): which swings are crossings, the lateral law that holds the
+COM while one swings and in the double support after it, when that double support ends, and the
+told step down at refz 0.25 that it walks (physics)."""
 
 import types
 
@@ -18,6 +19,8 @@ from drake_limit_walk.walking.stepping import CROSSING_DOUBLE_SUPPORT, CROSSING_
 SOLES = SoleGeometry.from_corner_offsets([np.array([[0.0564, s * 0.036, 0.0] for s in (1, -1)]
                                                    + [[-0.0426, s * 0.036, 0.0] for s in (1, -1)])] * 2)
 PERIOD = 0.005
+# The dynamic crossing (``terrain_crossing_mode: dynamic``; the static one: test_static_crossing.py).
+DYNAMIC = WalkingControllerConfig(terrain_crossing_mode="dynamic")
 
 
 def _crossing_swing() -> SteppingState:
@@ -43,7 +46,7 @@ def test_a_crossing_is_a_step_beyond_max_step_length_onto_a_foothold_the_terrain
     phase rate moves the foot at terrain_crossing_speed on average over the horizontal part of
     its swing (1 - terrain_swing_lead), and the COM is held midway (CROSSING_HOLD) between the
     support sole's centre and its inner edge."""
-    cfg = WalkingControllerConfig()
+    cfg = DYNAMIC
     stepping = Stepping(cfg, PERIOD, SOLES, terrain=object())
     for landing_x, shift, crossing in ((0.419, 0.04, True), (0.419, 0.0, False), (0.359, 0.04, False)):
         x = _crossing_swing()
@@ -64,7 +67,7 @@ def test_the_double_support_after_a_crossing_ends_with_the_capture_point_over_th
     and ends past it with the start-up kick mirrored (-1: the trailing left foot lifts first);
     CROSSING_DOUBLE_SUPPORT after the touchdown it ends wherever the capture point is (the legs'
     reach can stop it short), and a stopped walk ends it too."""
-    stepping = Stepping(WalkingControllerConfig(), PERIOD, SOLES, terrain=object())
+    stepping = Stepping(DYNAMIC, PERIOD, SOLES, terrain=object())
     centre = 0.419 + SOLES.center[0]
 
     def after(t: float, com_x: float, walking: bool = True) -> SteppingState:
@@ -90,7 +93,7 @@ def test_the_lateral_law_holds_the_com_at_rest_during_a_crossing():
     over the hold point gets its ZMP there (to 1e-12 m), and one moving at 0.1 m/s is braked
     (the ZMP ahead of it in its motion); in the double support after it, the hold point is c.
     Without a crossing the oscillator moves the ZMP off the same resting COM."""
-    cfg = WalkingControllerConfig()
+    cfg = DYNAMIC
     corners = np.array([[px, py, 0.0] for py in (0.078, 0.006, -0.006, -0.078) for px in (0.0564, -0.0426)])
     contact = np.ones(8)
     command = np.array([0.1, 0.0, 0.0, 0.25])
@@ -114,7 +117,8 @@ def test_told_the_crossing_walks_the_step_down_at_refz_025():
     sole on the lower floor beyond the edge, forward within 15 % of the command over the
     metrics' window. Without it (terrain_crossing: false, the oscillation timing the long step)
     it falls within the 7 s (at 4.34 s: docs/terrain.md)."""
-    sets = ["terrain.known=true", "duration=7", "walking.schedule=[{start: 0.0, vx: 0.1, refz: 0.25}]"]
+    sets = ["terrain.known=true", "duration=7", "walking.schedule=[{start: 0.0, vx: 0.1, refz: 0.25}]",
+            "walking.controller.terrain_crossing_mode=dynamic"]
     walked = run_scenario(load_scenario("walk_step_down", sets), replay=False, progress=False)
     assert not walked.metrics["fell"]
     assert walked.metrics["forward_tracking_ratio"] == pytest.approx(1.0, abs=0.15)

@@ -59,14 +59,15 @@ def test_a_blind_landing_across_the_edge_rests_on_its_heel(blind_step_down):
 
 
 def test_told_the_step_the_landing_clears_the_ankle_box_and_the_swing_descends_at_its_rate():
-    """Told the terrain (physics, 5 s, refz 0.25 m: the crossing within reach, docs/terrain.md):
+    """Told the terrain (physics, 5 s, refz 0.25 m: the dynamic crossing within reach, docs/terrain.md):
     the swing over the edge lands on the lower floor (-0.02 m) with its ankle box past the edge
     too (the box reaches 5.8 cm behind the sole frame, with an 8 mm margin), and its planned
     height never drops by more than terrain_descent_speed x dt in a tick (before, it dropped
     1.6 cm in one tick when the heel passed the edge). The robot is still up at 5 s."""
     from drake_limit_walk.walking.config import WalkingControllerConfig
 
-    sets = ["duration=5", "terrain.known=true", "walking.schedule=[{start: 0.0, vx: 0.1, refz: 0.25}]"]
+    sets = ["duration=5", "terrain.known=true", "walking.schedule=[{start: 0.0, vx: 0.1, refz: 0.25}]",
+            "walking.controller.terrain_crossing_mode=dynamic"]  # (the static one lands later than 5 s)
     result = run_scenario(load_scenario("walk_step_down", sets), replay=False, progress=False)
     L = result.logs
     assert not result.metrics["fell"]

@@ -8,6 +8,8 @@ import numpy as np
 SUPPORT_REGIONS = ("corners", "soles")
 # How a swing ends (``touchdown``).
 TOUCHDOWN_MODES = ("clock", "contact")
+# How a told crossing holds the COM (``terrain_crossing_mode``).
+CROSSING_MODES = ("dynamic", "static")
 # What refz is measured from (``com_height_reference``).
 COM_HEIGHT_REFERENCES = ("world", "feet")
 
@@ -135,6 +137,21 @@ class WalkingControllerConfig:
     terrain_crossing: bool = True
     terrain_crossing_shift: float = 0.02
     terrain_crossing_speed: float = 0.25
+    # How a told crossing holds the COM (ours; docs/terrain.md, "The static crossing"; static
+    # walks 27 of the told step map's 28 runs at 20 s, dynamic 9, none at refz 0.30):
+    # "dynamic": the lateral law holds it over the support sole while the sagittal walk goes on;
+    # the double support after the swing lasts until the capture point is over the new sole.
+    # "static": the laws bring it to rest over the support sole (both axes) and lower it to
+    # where the straight legs reach the step (`walking.legs.crossing_com_height`, less twice
+    # terrain_crossing_margin [m]), and the swing travels only once the COM is within
+    # terrain_crossing_margin of that height (or has stopped descending); after it the COM goes
+    # to rest over the new sole and the trailing foot is set beside it in the same way (its own
+    # clock, the COM held low), then the walk resumes. Its two swings move their foot at
+    # terrain_crossing_static_speed [m/s] on average (the told step down at refz 0.30 walks at
+    # 0.1-0.2, falls at 0.25: docs/terrain.md).
+    terrain_crossing_mode: str = "static"
+    terrain_crossing_margin: float = 0.005
+    terrain_crossing_static_speed: float = 0.15
     # Told the terrain, the steepest ground a foothold may be on [rad] (ours): a sole whose ground
     # spans more than the level tolerance is still a foothold when that ground is one plane
     # (within FOOTHOLD_PLANE_RESIDUAL) tilted at most this much; the sole lands level on its
@@ -217,7 +234,7 @@ class WalkingControllerConfig:
                 raise ValueError(f"controller.{f.name}={v!r} must be finite")
         for name in ("q_x2", "q_y1", "q_y2", "q_z1", "q_z2", "foot_distance", "max_step_length",
                      "contact_ramp_duration", "max_target_speed", "terrain_descent_speed",
-                     "terrain_crossing_speed",
+                     "terrain_crossing_speed", "terrain_crossing_static_speed",
                      "max_target_yaw_speed", "standing_step_time"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"controller.{name}={getattr(self, name)!r} must be positive")
@@ -226,7 +243,7 @@ class WalkingControllerConfig:
                      "max_height_error", "reanchor_time",
                      "recovery_step_sagittal_gain", "recovery_step_lateral_gain", "recovery_step_deadband",
                      "standing_step_threshold", "standing_step_rest", "terrain_max_foothold_tilt",
-                     "terrain_crossing_shift",
+                     "terrain_crossing_shift", "terrain_crossing_margin",
                      "min_swing_time", "min_double_support_time"):
             if getattr(self, name) < 0:
                 raise ValueError(f"controller.{name}={getattr(self, name)!r} must be >= 0")
@@ -236,6 +253,9 @@ class WalkingControllerConfig:
         if self.com_height_reference not in COM_HEIGHT_REFERENCES:
             raise ValueError(f"controller.com_height_reference={self.com_height_reference!r} must be one of "
                              f"{', '.join(COM_HEIGHT_REFERENCES)}")
+        if self.terrain_crossing_mode not in CROSSING_MODES:
+            raise ValueError(f"controller.terrain_crossing_mode={self.terrain_crossing_mode!r} must be one of "
+                             f"{', '.join(CROSSING_MODES)}")
         if self.touchdown not in TOUCHDOWN_MODES:
             raise ValueError(f"controller.touchdown={self.touchdown!r} must be one of {', '.join(TOUCHDOWN_MODES)}")
         for name in ("swing_horizontal_lead", "early_touchdown_lead", "terrain_swing_lead"):

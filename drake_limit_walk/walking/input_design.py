@@ -5,8 +5,9 @@ heading psi of the stepping state): the vertical force f_z from the height error
 the error saturated at ``max_height_error``, ours), the COM-ZMP model's zeta from f_z and the
 ground under the robot, the sagittal ZMP (eq. 4: velocity regulation while walking, position
 regulation to c standing) and the lateral one (the morphing oscillator about c; during a told
-crossing, ours, a regulator to rest at the stepping state's hold point), then projects
-the ZMP into S (eq. 5): the convex hull of the sole corners in contact, or (``support_region:
+crossing, ours, a regulator to rest at the stepping state's hold point; in a static crossing,
+ours, the sagittal one too, with refz capped at the crossing's height), then projects the ZMP
+into S (eq. 5): the convex hull of the sole corners in contact, or (``support_region:
 soles``, ours, the default) of every corner of each sole with a corner in contact; f_z >= 0
 (eq. 6) is the law's clamp. A function of the inputs and the stepping state only (not of time).
 
@@ -51,6 +52,8 @@ class InputDesign:
     c_H: np.ndarray = dc.field(default_factory=lambda: np.zeros(2))  # reference point, heading
     command: np.ndarray = dc.field(default_factory=lambda: np.zeros(4))  # as applied
     corners: np.ndarray = dc.field(default_factory=lambda: np.zeros((8, 3)))  # measured [m]
+    com_z: float = 0.0  # the COM's height and vertical velocity, world [m, m/s]
+    com_vz: float = 0.0
 
 
 def mean_height(corners: np.ndarray, contact: np.ndarray) -> float:
@@ -118,11 +121,20 @@ def design(cfg: WalkingControllerConfig, mass: float, gravity: float, x, command
     z_ground = mean_height(corners, contact)
     # refz over the stored feet ("feet", ours) or over z = 0 ("world", the paper's flat floor).
     z_ref = refz + 0.5 * (x.left_z + x.right_z) if cfg.com_height_reference == "feet" else refz
+    # A static crossing (ours): the COM lowered to where the straight legs reach the step.
+    static = x.crossing > 0.5 and cfg.terrain_crossing_mode == "static"
+    if static:
+        z_ref = min(z_ref, x.crossing_z - 2.0 * cfg.terrain_crossing_margin)
     fz = com_zmp.vertical_force(mass, p[2], v[2], z_ref, cfg.q_z1, cfg.q_z2, g=gravity,
                                 max_error=cfg.max_height_error)
     zeta = math.sqrt(max(com_zmp.zeta_squared(mass, fz, p[2], z_ground), 1e-2))
     q_x1 = cfg.q_x1_walk if walking else cfg.q_x1_stand
-    x_zmp = com_zmp.sagittal_zmp(p_H[0], v_H[0], c_H[0], vx if walking else 0.0, zeta, q_x1, cfg.q_x2)
+    if static:
+        # ... and brought to rest over its hold point along the heading too (the standing gains).
+        hold_x = float((R.T @ np.array([x.hold_x, x.hold_y]))[0])
+        x_zmp = com_zmp.sagittal_zmp(p_H[0], v_H[0], hold_x, 0.0, zeta, cfg.q_x1_stand, cfg.q_x2)
+    else:
+        x_zmp = com_zmp.sagittal_zmp(p_H[0], v_H[0], c_H[0], vx if walking else 0.0, zeta, q_x1, cfg.q_x2)
     v_yd = vy if walking else 0.0
     rho = 1.0 if walking else 0.0
     # The limit cycle's ZMP swings between the feet: d of the stance walked (ours, with
@@ -131,8 +143,10 @@ def design(cfg: WalkingControllerConfig, mass: float, gravity: float, x, command
     if x.crossing > 0.5:
         # A told crossing (ours): the lateral law regulates the COM to rest (rho = 0) over its
         # hold point on the support sole while the foot swings, and at c in the double support
-        # after it, until the capture point is over the new sole (`Stepping._end_crossing`).
-        y_hold = float((R.T @ np.array([x.hold_x, x.hold_y]))[1]) if x.crossing < 1.5 else float(c_H[1])
+        # after it, until the capture point is over the new sole (`Stepping._end_crossing`); in
+        # a static one over its hold point throughout (the new sole's after the swing).
+        hold = x.crossing < 1.5 or static
+        y_hold = float((R.T @ np.array([x.hold_x, x.hold_y]))[1]) if hold else float(c_H[1])
         y_zmp, eta = com_zmp.lateral_zmp(p_H[1], v_H[1], y_hold, 0.0, zeta, cfg.q_y1, cfg.q_y2, 0.0, cfg.k_r, d)
     else:
         y_zmp, eta = com_zmp.lateral_zmp(p_H[1], v_H[1], c_H[1], v_yd, zeta, cfg.q_y1, cfg.q_y2, rho,
@@ -155,4 +169,4 @@ def design(cfg: WalkingControllerConfig, mass: float, gravity: float, x, command
         fz=fz, zeta=zeta, designed_H=designed_H, designed_zmp=designed,
         zmp=np.array([*zmp_xy, z_ground]), outside=outside, bounds=bounds, walking=walking,
         commanded=commanded, stopping=stopping, eta=eta, R=R, p_H=p_H, v_H=v_H, c_H=c_H,
-        command=np.array([vx, vy, yaw_rate, refz]), corners=corners)
+        command=np.array([vx, vy, yaw_rate, refz]), corners=corners, com_z=float(p[2]), com_vz=float(v[2]))

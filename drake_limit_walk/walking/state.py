@@ -47,11 +47,12 @@ FIELDS = (
     "foothold_set", "foothold_z",
     "swing_z",  # the swing foot's planned sole height of the last tick (before a late search) [m]
     # Told the terrain, a crossing (`Stepping._start_crossing`): 1 while its swing lasts, 2 in the
-    # double support after it (until `Stepping._end_crossing`), the point the lateral law holds
-    # the COM over during the swing (world [m]) and its phase per tick [-]; after it, the support
-    # side (+1, -1) that may not lift again before the oscillation has left its single support
-    # (0: none).
-    "crossing", "hold_x", "hold_y", "crossing_rate", "crossing_block",
+    # double support after it (until `Stepping._end_crossing`), 3 while the static crossing's
+    # trailing foot swings; the point the laws hold the COM over (world [m]) and its phase per
+    # tick [-]; after it, the support side (+1, -1) that may not lift again before the
+    # oscillation has left its single support (0: none); the static crossing's COM height
+    # (`walking.legs.crossing_com_height`, world [m]) and 1 once its swing may travel.
+    "crossing", "hold_x", "hold_y", "crossing_rate", "crossing_block", "crossing_z", "crossing_ready",
 )
 
 

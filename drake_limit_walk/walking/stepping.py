@@ -51,7 +51,14 @@ the last touchdown found it; z = 0 on the flat floor). Told the terrain (a `terr
   own clock at ``terrain_crossing_speed`` while the lateral law holds the COM over the support
   sole, and the double support after it lasts until the capture point is over the new sole
   (`Stepping._start_crossing`, `Stepping._end_crossing`; the input design's lateral law reads
-  the state's ``crossing``).
+  the state's ``crossing``);
+- the static crossing (``terrain_crossing_mode: static``, ours): the laws bring the COM to rest
+  over the support sole along both axes and lower it to the height at which the straight legs
+  reach the step (`walking.legs.crossing_com_height`, from the model's legs); the swing waits at
+  CROSSING_GATE until the COM is there (`Stepping._crossing_ready`); after its touchdown the
+  hold point moves to the new sole in CROSSING_TRANSFER_TIME, then the trailing foot swings to
+  land beside the new sole (``crossing`` 3, `Stepping._end_static_crossing`), the COM still held
+  low, and its touchdown resumes the walk with the start-up kick.
 
 Stopping: when the command returns to zero the sagittal law regulates to c and the oscillator
 becomes a regulator; a swing in progress finishes, then c is the middle of the soles, so the
@@ -80,6 +87,7 @@ from drake_limit_walk.math import com_zmp
 from drake_limit_walk.walking import input_design, reanchoring
 from drake_limit_walk.walking.config import WalkingControllerConfig
 from drake_limit_walk.walking.input_design import InputDesign
+from drake_limit_walk.walking.legs import LegGeometry, crossing_com_height
 from drake_limit_walk.walking.soles import SoleGeometry, feet_centre, rot, sole_centre
 from drake_limit_walk.walking.state import (
     FEET,
@@ -206,16 +214,29 @@ CROSSING_HOLD = 0.5
 # Known terrain: the longest double support after a crossing swing [s] (ours: the told step down
 # at 0.05 m/s has not brought its capture point over the new sole's centre by then, and walks on).
 CROSSING_DOUBLE_SUPPORT = 2.0
+# The static crossing (ours): the phase at which its swing waits for the COM's descent (the foot
+# lifted, still over the support's ground), how long it waits at least before a COM that has
+# stopped descending (slower than CROSSING_STALL_SPEED) lets it go on, and the COM speed below
+# which the COM counts as at rest over its hold point, and how near to it [-, s, m/s, m/s, m].
+CROSSING_GATE = 0.2
+CROSSING_MIN_WAIT = 0.5
+CROSSING_STALL_SPEED = 0.002
+CROSSING_REST_SPEED = 0.03
+CROSSING_REST_DISTANCE = 0.005
+# The static crossing (ours): the time over which the COM's hold point moves from the support
+# sole's to the new sole's after the swing (a cycloid, so the COM follows it at rest) [s].
+CROSSING_TRANSFER_TIME = 1.0
 
 
 class Stepping:
     """The stepping laws for one robot: its config, control period [s], sole geometry and, when
     the controller is told the terrain, its height map (an object with ``heights_at(xy)``, the
-    heights at k x 2 points at once, as `robot.terrain.TerrainMap`)."""
+    heights at k x 2 points at once, as `robot.terrain.TerrainMap`) and, for the static
+    crossing, its legs' geometry (`walking.legs.LegGeometry`)."""
 
     def __init__(self, config: WalkingControllerConfig, period: float, soles: SoleGeometry,
-                 terrain=None):
-        self.config, self.period, self.soles, self.terrain = config, period, soles, terrain
+                 terrain=None, legs: LegGeometry | None = None):
+        self.config, self.period, self.soles, self.terrain, self.legs = config, period, soles, terrain, legs
         # Each foot's corners pushed out by the margin, in the sole frame (xy).
         self._foothold_points = []
         for o in soles.corner_offsets:
@@ -349,6 +370,10 @@ class Stepping:
             landing_estimate = self.landing_target(
                 x, support, d.p_H, v_H, c_H, zeta, t_rem, v_yd, yaw_rate if walking else 0.0, R, t,
                 capture_offset_H, capture_point_H)
+            if x.crossing > 2.5:  # a static crossing's trailing foot: beside the new sole
+                sup = x[FOOT[support_foot(support)]]
+                beside = sup[:2] + rot(sup[3]) @ np.array([0.0, -support * cfg.foot_distance])
+                landing_estimate = np.array([beside[0], beside[1], sup[3]])
             if self.terrain is not None:
                 # Told the terrain: to a foothold, on the level this swing committed to if it has.
                 level = float(x.foothold_z) if x.foothold_set > 0.5 else None
@@ -604,7 +629,10 @@ class Stepping:
                     if x.crossing < 0.5 and self.terrain is not None and cfg.terrain_crossing:
                         self._start_crossing(x, plan, support)
                     if x.crossing > 0.5:  # a told crossing swing: on its own clock
-                        x.phase = min(x.phase + min(rate, x.crossing_rate), 1.0)
+                        if x.crossing_ready < 0.5 and cfg.terrain_crossing_mode == "static":
+                            x.crossing_ready = float(self._crossing_ready(t, x, plan))
+                        if x.crossing_ready > 0.5 or x.phase < CROSSING_GATE:
+                            x.phase = min(x.phase + min(rate, x.crossing_rate), 1.0)
                     else:
                         estimate = info.phase if info is not None else 1.0
                         x.phase = min(max(estimate, x.phase), x.phase + rate, 1.0)
@@ -623,7 +651,10 @@ class Stepping:
             if landed is not None:
                 self._touch_down(t, x, plan, contact, support, landed)
         elif x.crossing > 1.5:
-            self._end_crossing(t, x, plan)
+            if cfg.terrain_crossing_mode == "static":
+                self._end_static_crossing(t, x, plan)
+            else:
+                self._end_crossing(t, x, plan)
         elif walking and since >= cfg.min_double_support_time:
             if x.crossing_block != 0.0 and plan.phase_info[int(x.crossing_block)] is None:
                 x.crossing_block = 0.0
@@ -664,11 +695,66 @@ class Stepping:
         if plan.foothold_shift <= cfg.terrain_crossing_shift or step <= cfg.max_step_length:
             return
         travel = float(np.linalg.norm(plan.landing_estimate[:2] - x[SWING0][:2]))
-        inward = plan.R @ np.array([0.0, -support * CROSSING_HOLD * self.soles.half_width])
         x.crossing = 1.0
-        x.hold_x, x.hold_y = sole_centre(self.soles, sup) + inward
+        x.hold_x, x.hold_y = self._hold_point(x, support, plan.R)
         lead = max(cfg.swing_horizontal_lead, cfg.terrain_swing_lead)
         x.crossing_rate = self.period * cfg.terrain_crossing_speed * (1.0 - lead) / travel
+        x.crossing_ready = 1.0
+        if cfg.terrain_crossing_mode == "static":
+            if self.legs is None:
+                raise ValueError("a static crossing (controller.terrain_crossing_mode: static) needs the "
+                                 "legs' geometry: Stepping(..., legs=LegGeometry(...))")
+            x.crossing_rate = self.period * cfg.terrain_crossing_static_speed * (1.0 - lead) / travel
+            reach = float(np.linalg.norm(plan.landing_estimate[:2] - sup[:2]))
+            level = plan.landing_level if plan.landing_level is not None else float(sup[2])
+            x.crossing_z = crossing_com_height(self.legs, float(sup[2]), level, reach)
+            x.crossing_ready = 0.0
+
+    def _hold_point(self, x: SteppingState, side: int, R: np.ndarray) -> np.ndarray:
+        """Where a crossing holds the COM over the sole of support side ``side`` (world xy):
+        CROSSING_HOLD of the way from its centre to its inner edge."""
+        inward = R @ np.array([0.0, -side * CROSSING_HOLD * self.soles.half_width])
+        return sole_centre(self.soles, x[FOOT[support_foot(side)]]) + inward
+
+    def _crossing_ready(self, t: float, x: SteppingState, plan: ControllerPlan) -> bool:
+        """Whether a static crossing's swing may travel on from CROSSING_GATE: the COM at rest
+        (slower than CROSSING_REST_SPEED horizontally) and within ``terrain_crossing_margin`` of
+        the crossing's height, or, CROSSING_MIN_WAIT after lift-off, no longer descending (a COM
+        the legs cannot lower further: the swing goes on as a dynamic crossing would)."""
+        if float(np.hypot(*plan.v_H)) >= CROSSING_REST_SPEED:
+            return False
+        low = plan.com_z <= x.crossing_z - self.config.terrain_crossing_margin
+        stalled = t - x.t_switch >= CROSSING_MIN_WAIT and plan.com_vz > -CROSSING_STALL_SPEED
+        return low or stalled
+
+    def _end_static_crossing(self, t: float, x: SteppingState, plan: ControllerPlan) -> None:
+        """The double support after a static crossing's swing: once the COM is at rest over the
+        new sole's hold point (within CROSSING_REST_DISTANCE, slower than CROSSING_REST_SPEED), or
+        after CROSSING_DOUBLE_SUPPORT, the trailing foot lifts (``x.crossing`` 2 -> 3) to land
+        beside the new sole on its own clock (`plan_from`), the COM held; a stopped walk ends the
+        crossing instead (ours)."""
+        cfg = self.config
+        trailing = int(x.crossing_block)  # the support side of the crossing swing
+        if not plan.walking:
+            x.crossing = x.crossing_block = 0.0
+            return
+        # The hold point moves from the support sole's to the new sole's in CROSSING_TRANSFER_TIME.
+        f = swing_profile(min((t - x.t_touchdown) / CROSSING_TRANSFER_TIME, 1.0))[0]
+        x.hold_x, x.hold_y = ((1.0 - f) * self._hold_point(x, trailing, plan.R)
+                              + f * self._hold_point(x, -trailing, plan.R))
+        hold_H = plan.R.T @ np.array([x.hold_x, x.hold_y])
+        at_rest = (f >= 1.0 and float(np.hypot(*(plan.p_H - hold_H))) < CROSSING_REST_DISTANCE
+                   and float(np.hypot(*plan.v_H)) < CROSSING_REST_SPEED)
+        if not (at_rest or t - x.t_touchdown >= CROSSING_DOUBLE_SUPPORT):
+            return
+        new = x[FOOT[swing_foot(trailing)]]
+        foot = x[FOOT[support_foot(trailing)]]
+        beside = new[:2] + rot(new[3]) @ np.array([0.0, trailing * cfg.foot_distance])
+        _lift_off(x, -trailing, plan, t)
+        lead = max(cfg.swing_horizontal_lead, cfg.terrain_swing_lead)
+        travel = max(float(np.linalg.norm(beside - foot[:2])), 1e-3)
+        x.crossing, x.crossing_ready, x.crossing_block = 3.0, 1.0, 0.0
+        x.crossing_rate = self.period * cfg.terrain_crossing_static_speed * (1.0 - lead) / travel
 
     def _end_crossing(self, t: float, x: SteppingState, plan: ControllerPlan) -> None:
         """The double support after a crossing swing ends (``x.crossing`` 2 -> 0) once the
@@ -758,8 +844,12 @@ class Stepping:
         j = swing_foot(support)
         x.touchdown_dz = pose[2] - self.landing_z(x)
         x.swing_depth = 0.0
-        x.crossing_block = float(support) if x.crossing > 0.5 else 0.0
-        x.crossing = 2.0 if x.crossing > 0.5 else 0.0
+        if x.crossing > 2.5:  # a static crossing's trailing foot: the walk resumes (ours)
+            x.crossing = x.crossing_block = 0.0
+            x.kick = 1.0
+        else:
+            x.crossing_block = float(support) if x.crossing > 0.5 else 0.0
+            x.crossing = 2.0 if x.crossing > 0.5 else 0.0
         x.standing_step = 0.0
         x[FOOT[j]] = pose
         x.swing, x.support, x.steps = 0.0, 0.0, x.steps + 1
