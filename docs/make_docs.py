@@ -42,7 +42,8 @@ table; the page's per-cell tables in docs/data are rewritten from it too):
   terrain built-ins told or not told the terrain, walk_rough over 20 seeds and over board
   heights, the step sweep; ``terrain_told`` (docs/terrain.md): the step sweep told the terrain,
   against the not-told one and the told one before the crossing; ``terrain_told_long``: its
-  proposed runs for 12 s;
+  proposed runs for 12 s; ``terrain_crossing_modes``: its proposed runs with the dynamic and the
+  static crossing, for 20 s;
 - ``feet_stress_runs`` (docs/feet_stress.md): the outcome and worst landing tilt per feet task;
   rewrites data/feet_stress.md (its sweep run with ``--keep-runs`` for the touchdown logs).
 - ``balance_pushes`` (docs/balance.md): the pushes at refz 0.30 with S of the corners or the
@@ -436,16 +437,17 @@ def rough_heights_table(table: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
-def terrain_table(table: pd.DataFrame) -> str:
-    """The step sweep: per method x refz x vx (rows), the step height (columns)."""
+def terrain_table(table: pd.DataFrame, by: str = "method", label: str = "method") -> str:
+    """The step sweep: per ``by`` (the method, or another axis, headed ``label``) x refz x vx
+    (rows), the step height (columns)."""
     vx, refz = "walking.schedule[0].vx", "walking.schedule[0].refz"
     steps = sorted(table["step_cm"].unique(), key=lambda v: float(v))
-    head = ["method", "refz [m]", "vx [m/s]"] + [f"{float(h):+g} cm" if float(h) else "0 (flat)" for h in steps]
+    head = [label, "refz [m]", "vx [m/s]"] + [f"{float(h):+g} cm" if float(h) else "0 (flat)" for h in steps]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-    for (m, z, v), group in table.groupby(["method", refz, vx], sort=False):
+    for (m, z, v), group in table.groupby([by, refz, vx], sort=False):
         cells = [_walk_or_fall(group[group["step_cm"] == h].iloc[0]) for h in steps]
         lines.append(f"| {m} | {z:.2f} | {v:.2f} | " + " | ".join(cells) + " |")
-    for m, group in table.groupby("method", sort=False):
+    for m, group in table.groupby(by, sort=False):
         walked = int((~group["fell"].astype(bool)).sum())
         flat = group[group["step_cm"].astype(float) == 0.0]
         lines.append(f"\n{m}: {walked} of {len(group)} walk; on the flat floor (0) "
@@ -972,6 +974,8 @@ TABLES = {
     "terrain": ("terrain.md", terrain_table),
     "terrain_told": ("terrain.md", terrain_told_table),
     "terrain_told_long": ("terrain.md", terrain_table),
+    "terrain_crossing_modes": ("terrain.md", lambda t: terrain_table(
+        t, "walking.controller.terrain_crossing_mode", "crossing")),
     "pushes": ("sweeps.md", pushes_table),
     "pushes_limit": ("sweeps.md", pushes_table),
     ("pushes_limit", "README"): ("../README.md", pushes_readme_table),

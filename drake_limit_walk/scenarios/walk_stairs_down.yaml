@@ -1,10 +1,11 @@
 # Terrain (docs/terrain.md): walk_forward at refz 0.30 (the knees stretched) down three 1.5 cm
 # steps, 15 cm deep, from x = 0.35 m. The controller is not told: each swing finds the next
-# level by searching down, and refz follows the feet down.
+# level by searching down, and refz follows the feet down. Told (--set terrain.known=true), the
+# static crossing (ours) steps over each edge: 30 s for the three.
 name: walk_stairs_down
-description: "vx 0.1 m/s, refz 0.30 m (stretched knees), three 1.5 cm steps down from x = 0.35 m, not told to the controller, 10 s"
+description: "vx 0.1 m/s, refz 0.30 m (stretched knees), three 1.5 cm steps down from x = 0.35 m, not told to the controller, 30 s"
 controller: walking
-duration: 10.0
+duration: 30.0
 initial_com_height: 0.27
 robot: {contact_sensing: force}
 terrain:
