@@ -3,7 +3,13 @@
 import numpy as np
 import pytest
 
-from drake_limit_walk.experiments.metrics import heading_frame_velocities, stride_window, tracking_metrics
+from drake_limit_walk.experiments.metrics import (
+    STRETCHED_KNEE,
+    heading_frame_velocities,
+    level_stretched_knee_fractions,
+    stride_window,
+    tracking_metrics,
+)
 
 
 def test_a_circle_walked_at_constant_speed_is_forward_in_the_heading_frame():
@@ -85,3 +91,22 @@ def test_the_centre_of_pressure_from_the_corner_forces_and_its_margin():
     np.testing.assert_allclose(cop[2], [0.05, 0.0], atol=1e-15)
     assert margin[2] == pytest.approx(0.05, abs=1e-15)
     assert np.isnan(cop[3]).all() and np.isnan(margin[3])
+
+
+def test_level_knees_leave_out_the_ticks_with_the_feet_on_two_levels():
+    """Synthetic: both feet on z = 0 (ticks 0-3), the left foot steps down 2 cm (its stance from
+    tick 4, the right foot still above: left out), then the right foot joins it (ticks 6-9). The
+    knees are stretched but for one stance tick on each level and the crossing's."""
+    n = 10
+    stance = np.ones((n, 2), bool)
+    stance[2:4, 0] = False  # the left foot swings
+    stance[4:6, 1] = False  # the right foot swings
+    heights = np.zeros((n, 8))
+    heights[4:, :4] = -0.0203  # (the corner spheres sink ~0.3 mm)
+    heights[6:, 4:] = -0.0198
+    bends = np.zeros((n, 2))
+    bends[0, 0] = bends[7, 1] = bends[4, 0] = 2 * STRETCHED_KNEE
+    levels = level_stretched_knee_fractions(stance, heights, bends)
+    assert list(levels) == pytest.approx([-0.02, 0.0])
+    assert levels[-0.02] == (8, pytest.approx(7 / 8))  # ticks 6-9, both feet
+    assert levels[0.0] == (6, pytest.approx(5 / 6))  # ticks 0-1 both feet, 2-3 the right foot

@@ -9,7 +9,7 @@ import types
 import numpy as np
 import pytest
 
-from drake_limit_walk.experiments.metrics import STRETCHED_KNEE
+from drake_limit_walk.experiments.metrics import corner_contact_flags, level_stretched_knee_fractions
 from drake_limit_walk.experiments.runner import run_scenario
 from drake_limit_walk.experiments.scenario import load_scenario
 from drake_limit_walk.robot.plant import MakeRobotPlant
@@ -116,7 +116,8 @@ def test_the_static_laws_hold_the_com_at_rest_and_lower_it():
     x.crossing, x.hold_x, x.hold_y, x.crossing_z = 1.0, 0.29, 0.024, 0.25
     p, v = np.array([0.29, 0.024, 0.26]), np.zeros(3)
     static = design(STATIC, 5.5, 9.81, x[:], command, p, v, corners, np.ones(8))
-    dynamic = design(WalkingControllerConfig(terrain_crossing_mode="dynamic"), 5.5, 9.81, x[:], command, p, v, corners, np.ones(8))
+    dynamic = design(WalkingControllerConfig(terrain_crossing_mode="dynamic"), 5.5, 9.81, x[:], command, p, v,
+                     corners, np.ones(8))
     assert static.designed_H == pytest.approx([0.29, 0.024], abs=1e-12)
     assert dynamic.designed_H[0] < 0.29 - 0.005
     assert static.fz < 5.5 * 9.81 < dynamic.fz
@@ -155,20 +156,6 @@ def test_after_the_swing_the_com_moves_to_the_new_sole_then_the_trailing_foot_sw
     assert lifted.crossing == 0.0 and lifted.kick == 1.0
 
 
-def _stretched_after(result, level: float, settle: float = 1.0) -> tuple[float, int]:
-    """The fraction of stance ticks (all four corners loaded) whose knee is within 3 deg of its
-    most stretched angle, from ``settle`` s after both feet are planned on the floor at
-    ``level`` [m] to the end, and how many ticks that is."""
-    logs = result.logs
-    t, feet = logs["t"], logs["foot_targets"].reshape(-1, 2, 6)
-    contact = logs["corner_contact"].astype(bool)
-    stance = np.stack([contact[:, 4 * i : 4 * i + 4].all(axis=1) for i in range(2)], axis=1)
-    on_level = np.abs(feet[:, :, 2] - level).max(axis=1) < 2e-3
-    window = t > t[np.argmax(on_level)] + settle
-    bends = result.series["knee_bends"][window][stance[window]]
-    return float(np.mean(np.abs(bends) <= STRETCHED_KNEE)), int(bends.size)
-
-
 @pytest.mark.slow
 @pytest.mark.parametrize("scenario, level, sets", [
     ("walk_step_down", -0.02, []),
@@ -179,8 +166,8 @@ def _stretched_after(result, level: float, settle: float = 1.0) -> tuple[float, 
 def test_the_static_crossing_walks_the_told_steps_at_stretched_knees(scenario, level, sets):
     """Physics: the 2 cm step down and up, told, at refz 0.30 m (the knees stretched on the level
     floor), 20 s. With the static crossing both walk: no fall, both feet on the new level, the
-    COM gap under 2 mm, and on the new level (from 1 s after both feet are on it) the stance
-    knee within 3 deg of stretched on at least half the stance ticks (the claim's threshold).
+    COM gap under 2 mm, and on the new level (both feet on it) the stance knee within 3 deg of
+    stretched on at least half of more than 500 stance ticks (the claim's 'most').
     With the dynamic crossing the same runs fall (at 4.90 s and 4.96 s: docs/terrain.md)."""
     sets = ["terrain.known=true", "duration=20"] + sets
     walked = run_scenario(load_scenario(scenario, sets), replay=False, progress=False)
@@ -189,8 +176,11 @@ def test_the_static_crossing_walks_the_told_steps_at_stretched_knees(scenario, l
     double = np.flatnonzero(walked.logs["stepping_state"][:, 1] < 0.5)  # the last double support
     feet = walked.logs["foot_targets"][double[-1]].reshape(2, 6)
     assert feet[:, 2] == pytest.approx([level, level], abs=2e-3)  # (the spheres sink ~0.3 mm)
-    fraction, ticks = _stretched_after(walked, level)
-    assert ticks > 500 and fraction >= 0.5, (fraction, ticks)
-    fell = run_scenario(load_scenario(scenario, sets[:1] + ["duration=6", "walking.controller.terrain_crossing_mode=dynamic"]),
-                        replay=False, progress=False)
+    contact = corner_contact_flags(walked.logs)
+    stance = np.stack([contact[:, 4 * i : 4 * i + 4].all(axis=1) for i in range(2)], axis=1)
+    levels = level_stretched_knee_fractions(stance, walked.series["corner_heights"], walked.series["knee_bends"])
+    ticks, fraction = levels[level]
+    assert ticks > 500 and fraction >= 0.5, levels
+    dynamic = ["duration=6", "walking.controller.terrain_crossing_mode=dynamic"]
+    fell = run_scenario(load_scenario(scenario, sets[:1] + dynamic), replay=False, progress=False)
     assert fell.metrics["fell"]

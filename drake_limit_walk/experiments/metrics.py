@@ -210,6 +210,40 @@ def stretched_knee_min_stance_fraction(t: np.ndarray, stance: np.ndarray,
     return min(fractions) if fractions else None
 
 
+# Two feet stand on one level when their corners' mean heights differ by less than this [m] (the
+# corner spheres sink about 0.3 mm under load; the terrain built-ins' steps are 1-3 cm), and
+# `level_stretched_knee_fractions` reports levels rounded to LEVEL_BIN [m].
+LEVEL_TOLERANCE = 0.003
+LEVEL_BIN = 0.005
+
+
+def level_stretched_knee_fractions(stance: np.ndarray, corner_heights: np.ndarray,
+                                   bends: np.ndarray) -> dict[float, tuple[int, float]]:
+    """Stretched stance knees on the level parts of a terrain run (ours; docs/terrain.md).
+
+    stance: (n, 2) each foot in stance (all four corners loaded); corner_heights: (n, 8) [m];
+    bends: (n, 2) knee bends from the most stretched angle [rad]. Each foot's level is the mean
+    height of its corners at its latest stance, held while it swings; a tick is on a level part
+    when both feet's levels agree within LEVEL_TOLERANCE, so the ticks of an edge's crossing (one
+    foot above, one below) are left out. Returns {level [m] (rounded to LEVEL_BIN): (stance ticks
+    on it, fraction with the knee within STRETCHED_KNEE)}, levels ascending; a tick with both feet
+    in stance counts twice, as in ``stretched_knee_fraction``.
+    """
+    level = np.full(2, np.nan)
+    counts: dict[float, list[int]] = {}
+    for k in range(len(stance)):
+        for leg in range(2):
+            if stance[k, leg]:
+                level[leg] = corner_heights[k, 4 * leg:4 * leg + 4].mean()
+        if np.isnan(level).any() or abs(level[0] - level[1]) >= LEVEL_TOLERANCE:
+            continue
+        ticks = counts.setdefault(round(LEVEL_BIN * round(level.mean() / LEVEL_BIN), 6), [0, 0])
+        for leg in np.flatnonzero(stance[k]):
+            ticks[0] += 1
+            ticks[1] += int(abs(bends[k, leg]) <= STRETCHED_KNEE)
+    return {key: (n, stretched / n) for key, (n, stretched) in sorted(counts.items())}
+
+
 # Commands smaller than this do not get a tracking ratio (achieved / commanded) [m/s, rad/s].
 MIN_COMMAND_FOR_RATIO = 1e-3
 

@@ -1,0 +1,36 @@
+"""Stretched stance knees on the level parts of a terrain run (ours; docs/terrain.md).
+
+    python docs/level_knees.py RESULTS/log.npz [--robot mighty]
+
+A run's `stretched_knee_fraction` counts every stance tick, the crossing of an edge included.
+This prints, per level the feet stood on together, the stance ticks and the fraction of them with
+the stance knee within 3 deg of stretched (`experiments.metrics.level_stretched_knee_fractions`).
+"""
+
+import argparse
+
+import numpy as np
+
+from drake_limit_walk.experiments.metrics import corner_contact_flags, derived_series, level_stretched_knee_fractions
+from drake_limit_walk.robot.plant import MakeRobotPlant, RobotConfig
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("log", help="a physics run's log.npz")
+    parser.add_argument("--robot", default="mighty")
+    args = parser.parse_args()
+    log = dict(np.load(args.log))
+    if "corner_forces" not in log:
+        raise SystemExit(f"{args.log} has no corner_forces: a physics run's log is needed")
+    series = derived_series(MakeRobotPlant(RobotConfig(name=args.robot)), log)
+    contact = corner_contact_flags(log)
+    stance = np.stack([contact[:, 4 * i:4 * i + 4].all(axis=1) for i in range(2)], axis=1)
+    levels = level_stretched_knee_fractions(stance, series["corner_heights"], series["knee_bends"])
+    for level, (n, fraction) in levels.items():
+        print(f"{args.log}: level {1000 * level:+.0f} mm: the stance knee stretched on {fraction:.3f} "
+              f"of {n} stance ticks")
+
+
+if __name__ == "__main__":
+    main()
