@@ -3,8 +3,8 @@
     python docs/level_knees.py RESULTS/log.npz [--robot mighty]
 
 A run's `stretched_knee_fraction` counts every stance tick, the crossing of an edge included.
-This prints, per level the feet stood on together, the stance ticks and the fraction of them with
-the stance knee within 3 deg of stretched (`experiments.metrics.level_stretched_knee_fractions`).
+This prints, per level the feet stood on together outside the crossings, the stance ticks and the
+fraction of them with the stance knee within 3 deg of stretched (`experiments.metrics.level_stretched_knee_fractions`).
 """
 
 import argparse
@@ -13,6 +13,7 @@ import numpy as np
 
 from drake_limit_walk.experiments.metrics import corner_contact_flags, derived_series, level_stretched_knee_fractions
 from drake_limit_walk.robot.plant import MakeRobotPlant, RobotConfig
+from drake_limit_walk.walking.state import SteppingOutput
 
 
 def main() -> None:
@@ -26,7 +27,11 @@ def main() -> None:
     series = derived_series(MakeRobotPlant(RobotConfig(name=args.robot)), log)
     contact = corner_contact_flags(log)
     stance = np.stack([contact[:, 4 * i:4 * i + 4].all(axis=1) for i in range(2)], axis=1)
-    levels = level_stretched_knee_fractions(stance, series["corner_heights"], series["knee_bends"])
+    steps = log["stepping_state"]
+    crossing = steps[:, SteppingOutput.crossing] if steps.shape[1] > SteppingOutput.crossing else None
+    if crossing is None:
+        print(f"{args.log}: no crossing in its stepping_state (a log from before it): the crossings' ticks are counted")
+    levels = level_stretched_knee_fractions(stance, series["corner_heights"], series["knee_bends"], crossing)
     for level, (n, fraction) in levels.items():
         print(f"{args.log}: level {1000 * level:+.0f} mm: the stance knee stretched on {fraction:.3f} "
               f"of {n} stance ticks")

@@ -18,7 +18,7 @@ from drake_limit_walk.walking.config import WalkingControllerConfig
 from drake_limit_walk.walking.input_design import design
 from drake_limit_walk.walking.legs import LegGeometry, crossing_com_height
 from drake_limit_walk.walking.soles import SoleGeometry
-from drake_limit_walk.walking.state import FOOT, SWING0, SteppingState
+from drake_limit_walk.walking.state import FOOT, SWING0, SteppingOutput, SteppingState
 from drake_limit_walk.walking.stepping import (
     CROSSING_DOUBLE_SUPPORT,
     CROSSING_HOLD,
@@ -166,7 +166,7 @@ def test_after_the_swing_the_com_moves_to_the_new_sole_then_the_trailing_foot_sw
 def test_the_static_crossing_walks_the_told_steps_at_stretched_knees(scenario, level, sets):
     """Physics: the 2 cm step down and up, told, at refz 0.30 m (the knees stretched on the level
     floor), 20 s. With the static crossing both walk: no fall, both feet on the new level, the
-    COM gap under 2 mm, and on the new level (both feet on it) the stance knee within 3 deg of
+    COM gap under 2 mm, and on the new level (both feet on it, no crossing under way) the stance knee within 3 deg of
     stretched on at least half of more than 500 stance ticks (the claim's 'most').
     With the dynamic crossing the same runs fall (at 4.90 s and 4.96 s: docs/terrain.md)."""
     sets = ["terrain.known=true", "duration=20"] + sets
@@ -178,7 +178,9 @@ def test_the_static_crossing_walks_the_told_steps_at_stretched_knees(scenario, l
     assert feet[:, 2] == pytest.approx([level, level], abs=2e-3)  # (the spheres sink ~0.3 mm)
     contact = corner_contact_flags(walked.logs)
     stance = np.stack([contact[:, 4 * i : 4 * i + 4].all(axis=1) for i in range(2)], axis=1)
-    levels = level_stretched_knee_fractions(stance, walked.series["corner_heights"], walked.series["knee_bends"])
+    crossing = walked.logs["stepping_state"][:, SteppingOutput.crossing]
+    levels = level_stretched_knee_fractions(stance, walked.series["corner_heights"], walked.series["knee_bends"],
+                                            crossing)
     ticks, fraction = levels[level]
     assert ticks > 500 and fraction >= 0.5, levels
     dynamic = ["duration=6", "walking.controller.terrain_crossing_mode=dynamic"]

@@ -102,7 +102,7 @@ class TorsoStabilizer(LeafSystem):
         self._q_ik = self.DeclareVectorInputPort("ik_positions", ik_plant.num_positions())
         self._state = self.DeclareVectorInputPort(
             "measured_state", plant.num_positions() + plant.num_velocities())
-        self._stepping = self.DeclareVectorInputPort("stepping_state", 8)
+        self._stepping = self.DeclareVectorInputPort("stepping_state", len(SteppingOutput))
         self._out = self.DeclareDiscreteState(np.asarray(initial_joint_positions, float))
         self.DeclarePeriodicDiscreteUpdateEvent(period, offset, self._update)
         self.DeclareInitializationDiscreteUpdateEvent(self._update)

@@ -109,7 +109,7 @@ class WalkingController(LeafSystem):
         desired_torso_rpy: [0, 0, heading] [rad].
         foot_contact_weights: per-foot weight factors (stance 1, swing ``swing_foot_weight``).
         stepping_state: `SteppingOutput`: [support side, swing, phase, steps, heading, c_x, c_y,
-            walking].
+            walking, crossing].
 
     ``terrain``: a height map (an object with ``heights_at(xy)``, the heights at k x 2 points,
     e.g. `robot.terrain.TerrainMap`) when the controller is told the

@@ -138,6 +138,8 @@ class SteppingOutput(enum.IntEnum):
     c_x = 5  # reference point c, world [m]
     c_y = 6
     walking = 7  # 1 while walking
+    crossing = 8  # told, an edge's crossing: 0 none, 1 its swing, 2 the double support after, 3 the
+    #               static crossing's trailing swing (ours; `Stepping._start_crossing`)
 
 
 _OUTPUT_FIELDS = np.array([FIELDS.index(f.name) for f in SteppingOutput])
