@@ -1,10 +1,12 @@
 """Stretched stance knees on the level parts of a terrain run (ours; docs/terrain.md).
 
-    python docs/level_knees.py RESULTS/log.npz [--robot mighty]
+    python docs/level_knees.py RESULTS/log.npz [--robot mighty] [--start S]
 
 A run's `stretched_knee_fraction` counts every stance tick, the crossing of an edge included.
 This prints, per level the feet stood on together outside the crossings, the stance ticks and the
-fraction of them with the stance knee within 3 deg of stretched (`experiments.metrics.level_stretched_knee_fractions`).
+fraction of them with the stance knee within 3 deg of stretched
+(`experiments.metrics.level_stretched_knee_fractions`), from ``--start`` [s] on (e.g. 1 s: after
+the start from the standing posture).
 """
 
 import argparse
@@ -20,6 +22,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("log", help="a physics run's log.npz")
     parser.add_argument("--robot", default="mighty")
+    parser.add_argument("--start", type=float, default=0.0, help="leave out the ticks before this time [s]")
     args = parser.parse_args()
     log = dict(np.load(args.log))
     if "corner_forces" not in log:
@@ -28,10 +31,12 @@ def main() -> None:
     contact = corner_contact_flags(log)
     stance = np.stack([contact[:, 4 * i:4 * i + 4].all(axis=1) for i in range(2)], axis=1)
     steps = log["stepping_state"]
-    crossing = steps[:, SteppingOutput.crossing] if steps.shape[1] > SteppingOutput.crossing else None
-    if crossing is None:
+    skip = log["t"] < args.start
+    if steps.shape[1] > SteppingOutput.crossing:
+        skip |= steps[:, SteppingOutput.crossing] > 0.5
+    else:
         print(f"{args.log}: no crossing in its stepping_state (a log from before it): the crossings' ticks are counted")
-    levels = level_stretched_knee_fractions(stance, series["corner_heights"], series["knee_bends"], crossing)
+    levels = level_stretched_knee_fractions(stance, series["corner_heights"], series["knee_bends"], skip)
     for level, (n, fraction) in levels.items():
         print(f"{args.log}: level {1000 * level:+.0f} mm: the stance knee stretched on {fraction:.3f} "
               f"of {n} stance ticks")

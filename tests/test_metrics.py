@@ -110,6 +110,6 @@ def test_level_knees_leave_out_the_ticks_with_the_feet_on_two_levels():
     assert list(levels) == pytest.approx([-0.02, 0.0])
     assert levels[-0.02] == (8, pytest.approx(7 / 8))  # ticks 6-9, both feet
     assert levels[0.0] == (6, pytest.approx(5 / 6))  # ticks 0-1 both feet, 2-3 the right foot
-    crossing = np.zeros(n)
-    crossing[1:4] = 1.0  # a crossing under way: ticks 1-3 are no level part
-    assert level_stretched_knee_fractions(stance, heights, bends, crossing)[0.0] == (2, pytest.approx(1 / 2))
+    skip = np.zeros(n, bool)
+    skip[1:4] = True  # (e.g. a crossing under way)
+    assert level_stretched_knee_fractions(stance, heights, bends, skip)[0.0] == (2, pytest.approx(1 / 2))

@@ -178,7 +178,7 @@ def test_the_static_crossing_walks_the_told_steps_at_stretched_knees(scenario, l
     assert feet[:, 2] == pytest.approx([level, level], abs=2e-3)  # (the spheres sink ~0.3 mm)
     contact = corner_contact_flags(walked.logs)
     stance = np.stack([contact[:, 4 * i : 4 * i + 4].all(axis=1) for i in range(2)], axis=1)
-    crossing = walked.logs["stepping_state"][:, SteppingOutput.crossing]
+    crossing = walked.logs["stepping_state"][:, SteppingOutput.crossing] > 0.5
     levels = level_stretched_knee_fractions(stance, walked.series["corner_heights"], walked.series["knee_bends"],
                                             crossing)
     ticks, fraction = levels[level]

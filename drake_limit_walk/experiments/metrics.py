@@ -218,15 +218,16 @@ LEVEL_BIN = 0.005
 
 
 def level_stretched_knee_fractions(stance: np.ndarray, corner_heights: np.ndarray, bends: np.ndarray,
-                                   crossing: np.ndarray | None = None) -> dict[float, tuple[int, float]]:
+                                   skip: np.ndarray | None = None) -> dict[float, tuple[int, float]]:
     """Stretched stance knees on the level parts of a terrain run (ours; docs/terrain.md).
 
     stance: (n, 2) each foot in stance (all four corners loaded); corner_heights: (n, 8) [m];
-    bends: (n, 2) knee bends from the most stretched angle [rad]; crossing: (n,) the stepping's
-    ``crossing`` (`SteppingOutput.crossing`), if logged. Each foot's level is the mean height of
-    its corners at its latest stance, held while it swings; a tick is on a level part when both
-    feet's levels agree within LEVEL_TOLERANCE and no crossing is under way, so an edge's crossing
-    (one foot above, one below; the static crossing's crouch before and after) is left out.
+    bends: (n, 2) knee bends from the most stretched angle [rad]; skip: (n,) ticks to leave out
+    (a crossing under way: the logged ``SteppingOutput.crossing`` > 0.5). Each foot's level is
+    the mean height of its corners at its latest stance, held while it swings; a tick is on a
+    level part when both feet's levels agree within LEVEL_TOLERANCE and it is not skipped, so an
+    edge's crossing (one foot above, one below; the static crossing's crouch before and after,
+    when skipped) is left out.
     Returns {level [m] (rounded to LEVEL_BIN): (stance ticks on it, fraction with the knee within
     STRETCHED_KNEE)}, levels ascending; a tick with both feet in stance counts twice, as in
     ``stretched_knee_fraction``.
@@ -239,7 +240,7 @@ def level_stretched_knee_fractions(stance: np.ndarray, corner_heights: np.ndarra
                 level[leg] = corner_heights[k, 4 * leg:4 * leg + 4].mean()
         if np.isnan(level).any() or abs(level[0] - level[1]) >= LEVEL_TOLERANCE:
             continue
-        if crossing is not None and crossing[k] > 0.5:
+        if skip is not None and skip[k]:
             continue
         ticks = counts.setdefault(round(LEVEL_BIN * round(level.mean() / LEVEL_BIN), 6), [0, 0])
         for leg in np.flatnonzero(stance[k]):
