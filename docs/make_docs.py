@@ -43,7 +43,8 @@ table; the page's per-cell tables in docs/data are rewritten from it too):
   heights, the step sweep; ``terrain_told`` (docs/terrain.md): the step sweep told the terrain,
   against the not-told one and the told one before the crossing; ``terrain_told_long``: its
   proposed runs for 12 s; ``terrain_crossing_modes``: its proposed runs with the dynamic and the
-  static crossing, for 20 s;
+  static crossing, for 20 s; ``rough_seeds_crossing_modes``: walk_rough's 20 seeds told, with
+  each crossing;
 - ``feet_stress_runs`` (docs/feet_stress.md): the outcome and worst landing tilt per feet task;
   rewrites data/feet_stress.md (its sweep run with ``--keep-runs`` for the touchdown logs).
 - ``balance_pushes`` (docs/balance.md): the pushes at refz 0.30 with S of the corners or the
@@ -402,9 +403,15 @@ def load_scenario_description(name: str) -> str:
     return load_scenario(name).description
 
 
+CROSSING_MODE = "walking.controller.terrain_crossing_mode"
+
+
 def _told_groups(table: pd.DataFrame):
     """(label, rows) per ``terrain.known`` value, not told first; one group if the sweep has no
-    such axis (its tables from before the axis)."""
+    such axis (its tables from before the axis); per crossing mode where that is the axis (the
+    sweeps told the terrain in their ``set``)."""
+    if CROSSING_MODE in table:
+        return [(f"told, {mode} crossing", g) for mode, g in table.groupby(CROSSING_MODE, sort=True)]
     if "terrain.known" not in table:
         return [("not told", table)]
     return [("told" if k else "not told", g) for k, g in table.groupby(table["terrain.known"].astype(bool), sort=True)]
@@ -974,8 +981,8 @@ TABLES = {
     "terrain": ("terrain.md", terrain_table),
     "terrain_told": ("terrain.md", terrain_told_table),
     "terrain_told_long": ("terrain.md", terrain_table),
-    "terrain_crossing_modes": ("terrain.md", lambda t: terrain_table(
-        t, "walking.controller.terrain_crossing_mode", "crossing")),
+    "terrain_crossing_modes": ("terrain.md", lambda t: terrain_table(t, CROSSING_MODE, "crossing")),
+    "rough_seeds_crossing_modes": ("terrain.md", rough_seeds_table),
     "pushes": ("sweeps.md", pushes_table),
     "pushes_limit": ("sweeps.md", pushes_table),
     ("pushes_limit", "README"): ("../README.md", pushes_readme_table),
