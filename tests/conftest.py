@@ -6,11 +6,36 @@ os.environ.setdefault("MPLBACKEND", "Agg")
 
 from pathlib import Path  # noqa: E402
 
+import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
 REPO = Path(__file__).resolve().parent.parent
 # The robot's source data lives beside the checkout; a user's machine need not have it.
 SHARED_ZTK = REPO.parent / "shared" / "robots" / "mighty" / "mighty.ztk"
+
+
+def _mighty_soles():
+    from drake_limit_walk.walking.soles import SoleGeometry
+
+    return SoleGeometry.from_corner_offsets([np.array([[0.0564, s * 0.036, 0.0] for s in (1, -1)]
+                                                      + [[-0.0426, s * 0.036, 0.0] for s in (1, -1)])] * 2)
+
+
+# mighty's sole corners (the model's, in the sole frame), for the stepping's Drake-free tests.
+SOLES = _mighty_soles()
+
+
+def crossing_swing():
+    """A told crossing's swing (the stepping tests): the left foot supports at the edge
+    (x = 0.289 m); the right swings from x = 0.221 m."""
+    from drake_limit_walk.walking.state import FOOT, SWING0, SteppingState
+
+    x = SteppingState.Zero()
+    x[FOOT[0]] = [0.289, 0.042, 0.0, 0.0]
+    x[FOOT[1]] = [0.221, -0.042, 0.0, 0.0]
+    x[SWING0] = [0.221, -0.042, 0.0]
+    x.support, x.swing, x.walking = 1.0, 1.0, 1.0
+    return x
 
 
 @pytest.fixture(scope="session")

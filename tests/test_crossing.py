@@ -7,30 +7,18 @@ import types
 
 import numpy as np
 import pytest
+from conftest import SOLES, crossing_swing
 
 from drake_limit_walk.experiments.runner import run_scenario
 from drake_limit_walk.experiments.scenario import load_scenario
 from drake_limit_walk.walking.config import WalkingControllerConfig
 from drake_limit_walk.walking.input_design import design
-from drake_limit_walk.walking.soles import SoleGeometry
-from drake_limit_walk.walking.state import FOOT, SWING0, SteppingState
+from drake_limit_walk.walking.state import FOOT, SteppingState
 from drake_limit_walk.walking.stepping import CROSSING_DOUBLE_SUPPORT, CROSSING_HOLD, Stepping
 
-SOLES = SoleGeometry.from_corner_offsets([np.array([[0.0564, s * 0.036, 0.0] for s in (1, -1)]
-                                                   + [[-0.0426, s * 0.036, 0.0] for s in (1, -1)])] * 2)
 PERIOD = 0.005
 # The dynamic crossing (``terrain_crossing_mode: dynamic``; the static one: test_static_crossing.py).
 DYNAMIC = WalkingControllerConfig(terrain_crossing_mode="dynamic")
-
-
-def _crossing_swing() -> SteppingState:
-    """The left foot supports at the edge (x = 0.289 m); the right swings from x = 0.221 m."""
-    x = SteppingState.Zero()
-    x[FOOT[0]] = [0.289, 0.042, 0.0, 0.0]
-    x[FOOT[1]] = [0.221, -0.042, 0.0, 0.0]
-    x[SWING0] = [0.221, -0.042, 0.0]
-    x.support, x.swing, x.walking = 1.0, 1.0, 1.0
-    return x
 
 
 def _plan(landing_x: float, shift: float, **kw):
@@ -49,10 +37,10 @@ def test_a_crossing_is_a_step_beyond_max_step_length_onto_a_foothold_the_terrain
     cfg = DYNAMIC
     stepping = Stepping(cfg, PERIOD, SOLES, terrain=object())
     for landing_x, shift, crossing in ((0.419, 0.04, True), (0.419, 0.0, False), (0.359, 0.04, False)):
-        x = _crossing_swing()
+        x = crossing_swing()
         stepping._start_crossing(x, _plan(landing_x, shift), support=+1)
         assert bool(x.crossing == 1.0) is crossing
-    x = _crossing_swing()
+    x = crossing_swing()
     stepping._start_crossing(x, _plan(0.419, 0.04), support=+1)
     travel = 0.419 - 0.221
     assert x.crossing_rate == pytest.approx(PERIOD * 0.25 * (1 - 0.3) / travel, rel=1e-12)
@@ -71,7 +59,7 @@ def test_the_double_support_after_a_crossing_ends_with_the_capture_point_over_th
     centre = 0.419 + SOLES.center[0]
 
     def after(t: float, com_x: float, walking: bool = True) -> SteppingState:
-        x = _crossing_swing()
+        x = crossing_swing()
         x[FOOT[1]] = [0.419, -0.042, -0.02, 0.0]
         x.crossing, x.crossing_block, x.swing, x.t_touchdown = 2.0, 1.0, 0.0, 5.0
         plan = types.SimpleNamespace(R=np.eye(2), p_H=np.array([com_x, 0.0]), v_H=np.array([0.06, 0.0]),
@@ -99,7 +87,7 @@ def test_the_lateral_law_holds_the_com_at_rest_during_a_crossing():
     command = np.array([0.1, 0.0, 0.0, 0.25])
 
     def lateral(crossing: float, y: float, vy: float, c_y: float = 0.0) -> float:
-        x = _crossing_swing()
+        x = crossing_swing()
         x.crossing, x.hold_x, x.hold_y, x.c_y = crossing, 0.29, 0.024, c_y
         d = design(cfg, 5.5, 9.81, x[:], command, np.array([0.29, y, 0.25]), np.array([0.1, vy, 0.0]),
                    corners, contact)

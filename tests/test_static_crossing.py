@@ -8,6 +8,7 @@ import types
 
 import numpy as np
 import pytest
+from conftest import SOLES, crossing_swing
 
 from drake_limit_walk.experiments.metrics import corner_contact_flags, level_stretched_knee_fractions
 from drake_limit_walk.experiments.runner import run_scenario
@@ -17,8 +18,7 @@ from drake_limit_walk.systems.walking_controller import leg_geometry
 from drake_limit_walk.walking.config import WalkingControllerConfig
 from drake_limit_walk.walking.input_design import design
 from drake_limit_walk.walking.legs import LegGeometry, crossing_com_height
-from drake_limit_walk.walking.soles import SoleGeometry
-from drake_limit_walk.walking.state import FOOT, SWING0, SteppingOutput, SteppingState
+from drake_limit_walk.walking.state import FOOT, SteppingOutput
 from drake_limit_walk.walking.stepping import (
     CROSSING_DOUBLE_SUPPORT,
     CROSSING_HOLD,
@@ -27,21 +27,9 @@ from drake_limit_walk.walking.stepping import (
     Stepping,
 )
 
-SOLES = SoleGeometry.from_corner_offsets([np.array([[0.0564, s * 0.036, 0.0] for s in (1, -1)]
-                                                   + [[-0.0426, s * 0.036, 0.0] for s in (1, -1)])] * 2)
 LEGS = LegGeometry(length=0.25, ankle_height=0.05, com_above_hip=-0.02)
 PERIOD = 0.005
 STATIC = WalkingControllerConfig(terrain_crossing_mode="static")  # (the default)
-
-
-def _crossing_swing() -> SteppingState:
-    """The left foot supports at the edge (x = 0.289 m); the right swings from x = 0.221 m."""
-    x = SteppingState.Zero()
-    x[FOOT[0]] = [0.289, 0.042, 0.0, 0.0]
-    x[FOOT[1]] = [0.221, -0.042, 0.0, 0.0]
-    x[SWING0] = [0.221, -0.042, 0.0]
-    x.support, x.swing, x.walking = 1.0, 1.0, 1.0
-    return x
 
 
 def test_the_legs_geometry_from_mightys_model():
@@ -74,7 +62,7 @@ def test_a_static_crossing_starts_with_its_height_from_the_step():
     rate moves the foot at terrain_crossing_static_speed. Without the legs' geometry it cannot
     start, and says so."""
     stepping = Stepping(STATIC, PERIOD, SOLES, terrain=object(), legs=LEGS)
-    x = _crossing_swing()
+    x = crossing_swing()
     plan = types.SimpleNamespace(landing_estimate=np.array([0.419, -0.042, 0.0]), foothold_shift=0.04,
                                  landing_level=-0.02, R=np.eye(2))
     stepping._start_crossing(x, plan, support=+1)
@@ -83,7 +71,7 @@ def test_a_static_crossing_starts_with_its_height_from_the_step():
     assert x.crossing_z == pytest.approx(crossing_com_height(LEGS, 0.0, -0.02, step), abs=1e-12)
     assert x.crossing_rate == pytest.approx(PERIOD * 0.15 * (1 - 0.3) / (0.419 - 0.221), rel=1e-12)
     with pytest.raises(ValueError, match="legs"):
-        Stepping(STATIC, PERIOD, SOLES, terrain=object())._start_crossing(_crossing_swing(), plan, support=+1)
+        Stepping(STATIC, PERIOD, SOLES, terrain=object())._start_crossing(crossing_swing(), plan, support=+1)
 
 
 def test_the_static_swing_travels_once_the_com_is_low_and_at_rest():
@@ -91,7 +79,7 @@ def test_the_static_swing_travels_once_the_com_is_low_and_at_rest():
     terrain_crossing_margin of the crossing's height (0.23 m here), or, CROSSING_MIN_WAIT after
     lift-off, no longer descending (slower than 2 mm/s: the legs cannot lower it further)."""
     stepping = Stepping(STATIC, PERIOD, SOLES, terrain=object(), legs=LEGS)
-    x = _crossing_swing()
+    x = crossing_swing()
     x.crossing, x.crossing_z, x.t_switch = 1.0, 0.23, 3.0
 
     def ready(t, z, vz=-0.01, v=(0.0, 0.0)):
@@ -112,7 +100,7 @@ def test_the_static_laws_hold_the_com_at_rest_and_lower_it():
     twice the margin, so a COM above that gets less than its weight's vertical force."""
     corners = np.array([[px, py, 0.0] for py in (0.078, 0.006, -0.006, -0.078) for px in (0.0564, -0.0426)])
     command = np.array([0.1, 0.0, 0.0, 0.30])
-    x = _crossing_swing()
+    x = crossing_swing()
     x.crossing, x.hold_x, x.hold_y, x.crossing_z = 1.0, 0.29, 0.024, 0.25
     p, v = np.array([0.29, 0.024, 0.26]), np.zeros(3)
     static = design(STATIC, 5.5, 9.81, x[:], command, p, v, corners, np.ones(8))
@@ -134,7 +122,7 @@ def test_after_the_swing_the_com_moves_to_the_new_sole_then_the_trailing_foot_sw
     new = np.array([0.419 + SOLES.center[0], -0.042 + SOLES.center[1] + CROSSING_HOLD * SOLES.half_width])
 
     def after(t, com, v=(0.0, 0.0), walking=True):
-        x = _crossing_swing()
+        x = crossing_swing()
         x[FOOT[1]] = [0.419, -0.042, -0.02, 0.0]
         x.crossing, x.crossing_block, x.swing, x.support, x.t_touchdown = 2.0, 1.0, 0.0, 0.0, 5.0
         plan = types.SimpleNamespace(R=np.eye(2), p_H=np.asarray(com, float), v_H=np.array(v), walking=walking,
