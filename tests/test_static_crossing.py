@@ -21,6 +21,7 @@ from drake_limit_walk.walking.legs import LegGeometry, crossing_com_height
 from drake_limit_walk.walking.state import FOOT, SteppingOutput
 from drake_limit_walk.walking.stepping import (
     CROSSING_DOUBLE_SUPPORT,
+    CROSSING_GATE,
     CROSSING_HOLD,
     CROSSING_MIN_WAIT,
     CROSSING_TRANSFER_TIME,
@@ -72,6 +73,21 @@ def test_a_static_crossing_starts_with_its_height_from_the_step():
     assert x.crossing_rate == pytest.approx(PERIOD * 0.15 * (1 - 0.3) / (0.419 - 0.221), rel=1e-12)
     with pytest.raises(ValueError, match="legs"):
         Stepping(STATIC, PERIOD, SOLES, terrain=object())._start_crossing(crossing_swing(), plan, support=+1)
+
+
+def test_a_static_crossing_starts_only_before_its_gate():
+    """The same foothold found past CROSSING_GATE of the swing (the foot would stop mid-swing with
+    the COM on its way: walk_rough seed 1 fell so) makes no static crossing; the dynamic crossing,
+    which does not wait, still starts there."""
+    plan = types.SimpleNamespace(landing_estimate=np.array([0.419, -0.042, 0.0]), foothold_shift=0.04,
+                                 landing_level=-0.02, R=np.eye(2))
+    for phase, mode, crossing in ((CROSSING_GATE, "static", 1.0), (CROSSING_GATE + 0.01, "static", 0.0),
+                                  (0.5, "dynamic", 1.0)):
+        x = crossing_swing()
+        x.phase = phase
+        config = WalkingControllerConfig(terrain_crossing_mode=mode)
+        Stepping(config, PERIOD, SOLES, terrain=object(), legs=LEGS)._start_crossing(x, plan, support=+1)
+        assert x.crossing == crossing, (phase, mode)
 
 
 def test_the_static_swing_travels_once_the_com_is_low_and_at_rest():

@@ -688,12 +688,17 @@ class Stepping:
         over an edge, which the oscillation's timing would land late and in a hurry (ours;
         docs/terrain.md). Its phase then runs on its own clock, the foot's horizontal motion at
         ``terrain_crossing_speed`` on average, and the lateral law holds the COM over the
-        support sole, CROSSING_HOLD of the way from its centre to its inner edge."""
+        support sole, CROSSING_HOLD of the way from its centre to its inner edge. A static
+        crossing starts only up to CROSSING_GATE of the swing, where it waits: a foothold that
+        moves later is landed by the told swing as it is (stopping the foot mid-swing with the
+        COM under way toppled `walk_rough`, docs/terrain.md)."""
         cfg = self.config
         sup = x[FOOT[support_foot(support)]]
         step = float((plan.R.T @ (plan.landing_estimate[:2] - sup[:2]))[0])
         if plan.foothold_shift <= cfg.terrain_crossing_shift or step <= cfg.max_step_length:
             return
+        if cfg.terrain_crossing_mode == "static" and x.phase > CROSSING_GATE:
+            return  # too late to wait with the foot lifted: the COM is on its way (a told swing)
         travel = float(np.linalg.norm(plan.landing_estimate[:2] - x[SWING0][:2]))
         x.crossing = 1.0
         x.hold_x, x.hold_y = self._hold_point(x, support, plan.R)
