@@ -52,12 +52,13 @@ def test_state_view_reads_and_writes_the_array_and_the_output_layout():
     # c between the sole centres (1 cm ahead of the sole frames)
     assert x.c_x == pytest.approx(0.01, abs=1e-15) and x.c_y == pytest.approx(0.0, abs=1e-15)
     array = x[:]
-    x.steps = 3.0
+    x.steps, x.crossing = 3.0, 2.0
     x[FOOT[1]] = [1.0, 2.0, 3.0, 4.0]
     assert array[SteppingState.get_fields().index("steps")] == 3.0 and x.right_yaw == 4.0
     out = stepping_vector(array)
-    assert len(out) == len(SteppingOutput) == 8
+    assert len(out) == len(SteppingOutput) == 9
     assert out[SteppingOutput.steps] == 3.0 and out[SteppingOutput.c_x] == x.c_x
+    assert out[SteppingOutput.crossing] == 2.0
     assert (swing_foot(+1), swing_foot(-1)) == (1, 0)
 
 
