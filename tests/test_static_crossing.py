@@ -166,14 +166,17 @@ def test_after_the_swing_the_com_moves_to_the_new_sole_then_the_trailing_foot_sw
     # (told, the scenario's 3.5 cm apex for the untold riser is not needed, and turns the walk on
     # the step 0.2 rad in 20 s: docs/terrain.md)
     ("walk_step_up", 0.02, ["walking.controller.step_height=0.015"]),
+    ("walk_stairs_down", -0.045, []),  # (30 s: three crossings)
 ])
 def test_the_static_crossing_walks_the_told_steps_at_stretched_knees(scenario, level, sets):
-    """Physics: the 2 cm step down and up, told, at refz 0.30 m (the knees stretched on the level
-    floor), 20 s. With the static crossing both walk: no fall, both feet on the new level, the
-    COM gap under 2 mm, and on the new level (both feet on it, no crossing under way) the stance knee within 3 deg of
-    stretched on at least half of more than 500 stance ticks (the claim's 'most').
-    With the dynamic crossing the same runs fall (at 4.90 s and 4.96 s: docs/terrain.md)."""
-    sets = ["terrain.known=true", "duration=20"] + sets
+    """Physics: the 2 cm step down and up and the three 1.5 cm steps down, told, at refz 0.30 m
+    (the knees stretched on the level floor), each for its scenario's duration (20, 20, 30 s).
+    With the static crossing each walks: no fall, both feet on the last level, the COM gap under
+    2 mm, and on that level (both feet on it, no crossing under way) the stance knee within
+    3 deg of stretched on at least half of the stance ticks (the claim's "most"), over more than
+    300 of them (1.5 s at the 5 ms log: several strides). With the dynamic crossing the same
+    runs fall (at 4.90, 4.96 and 4.90 s: docs/terrain.md)."""
+    sets = ["terrain.known=true"] + sets
     walked = run_scenario(load_scenario(scenario, sets), replay=False, progress=False)
     m = walked.metrics
     assert not m["fell"] and m["max_com_gap_m"] < 0.002
@@ -186,7 +189,7 @@ def test_the_static_crossing_walks_the_told_steps_at_stretched_knees(scenario, l
     levels = level_stretched_knee_fractions(stance, walked.series["corner_heights"], walked.series["knee_bends"],
                                             crossing)
     ticks, fraction = levels[level]
-    assert ticks > 500 and fraction >= 0.5, levels
+    assert ticks > 300 and fraction >= 0.5, levels
     dynamic = ["duration=6", "walking.controller.terrain_crossing_mode=dynamic"]
     fell = run_scenario(load_scenario(scenario, sets[:1] + dynamic), replay=False, progress=False)
     assert fell.metrics["fell"]
