@@ -76,16 +76,13 @@ def leg_geometry(plant: MultibodyPlant) -> LegGeometry:
     def joint(name):
         return plant.GetJointByName(name).frame_on_child().CalcPoseInWorld(context).translation()
 
-    hips = []
-    for side in SIDES:
-        hip_pitch, _, _, knee, ankle_pitch, _ = robot.leg_joint_names(side)
-        hips.append(joint(hip_pitch)[2])
-        if side == SIDES[0]:
-            hip, kn, ankle = joint(hip_pitch), joint(knee), joint(ankle_pitch)
-            sole = plant.GetFrameByName(robot.sole_frame_name(side)).CalcPoseInWorld(context).translation()
+    hip_pitch, _, _, knee, ankle_pitch, _ = robot.leg_joint_names(SIDES[0])
+    hip, kn, ankle = joint(hip_pitch), joint(knee), joint(ankle_pitch)
+    sole = plant.GetFrameByName(robot.sole_frame_name(SIDES[0])).CalcPoseInWorld(context).translation()
+    hips_z = np.mean([joint(robot.leg_joint_names(side)[0])[2] for side in SIDES])
     com = plant.CalcCenterOfMassPositionInWorld(context)
     return LegGeometry(length=float(np.linalg.norm(kn - hip) + np.linalg.norm(ankle - kn)),
-                       ankle_height=float(ankle[2] - sole[2]), com_above_hip=float(com[2] - np.mean(hips)))
+                       ankle_height=float(ankle[2] - sole[2]), com_above_hip=float(com[2] - hips_z))
 
 
 class WalkingController(LeafSystem):

@@ -129,10 +129,11 @@ def design(cfg: WalkingControllerConfig, mass: float, gravity: float, x, command
                                 max_error=cfg.max_height_error)
     zeta = math.sqrt(max(com_zmp.zeta_squared(mass, fz, p[2], z_ground), 1e-2))
     q_x1 = cfg.q_x1_walk if walking else cfg.q_x1_stand
+    # A crossing's hold point, heading frame.
+    hold_H = R.T @ np.array([x.hold_x, x.hold_y]) if x.crossing > 0.5 else None
     if static:
         # ... and brought to rest over its hold point along the heading too (the standing gains).
-        hold_x = float((R.T @ np.array([x.hold_x, x.hold_y]))[0])
-        x_zmp = com_zmp.sagittal_zmp(p_H[0], v_H[0], hold_x, 0.0, zeta, cfg.q_x1_stand, cfg.q_x2)
+        x_zmp = com_zmp.sagittal_zmp(p_H[0], v_H[0], float(hold_H[0]), 0.0, zeta, cfg.q_x1_stand, cfg.q_x2)
     else:
         x_zmp = com_zmp.sagittal_zmp(p_H[0], v_H[0], c_H[0], vx if walking else 0.0, zeta, q_x1, cfg.q_x2)
     v_yd = vy if walking else 0.0
@@ -146,7 +147,7 @@ def design(cfg: WalkingControllerConfig, mass: float, gravity: float, x, command
         # after it, until the capture point is over the new sole (`Stepping._end_crossing`); in
         # a static one over its hold point throughout (the new sole's after the swing).
         hold = x.crossing < 1.5 or static
-        y_hold = float((R.T @ np.array([x.hold_x, x.hold_y]))[1]) if hold else float(c_H[1])
+        y_hold = float(hold_H[1]) if hold else float(c_H[1])
         y_zmp, eta = com_zmp.lateral_zmp(p_H[1], v_H[1], y_hold, 0.0, zeta, cfg.q_y1, cfg.q_y2, 0.0, cfg.k_r, d)
     else:
         y_zmp, eta = com_zmp.lateral_zmp(p_H[1], v_H[1], c_H[1], v_yd, zeta, cfg.q_y1, cfg.q_y2, rho,

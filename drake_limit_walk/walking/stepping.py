@@ -372,8 +372,7 @@ class Stepping:
                 capture_offset_H, capture_point_H)
             if x.crossing > 2.5:  # a static crossing's trailing foot: beside the new sole
                 sup = x[FOOT[support_foot(support)]]
-                beside = sup[:2] + rot(sup[3]) @ np.array([0.0, -support * cfg.foot_distance])
-                landing_estimate = np.array([beside[0], beside[1], sup[3]])
+                landing_estimate = np.array([*self._beside(sup, support), sup[3]])
             if self.terrain is not None:
                 # Told the terrain: to a foothold, on the level this swing committed to if it has.
                 level = float(x.foothold_z) if x.foothold_set > 0.5 else None
@@ -702,18 +701,29 @@ class Stepping:
         travel = float(np.linalg.norm(plan.landing_estimate[:2] - x[SWING0][:2]))
         x.crossing = 1.0
         x.hold_x, x.hold_y = self._hold_point(x, support, plan.R)
-        lead = max(cfg.swing_horizontal_lead, cfg.terrain_swing_lead)
-        x.crossing_rate = self.period * cfg.terrain_crossing_speed * (1.0 - lead) / travel
         x.crossing_ready = 1.0
-        if cfg.terrain_crossing_mode == "static":
+        if cfg.terrain_crossing_mode != "static":
+            x.crossing_rate = self._crossing_rate(cfg.terrain_crossing_speed, travel)
+        else:
             if self.legs is None:
                 raise ValueError("a static crossing (controller.terrain_crossing_mode: static) needs the "
                                  "legs' geometry: Stepping(..., legs=LegGeometry(...))")
-            x.crossing_rate = self.period * cfg.terrain_crossing_static_speed * (1.0 - lead) / travel
+            x.crossing_rate = self._crossing_rate(cfg.terrain_crossing_static_speed, travel)
             reach = float(np.linalg.norm(plan.landing_estimate[:2] - sup[:2]))
             level = plan.landing_level if plan.landing_level is not None else float(sup[2])
             x.crossing_z = crossing_com_height(self.legs, float(sup[2]), level, reach)
             x.crossing_ready = 0.0
+
+    def _crossing_rate(self, speed: float, travel: float) -> float:
+        """A crossing swing's phase per tick: its foot's horizontal motion (1 - the swing's lead
+        of its phase) over ``travel`` [m] at ``speed`` [m/s] on average."""
+        lead = max(self.config.swing_horizontal_lead, self.config.terrain_swing_lead)
+        return self.period * speed * (1.0 - lead) / travel
+
+    def _beside(self, sole: np.ndarray, side: int) -> np.ndarray:
+        """Where the other foot stands beside the sole pose ``sole`` (x, y, z, yaw) of support side
+        ``side`` (+1 left, -1 right): foot_distance inward of it (world xy)."""
+        return sole[:2] + rot(sole[3]) @ np.array([0.0, -side * self.config.foot_distance])
 
     def _hold_point(self, x: SteppingState, side: int, R: np.ndarray) -> np.ndarray:
         """Where a crossing holds the COM over the sole of support side ``side`` (world xy):
@@ -752,14 +762,11 @@ class Stepping:
                    and float(np.hypot(*plan.v_H)) < CROSSING_REST_SPEED)
         if not (at_rest or t - x.t_touchdown >= CROSSING_DOUBLE_SUPPORT):
             return
-        new = x[FOOT[swing_foot(trailing)]]
-        foot = x[FOOT[support_foot(trailing)]]
-        beside = new[:2] + rot(new[3]) @ np.array([0.0, trailing * cfg.foot_distance])
+        beside = self._beside(x[FOOT[swing_foot(trailing)]], -trailing)  # beside the new sole
+        travel = max(float(np.linalg.norm(beside - x[FOOT[support_foot(trailing)]][:2])), 1e-3)
         _lift_off(x, -trailing, plan, t)
-        lead = max(cfg.swing_horizontal_lead, cfg.terrain_swing_lead)
-        travel = max(float(np.linalg.norm(beside - foot[:2])), 1e-3)
         x.crossing, x.crossing_ready, x.crossing_block = 3.0, 1.0, 0.0
-        x.crossing_rate = self.period * cfg.terrain_crossing_static_speed * (1.0 - lead) / travel
+        x.crossing_rate = self._crossing_rate(cfg.terrain_crossing_static_speed, travel)
 
     def _end_crossing(self, t: float, x: SteppingState, plan: ControllerPlan) -> None:
         """The double support after a crossing swing ends (``x.crossing`` 2 -> 0) once the
