@@ -193,3 +193,15 @@ def test_the_static_crossing_walks_the_told_steps_at_stretched_knees(scenario, l
     dynamic = ["duration=6", "walking.controller.terrain_crossing_mode=dynamic"]
     fell = run_scenario(load_scenario(scenario, sets[:1] + dynamic), replay=False, progress=False)
     assert fell.metrics["fell"]
+
+
+@pytest.mark.parametrize("key, value, message", [
+    ("terrain_crossing_mode", "sideways", "terrain_crossing_mode='sideways' must be one of dynamic, static"),
+    ("terrain_crossing_margin", -0.001, "terrain_crossing_margin=-0.001 must be >= 0"),
+    ("terrain_crossing_static_speed", 0.0, "terrain_crossing_static_speed=0.0 must be positive"),
+])
+def test_bad_static_crossing_settings_are_refused_at_load(key, value, message):
+    """A scenario's bad crossing setting is refused when it loads, naming the field and what is
+    allowed."""
+    with pytest.raises(ValueError, match=message):
+        load_scenario("walk_step_down", [f"walking.controller.{key}={value}"])

@@ -148,7 +148,8 @@ class WalkingControllerConfig:
     # to rest over the new sole and the trailing foot is set beside it in the same way (its own
     # clock, the COM held low), then the walk resumes. Its two swings move their foot at
     # terrain_crossing_static_speed [m/s] on average (the told step down at refz 0.30 walks at
-    # 0.1-0.2, falls at 0.25: docs/terrain.md).
+    # 0.1-0.2, falls at 0.25; the three told built-ins walk with the margin at 2.5, 5 and 7.5 mm:
+    # docs/terrain.md).
     terrain_crossing_mode: str = "static"
     terrain_crossing_margin: float = 0.005
     terrain_crossing_static_speed: float = 0.15
