@@ -13,7 +13,12 @@ import argparse
 
 import numpy as np
 
-from drake_limit_walk.experiments.metrics import corner_contact_flags, derived_series, level_stretched_knee_fractions
+from drake_limit_walk.experiments.metrics import (
+    corner_contact_flags,
+    derived_series,
+    level_stretched_knee_fractions,
+    stance_flags,
+)
 from drake_limit_walk.robot.plant import MakeRobotPlant, RobotConfig
 from drake_limit_walk.walking.state import SteppingOutput
 
@@ -28,8 +33,7 @@ def main() -> None:
     if "corner_forces" not in log:
         raise SystemExit(f"{args.log} has no corner_forces: a physics run's log is needed")
     series = derived_series(MakeRobotPlant(RobotConfig(name=args.robot)), log)
-    contact = corner_contact_flags(log)
-    stance = np.stack([contact[:, 4 * i:4 * i + 4].all(axis=1) for i in range(2)], axis=1)
+    stance = stance_flags(corner_contact_flags(log))
     steps = log["stepping_state"]
     skip = log["t"] < args.start
     if steps.shape[1] > SteppingOutput.crossing:

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from conftest import SOLES, crossing_swing
 
-from drake_limit_walk.experiments.metrics import corner_contact_flags, level_stretched_knee_fractions
+from drake_limit_walk.experiments.metrics import corner_contact_flags, level_stretched_knee_fractions, stance_flags
 from drake_limit_walk.experiments.runner import run_scenario
 from drake_limit_walk.experiments.scenario import load_scenario
 from drake_limit_walk.robot.plant import MakeRobotPlant
@@ -183,8 +183,7 @@ def test_the_static_crossing_walks_the_told_steps_at_stretched_knees(scenario, l
     double = np.flatnonzero(walked.logs["stepping_state"][:, 1] < 0.5)  # the last double support
     feet = walked.logs["foot_targets"][double[-1]].reshape(2, 6)
     assert feet[:, 2] == pytest.approx([level, level], abs=2e-3)  # (the spheres sink ~0.3 mm)
-    contact = corner_contact_flags(walked.logs)
-    stance = np.stack([contact[:, 4 * i : 4 * i + 4].all(axis=1) for i in range(2)], axis=1)
+    stance = stance_flags(corner_contact_flags(walked.logs))
     crossing = walked.logs["stepping_state"][:, SteppingOutput.crossing] > 0.5
     levels = level_stretched_knee_fractions(stance, walked.series["corner_heights"], walked.series["knee_bends"],
                                             crossing)

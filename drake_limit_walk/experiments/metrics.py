@@ -171,6 +171,12 @@ def corner_contact_flags(logs: dict[str, np.ndarray]) -> np.ndarray:
     return logs["corner_contact"] > 0.5
 
 
+def stance_flags(contact: np.ndarray) -> np.ndarray:
+    """(n, 2): each foot in stance, all four of its corners in contact, from (n, 8) corner flags
+    (`corner_contact_flags`)."""
+    return np.stack([contact[:, 4 * i : 4 * i + 4].all(axis=1) for i in range(2)], axis=1)
+
+
 def _window_start(t: np.ndarray, fraction: float) -> int:
     t0 = t[-1] - fraction * (t[-1] - t[0])
     return int(np.searchsorted(t, t0))
@@ -431,8 +437,7 @@ def compute_metrics(
     # The tracking keys (heading-frame velocities, yaw rate, commanded, ratios) use whole strides.
     ka, kb = stride_window(logs.get("stepping_state"), k0, len(t))
     forward, sideward = heading_frame_velocities(t, com, yaw, ka, kb)
-    # A foot is in stance when all four of its corners carry load.
-    stance = np.stack([in_contact[:, 4 * i : 4 * i + 4].all(axis=1) for i in range(2)], axis=1)
+    stance = stance_flags(in_contact)
     knees = series["knee_angles"]
     stance_knees = knees[stance]
     stance_bends = series["knee_bends"][stance]
