@@ -194,13 +194,10 @@ def _AddControlBlocks(builder: DiagramBuilder, scenario: Scenario, kin_plant: Mu
         add("command_limiter", lambda: CommandLimiter(w.command_limits, period=dt, offset=0.0))
         for message in reach_messages(w.schedule, w.command_limits):
             _LOG.warning(message)
-    # The edge probe (ours) reads the force flags only: the height flags take the floor to be z = 0.
-    probing = w.controller.terrain_probe and scenario.robot.contact_sensing == "force"
-    controller = dc.replace(w.controller, terrain_probe=probing)
     add("walking_controller", lambda: WalkingController(
-        kin_plant, controller, mass=mass, period=dt, initial_foot_poses=feet0, offset=0.0,
+        kin_plant, w.controller, mass=mass, period=dt, initial_foot_poses=feet0, offset=0.0,
         gravity=w.gravity, terrain=TerrainMap(scenario.terrain) if scenario.terrain.known else None,
-        foot_outline=foot_outlines(scenario.robot) if scenario.terrain.known or probing else ()))
+        foot_outline=foot_outlines(scenario.robot) if scenario.terrain.known else ()))
     # (With ``actual_com: measured`` the laws read the robot already: no recovery offset.)
     if w.robot == "physics" and (w.balance.enabled or (w.controller.recovery_step_on() and w.actual_com == "ik")):
         add("balance_feedback", lambda: BalanceFeedback(w.balance, period=dt, offset=0.0))

@@ -111,7 +111,7 @@ class WalkingController(LeafSystem):
     ``terrain``: a height map (an object with ``heights_at(xy)``, the heights at k x 2 points,
     e.g. `robot.terrain.TerrainMap`) when the controller is told the
     ground (the scenario's ``terrain.known``); None (default): it finds the ground with its feet.
-    ``foot_outline``: with a terrain or the edge probe (``terrain_probe``), each foot's collision-box vertices in its sole frame
+    ``foot_outline``: with a terrain, each foot's collision-box vertices in its sole frame
     (`robot.plant.foot_outlines`), which its footholds keep clear.
     """
 

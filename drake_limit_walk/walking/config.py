@@ -158,11 +158,6 @@ class WalkingControllerConfig:
     # (within FOOTHOLD_PLANE_RESIDUAL) tilted at most this much; the sole lands level on its
     # highest point. 0: level footholds only (a 3 deg ramp then has none).
     terrain_max_foothold_tilt: float = 0.0873
-    # Not told the terrain, the edge probe (ours; `walking.probe`, docs/terrain.md): a swing
-    # sole that meets the ground with one end alone pitches about it, up to
-    # terrain_max_foothold_tilt, before it lands; if its other end finds no ground, the stepping
-    # learns an edge there and crosses it with the static crossing. Needs ``touchdown: contact``.
-    terrain_probe: bool = True
     # Touchdown detection [ours; the paper preset: "clock"]. "clock": the swing ends when its
     # phase reaches 1 and the foot is stored where it was planned. "contact": an early contact
     # (phase >= touchdown_min_phase, at least touchdown_corners of the swing sole's corners in

@@ -53,12 +53,6 @@ FIELDS = (
     # oscillation has left its single support (0: none); the static crossing's COM height
     # (`walking.legs.crossing_com_height`, world [m]) and 1 once its swing may travel.
     "crossing", "hold_x", "hold_y", "crossing_rate", "crossing_block", "crossing_z", "crossing_ready",
-    # Not told the terrain, the edge probe (`walking.probe`, ours): +1 while the swing pitches its
-    # toes down about its loaded heels, -1 its heels down about its loaded toes, 2 once an edge is
-    # found and its crossing is still to start (0: none); the probe's pitch [rad]; 1 while the
-    # learned edge holds, its point (world xy [m]), its direction [rad] and its near and far
-    # levels [m] (`walking.probe.EdgeMap`).
-    "probe", "probe_pitch", "edge_set", "edge_x", "edge_y", "edge_heading", "edge_near_z", "edge_far_z",
 )
 
 

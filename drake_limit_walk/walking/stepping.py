@@ -84,7 +84,7 @@ from typing import NamedTuple
 import numpy as np
 
 from drake_limit_walk.math import com_zmp
-from drake_limit_walk.walking import input_design, probe, reanchoring
+from drake_limit_walk.walking import input_design, reanchoring
 from drake_limit_walk.walking.config import WalkingControllerConfig
 from drake_limit_walk.walking.input_design import InputDesign
 from drake_limit_walk.walking.legs import LegGeometry, crossing_com_height
@@ -236,15 +236,7 @@ class Stepping:
 
     def __init__(self, config: WalkingControllerConfig, period: float, soles: SoleGeometry,
                  terrain=None, legs: LegGeometry | None = None):
-        self.config, self.period, self.soles, self.legs = config, period, soles, legs
-        # The told map, and the one the laws read in this call (`_bind`): the told map, or the
-        # edge a probe learned (from the state), or None.
-        self.told, self.terrain = terrain, terrain
-        # Each foot's front corners, and the sole-frame x of its back and front ends (the line a
-        # probe pitches about, by the probe's sign: +1 the back end, -1 the front end).
-        self._front = [probe.front_corners(o) for o in soles.corner_offsets]
-        self._end_x = [{+1: float(o[~f, 0].mean()), -1: float(o[f, 0].mean())}
-                       for o, f in zip(soles.corner_offsets, self._front)]
+        self.config, self.period, self.soles, self.terrain, self.legs = config, period, soles, terrain, legs
         # Each foot's corners pushed out by the margin, in the sole frame (xy).
         self._foothold_points = []
         for o in soles.corner_offsets:
@@ -277,7 +269,6 @@ class Stepping:
         state, advanced once per tick by `next_state`)."""
         cfg = self.config
         x = SteppingState(x)
-        self._bind(x)
         feet = x[FEET].reshape(2, 4)
         support = int(x.support)
         swinging = x.swing > 0.5
@@ -333,8 +324,6 @@ class Stepping:
                     z = max(z, x.swing_z - speed * self.period)
             z -= x.swing_depth  # the late touchdown's search below the plan
             poses[j] = [xy[0], xy[1], z, 0.0, 0.0, yaw]
-            if abs(x.probe) == 1.0:  # an edge probe: pitched about the sole's loaded end (ours)
-                poses[j] = probe.probed_pose(poses[j], x.probe_pitch, self._end_x[j][int(x.probe)])
         weights = np.zeros(2)
         for i in range(2):
             stance = not (swinging and i == swing_foot(support))
@@ -353,7 +342,6 @@ class Stepping:
         point, heading frame (`landing_target`)."""
         cfg = self.config
         x = SteppingState(x)
-        self._bind(x)
         R, c_H, v_H, zeta, walking = d.R, d.c_H, d.v_H, d.zeta, d.walking
         _, vy, yaw_rate, _ = d.command
         v_yd = vy if walking else 0.0
@@ -608,7 +596,6 @@ class Stepping:
         plan at time t and the 8 corner contact flags."""
         cfg = self.config
         x = SteppingState(np.array(x, dtype=float))
-        self._bind(x)
         vx, vy, yaw_rate, _ = plan.command
         walking = plan.walking
         was_walking = x.walking > 0.5
@@ -630,12 +617,8 @@ class Stepping:
             info = plan.phase_info[support]
             j = swing_foot(support)
             x.swing_z = plan.feet[6 * j + 2] + x.swing_depth  # this tick's height, before the search
-            probing = abs(x.probe) == 1.0 or self._start_probe(x, plan, contact, j)
-            if probing:  # an edge probe: the swing held, its sole pitching (ours)
-                landed = self._probe_step(t, x, plan, contact, j)
-            else:
-                landed = self._detected_touchdown(x, plan, contact, j)
-            if landed is None and not probing:
+            landed = self._detected_touchdown(x, plan, contact, j)
+            if landed is None:
                 if x.standing_step > 0.5:  # the standing step: on its own clock
                     x.phase = min(x.phase + self.period / cfg.standing_step_time, 1.0)
                 else:
@@ -711,16 +694,15 @@ class Stepping:
         cfg = self.config
         sup = x[FOOT[support_foot(support)]]
         step = float((plan.R.T @ (plan.landing_estimate[:2] - sup[:2]))[0])
-        probed = x.probe == 2.0  # an edge a probe found: always a static crossing (ours)
-        if not probed and (plan.foothold_shift <= cfg.terrain_crossing_shift or step <= cfg.max_step_length):
+        if plan.foothold_shift <= cfg.terrain_crossing_shift or step <= cfg.max_step_length:
             return
         if cfg.terrain_crossing_mode == "static" and x.phase > CROSSING_GATE:
             return  # too late to wait with the foot lifted: the COM is on its way (a told swing)
-        travel = max(float(np.linalg.norm(plan.landing_estimate[:2] - x[SWING0][:2])), 1e-3)
-        x.crossing, x.probe = 1.0, 0.0
+        travel = float(np.linalg.norm(plan.landing_estimate[:2] - x[SWING0][:2]))
+        x.crossing = 1.0
         x.hold_x, x.hold_y = self._hold_point(x, support, plan.R)
         x.crossing_ready = 1.0
-        if cfg.terrain_crossing_mode != "static" and not probed:
+        if cfg.terrain_crossing_mode != "static":
             x.crossing_rate = self._crossing_rate(cfg.terrain_crossing_speed, travel)
         else:
             if self.legs is None:
@@ -731,91 +713,6 @@ class Stepping:
             level = plan.landing_level if plan.landing_level is not None else float(sup[2])
             x.crossing_z = crossing_com_height(self.legs, float(sup[2]), level, reach)
             x.crossing_ready = 0.0
-
-    def _bind(self, x: SteppingState) -> None:
-        """The map the laws read in this call: the told one, else the edge a probe learned (the
-        state's ``edge_*``, `walking.probe.EdgeMap`), else None (the ground as the feet found it)."""
-        if self.told is not None or x.edge_set < 0.5:
-            self.terrain = self.told
-        else:
-            self.terrain = probe.EdgeMap((x.edge_x, x.edge_y), x.edge_heading, x.edge_near_z, x.edge_far_z)
-
-    def _start_probe(self, x: SteppingState, plan: ControllerPlan, contact: np.ndarray, foot: int) -> bool:
-        """Not told the terrain (``terrain_probe``, ``touchdown: contact``): start an edge probe
-        (``x.probe`` +1 or -1, `walking.probe`) when one end of the swing sole alone touches and
-        its other end hangs more than PROBE_HANG below it. The swing is held where it is, and
-        the laws bring the COM to rest over the support sole and lower it as a static crossing's
-        (``x.crossing`` 1) before the sole pitches. Whether it started (ours)."""
-        cfg = self.config
-        if (self.told is not None or not cfg.terrain_probe or cfg.touchdown != "contact" or x.edge_set > 0.5
-                or x.crossing > 0.5 or x.standing_step > 0.5 or x.swing_depth > 0.0
-                or x.phase < cfg.touchdown_min_phase or cfg.terrain_crossing_mode != "static" or self.legs is None):
-            return False
-        side, hang = probe.end_contact(contact[4 * foot : 4 * foot + 4], plan.corners[4 * foot : 4 * foot + 4, 2],
-                                       self._front[foot])
-        if side == 0 or hang <= probe.PROBE_HANG:
-            return False
-        support = int(x.support)
-        sup = x[FOOT[support_foot(support)]]
-        x.probe, x.probe_pitch = float(side), 0.0
-        x.crossing, x.crossing_ready = 1.0, 0.0
-        x.hold_x, x.hold_y = self._hold_point(x, support, plan.R)
-        # (as low as a crossing to the far side of the sole, the far level the search's depth down)
-        reach = float(np.linalg.norm(plan.feet[6 * foot : 6 * foot + 2] - sup[:2])) + 2.0 * self.soles.half_length
-        x.crossing_z = crossing_com_height(self.legs, float(sup[2]), float(sup[2]) - cfg.touchdown_search_depth, reach)
-        return True
-
-    def _probe_step(self, t: float, x: SteppingState, plan: ControllerPlan, contact: np.ndarray,
-                    foot: int) -> np.ndarray | None:
-        """One tick of an edge probe: the landed pose (x, y, z, yaw) at the height found when the
-        other end of the sole touches too (a ramp: at least ``touchdown_corners`` of its corners);
-        else, once the COM is at rest and low (`_crossing_ready`), the sole pitches on, and at
-        ``terrain_max_foothold_tilt`` (or rolled over that far) it straddles an edge
-        (`_learn_edge`); None while it probes (ours)."""
-        cfg = self.config
-        if contact[4 * foot : 4 * foot + 4].sum() >= cfg.touchdown_corners:
-            x.probe = x.probe_pitch = x.crossing = 0.0
-            x.kick = 1.0  # (the walk resumes from rest, as after a crossing)
-            planned = plan.feet[6 * foot : 6 * foot + 6]
-            return np.array([planned[0], planned[1], self._found_height(contact, plan.corners, foot), planned[5]])
-        side, hang = probe.end_contact(contact[4 * foot : 4 * foot + 4], plan.corners[4 * foot : 4 * foot + 4, 2],
-                                       self._front[foot])
-        rolled = side == x.probe and hang > 2.0 * self.soles.half_length * math.sin(cfg.terrain_max_foothold_tilt)
-        if x.crossing_ready < 0.5 and not rolled:
-            x.crossing_ready = float(self._crossing_ready(t, x, plan))
-            return None
-        x.probe_pitch += x.probe * probe.PROBE_SPEED * self.period
-        if rolled or abs(x.probe_pitch) >= cfg.terrain_max_foothold_tilt:
-            self._learn_edge(t, x, plan, contact, foot)
-        return None
-
-    def _learn_edge(self, t: float, x: SteppingState, plan: ControllerPlan, contact: np.ndarray, foot: int) -> None:
-        """A probe found an edge under the swing sole (ours, `walking.probe`): store it (``edge_*``:
-        across the heading at the sole's front corner farthest along it; the near level the
-        support foot's, the far one the loaded toes' on a step up, ``touchdown_search_depth``
-        below the near one on a step down) and restart the swing from where the foot is, committed
-        to the far level, as a static crossing (``x.probe`` 2 until `_start_crossing`)."""
-        cfg = self.config
-        sup = x[FOOT[support_foot(int(x.support))]]
-        corners = plan.corners[4 * foot : 4 * foot + 4]
-        along = rot(x.heading)[:, 0]
-        front = corners[self._front[foot]]
-        point = front[int(np.argmax(front[:, :2] @ along)), :2]
-        near = float(sup[2])
-        if x.probe > 0:  # the heels loaded: a step down of unknown depth
-            far = near - cfg.touchdown_search_depth
-        else:  # the toes loaded: a step up to their height
-            far = self._found_height(contact, plan.corners, foot)
-            far = near if far is None else far
-        x.edge_set, x.edge_x, x.edge_y, x.edge_heading = 1.0, point[0], point[1], x.heading
-        x.edge_near_z, x.edge_far_z = near, far
-        planned = plan.feet[6 * foot : 6 * foot + 6]
-        x[FOOT[foot]] = [planned[0], planned[1], near, planned[5]]
-        x[SWING0] = x[TARGET] = [planned[0], planned[1], planned[5]]
-        x.phase, x.swing_depth, x.swing_z = 0.0, 0.0, planned[2]
-        x.foothold_set, x.foothold_z = 1.0, far
-        x.probe, x.probe_pitch, x.crossing = 2.0, 0.0, 0.0
-        x.t_switch = t
 
     def _crossing_rate(self, speed: float, travel: float) -> float:
         """A crossing swing's phase per tick: its foot's horizontal motion (1 - the swing's lead
@@ -854,7 +751,7 @@ class Stepping:
         cfg = self.config
         trailing = int(x.crossing_block)  # the support side of the crossing swing
         if not plan.walking:
-            x.crossing = x.crossing_block = x.edge_set = 0.0
+            x.crossing = x.crossing_block = 0.0
             return
         # The hold point moves from the support sole's to the new sole's in CROSSING_TRANSFER_TIME.
         f = swing_profile(min((t - x.t_touchdown) / CROSSING_TRANSFER_TIME, 1.0))[0]
@@ -961,7 +858,6 @@ class Stepping:
         x.swing_depth = 0.0
         if x.crossing > 2.5:  # a static crossing's trailing foot: the walk resumes (ours)
             x.crossing = x.crossing_block = 0.0
-            x.edge_set = 0.0  # (a probe's edge is crossed: the feet find the ground again)
             x.kick = 1.0
         else:
             x.crossing_block = float(support) if x.crossing > 0.5 else 0.0
