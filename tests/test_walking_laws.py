@@ -197,14 +197,14 @@ def _swinging_right(stepping, phase):
     return x
 
 
-def _tick(stepping, x, swing_contact, swing_z=0.0, t=1.0):
-    """One update with the left sole down and the right's 4 corners at height ``swing_z`` with
-    the contact flags ``swing_contact``."""
+def _tick(stepping, x, swing_contact, swing_z=0.0, t=1.0, support_contact=(1, 1, 1, 1)):
+    """One update with the left sole down (its contact flags ``support_contact``) and the
+    right's 4 corners at height ``swing_z`` with the contact flags ``swing_contact``."""
     measured = corners()
     measured[4:, 2] = swing_z
     plan = _plan(stepping, t, x, {+1: StepPhase(1.0, 0.0), -1: None}, landing=np.array([0.05, -0.042, 0.0]),
                  measured=measured)
-    contact = np.concatenate([np.ones(4, bool), np.asarray(swing_contact, bool)])
+    contact = np.concatenate([np.asarray(support_contact, bool), np.asarray(swing_contact, bool)])
     return SteppingState(stepping.next_state(t, x[:], plan, contact)), plan
 
 
@@ -225,6 +225,32 @@ def test_an_early_contact_ends_the_swing_where_it_is_at_the_height_found():
     assert _tick(stepping, x, [1, 1, 0, 0], swing_z=4e-4)[0].swing == 1.0
     clock = Stepping(WalkingControllerConfig(reanchor_time=0.0, touchdown="clock"), PERIOD, SOLES)
     assert _tick(clock, _swinging_right(clock, 0.7), [1, 1, 1, 1], swing_z=4e-4)[0].swing == 1.0
+
+
+def test_a_swing_that_carries_the_robot_lands_where_it_is():
+    """The swing sole on its two toe corners, the support sole carrying nothing (as JVRC-1's
+    force-flag walk above its reach at phase 0.98, docs/robots.md): the robot stands on the
+    swing foot, so it lands now (``touchdown_unloaded_support``, ours), though two corners are
+    fewer than touchdown_corners. At phase 0.9 the planned foot, 1.4 mm up, is on time (within
+    the 3 mm margin): it is stored as the clock would store it, at the planned height, only
+    sooner; at phase 0.7, 5.2 mm up, early: at the height found (0.4 mm). With a corner of the
+    support down, with the option off, or before touchdown_min_phase, it swings on (one tick:
+    the phase reaches 0.93)."""
+    stepping = Stepping(WalkingControllerConfig(reanchor_time=0.0), PERIOD, SOLES)
+    toes, none = [1, 1, 0, 0], (0, 0, 0, 0)
+    after, plan = _tick(stepping, _swinging_right(stepping, 0.9), toes, swing_z=2e-4, support_contact=none)
+    planned = plan.feet[6:]
+    assert planned[2] == pytest.approx(0.015 * (1 - math.cos(0.9 * 2 * math.pi)) / 2, abs=1e-12)
+    assert (after.swing, after.steps, after.touchdown_dz) == (0.0, 1.0, 0.0)
+    np.testing.assert_allclose(after[FOOT[1]], [planned[0], planned[1], 0.0, 0.0], atol=1e-12)
+    early, plan = _tick(stepping, _swinging_right(stepping, 0.7), toes, swing_z=4e-4, support_contact=none)
+    assert early.swing == 0.0 and early.touchdown_dz == pytest.approx(4e-4, abs=1e-12)
+    np.testing.assert_allclose(early[FOOT[1]], [plan.feet[6], plan.feet[7], 4e-4, 0.0], atol=1e-12)
+    assert _tick(stepping, _swinging_right(stepping, 0.9), toes, swing_z=2e-4,
+                 support_contact=(0, 0, 0, 1))[0].swing == 1.0
+    assert _tick(stepping, _swinging_right(stepping, 0.4), toes, swing_z=2e-4, support_contact=none)[0].swing == 1.0
+    off = Stepping(WalkingControllerConfig(reanchor_time=0.0, touchdown_unloaded_support=False), PERIOD, SOLES)
+    assert _tick(off, _swinging_right(off, 0.9), toes, swing_z=2e-4, support_contact=none)[0].swing == 1.0
 
 
 def test_on_time_the_foot_lands_as_planned():

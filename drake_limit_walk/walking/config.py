@@ -176,6 +176,13 @@ class WalkingControllerConfig:
     touchdown_early_margin: float = 0.003  # [m]
     touchdown_search_depth: float = 0.03  # [m]
     touchdown_search_speed: float = 0.1  # [m/s]
+    # Touchdown on a swing that carries the robot [ours, "contact" only]: a swing foot that
+    # touches (any corner, phase >= touchdown_min_phase) while no corner of the support sole does
+    # lands now, where it is: on time (planned within touchdown_early_margin of its landing
+    # height) at the planned height, as the clock would, else at the height found (docs/robots.md,
+    # "Terrain on JVRC-1": its swing at phase 0.98 carried it on two toe corners while the clock
+    # waited; stored at the toes' height, the untold 3 deg ramp of walk_slope fell at 6.18 s).
+    touchdown_unloaded_support: bool = True
     # Re-anchoring to the measured feet [ours; 0: off, the paper preset]: at every touchdown the
     # rigid motion that takes the support foot's stored pose (where the IK holds it) to its
     # measured one (from the sole corners) is applied to the stored feet, the swing, c and the

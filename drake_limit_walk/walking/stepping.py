@@ -21,8 +21,10 @@ Touchdown [ours: ``touchdown: contact``, the paper preset ``clock``]: the swing 
 (phase 1) or, detected, on contact: early when the sole meets the ground while still planned
 above it, late (the target goes on downward, a bounded search) when it has not met it at phase
 1; the foot is then stored at the height found, so the next step starts from the ground as it
-is. ``swing_horizontal_lead`` (ours, 0 by default) ends the horizontal motion before the
-vertical one, so that an early touchdown lands where the step was aimed; ``early_touchdown_lead``
+is. A swing that carries the robot (touching while the support sole does not) lands at once
+(``touchdown_unloaded_support``). ``swing_horizontal_lead`` (ours, 0 by default) ends the
+horizontal motion before the vertical one, so that an early touchdown lands where the step was
+aimed; ``early_touchdown_lead``
 (ours, 0.1) does so only on the swing after a touchdown that came early (the ground found above
 the plan), so a plan that keeps aiming below the ground lands where it aims.
 
@@ -817,15 +819,21 @@ class Stepping:
                             foot: int) -> np.ndarray | None:
         """An early touchdown (``touchdown: contact``): the swing foot's pose (x, y, z, yaw) where
         it is, at the height found, when enough of its corners touch while it is still planned
-        above its landing height; else None."""
+        above its landing height, or (``touchdown_unloaded_support``, ours) when any of them
+        touches while no corner of the support sole does: the robot stands on the swing foot
+        already (on time, at the planned height, as the clock would); else None."""
         cfg = self.config
         if cfg.touchdown != "contact" or x.phase < cfg.touchdown_min_phase or x.swing_depth > 0.0:
             return None
-        if contact[4 * foot : 4 * foot + 4].sum() < cfg.touchdown_corners:
-            return None
         planned = plan.feet[6 * foot : 6 * foot + 6]
-        if planned[2] - self.landing_z(x) <= cfg.touchdown_early_margin:
-            return None  # on time: the clock lands it
+        on_time = planned[2] - self.landing_z(x) <= cfg.touchdown_early_margin
+        if cfg.touchdown_unloaded_support and _touches(contact, foot) and not _touches(
+                contact, support_foot(int(x.support))):
+            # (on time: as the clock would land it, only sooner)
+            z = self.landing_z(x) if on_time else self._found_height(contact, plan.corners, foot)
+            return np.array([planned[0], planned[1], z, planned[5]])
+        if contact[4 * foot : 4 * foot + 4].sum() < cfg.touchdown_corners or on_time:
+            return None  # (on time: the clock lands it)
         z = self._found_height(contact, plan.corners, foot)
         return np.array([planned[0], planned[1], z, planned[5]])
 
