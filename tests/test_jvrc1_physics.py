@@ -50,9 +50,23 @@ def test_jvrc1_walks_above_its_reach_in_physics_where_the_conventional_method_fa
     assert conventional["fell"]
 
 
+def test_jvrc1_walks_above_its_reach_with_the_contact_flags_from_forces():
+    """jvrc1_walk_limit for 7 s with the contact flags from the corners' forces (which terrain
+    needs): no fall, the command followed within 15 % (measured over 10 s: 0.96, stretched 27 %
+    of stance ticks). Without the touchdown of a swing that carries the robot
+    (``touchdown_unloaded_support``, ours) it falls (measured at 5.20 s: the swing on its toes at
+    phase 0.98, the support sole unloaded, the clock waiting; docs/robots.md)."""
+    m = _run("jvrc1_walk_limit", "duration=7.0", "robot.contact_sensing=force")
+    assert not m["fell"]
+    assert m["forward_tracking_ratio"] == pytest.approx(1.0, abs=0.15)
+    off = _run("jvrc1_walk_limit", "duration=7.0", "robot.contact_sensing=force", "stop_on_fall=true",
+               "walking.controller.touchdown_unloaded_support=false")
+    assert off["fell"]
+
+
 def test_jvrc1s_backward_walk_falls_on_the_urdfs_knee_torque_and_walks_without_it():
     """jvrc1_walk_backward (vx -0.1 m/s, refz 0.80 m, the knees bent 65 deg): with the URDF's
-    100 N m effort limits it falls within 6 s (measured at 4.21 s; its ground forces ask the
+    100 N m effort limits it falls within 6 s (measured at 3.72 s; its ground forces ask the
     knee for up to 164 N m, docs/knee_torque.py); lifted (servo.motor_limits=false), 6 s with no
     fall and the command followed within 15 % (measured over 10 s: 1.00)."""
     limited = _run("jvrc1_walk_backward", "duration=6.0", "stop_on_fall=true")
