@@ -138,7 +138,7 @@ class WalkingControllerConfig:
     terrain_crossing_shift: float = 0.02
     terrain_crossing_speed: float = 0.25
     # How a told crossing holds the COM (ours; docs/terrain.md, "The static crossing"; static
-    # walks 27 of the told step map's 28 runs at 20 s, dynamic 9, none at refz 0.30):
+    # walks 26 of the told step map's 28 runs at 20 s, dynamic 9, none at refz 0.30):
     # "dynamic": the lateral law holds it over the support sole while the sagittal walk goes on;
     # the double support after the swing lasts until the capture point is over the new sole.
     # "static": the laws bring it to rest over the support sole (both axes) and lower it to
