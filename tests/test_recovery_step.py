@@ -26,14 +26,20 @@ def _first_touchdown_after(logs: dict, t0: float) -> int:
 def test_a_lateral_push_at_the_limit_is_recovered_with_the_recovery_step():
     """Without the recovery step (gain 0: the laws and the stepping on the IK's COM) the push changes
     nothing in the plan: the left foot swinging at the push keeps its landing target (y within
-    1.3 mm of 0.042 m, measured), the robot rocks on its soles' edges and falls (measured
-    5.74 s). With it (the default: lateral gain 0.75, 1 cm dead band) the same swing's target follows the
-    measured capture point (measured: 8.9 mm out at 4.42 s, then 5.0 mm in as the robot rolls
+    1.3 mm of 0.042 m, measured), the robot rocks on its soles' edges and does not settle
+    (``push_recovered`` false); without the touchdown of a swing that carries the robot too
+    (``touchdown_unloaded_support``, ours since 386a4c8) it falls (measured 5.74 s; with that
+    touchdown it stands the 7 s rocking, its swing landing 0.335 s after the push). With the
+    recovery step (the default: lateral gain 0.75, 1 cm dead band) the same swing's target follows
+    the measured capture point (measured: 8.9 mm out at 4.42 s, then 5.0 mm in as the robot rolls
     back; it lands at y = 0.038 m) and the robot settles (``push_recovered``: no fall, the tilt
     back within its margin for the last second; measured 0.72 s after the push, 1 step). 2 mm:
     under half the measured excursion, over the drift without it."""
     off = run_scenario(load_scenario("walk_forward", [*PUSH, *OFF]), progress=False)
-    assert off.metrics["fell"] and not off.metrics["push_recovered"]
+    assert not off.metrics["push_recovered"]
+    neither = run_scenario(load_scenario("walk_forward", [*PUSH, *OFF, "walking.controller.touchdown_unloaded_support=false"]),
+                           progress=False)
+    assert neither.metrics["fell"] and not neither.metrics["push_recovered"]
     recovery = run_scenario(load_scenario("walk_forward", PUSH), progress=False)  # the default
     assert recovery.metrics["push_recovered"] and not recovery.metrics["fell"]
     for run, moved in ((off, False), (recovery, True)):
