@@ -37,8 +37,8 @@ def test_a_lateral_push_at_the_limit_is_recovered_with_the_recovery_step():
     under half the measured excursion, over the drift without it."""
     off = run_scenario(load_scenario("walk_forward", [*PUSH, *OFF]), progress=False)
     assert not off.metrics["push_recovered"]
-    neither = run_scenario(load_scenario("walk_forward", [*PUSH, *OFF, "walking.controller.touchdown_unloaded_support=false"]),
-                           progress=False)
+    no_touchdown = "walking.controller.touchdown_unloaded_support=false"
+    neither = run_scenario(load_scenario("walk_forward", [*PUSH, *OFF, no_touchdown]), progress=False)
     assert neither.metrics["fell"] and not neither.metrics["push_recovered"]
     recovery = run_scenario(load_scenario("walk_forward", PUSH), progress=False)  # the default
     assert recovery.metrics["push_recovered"] and not recovery.metrics["fell"]
