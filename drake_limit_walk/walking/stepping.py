@@ -825,16 +825,17 @@ class Stepping:
         cfg = self.config
         if cfg.touchdown != "contact" or x.phase < cfg.touchdown_min_phase or x.swing_depth > 0.0:
             return None
+        carried = (cfg.touchdown_unloaded_support and _touches(contact, foot)
+                   and not _touches(contact, support_foot(int(x.support))))
+        if not carried and contact[4 * foot : 4 * foot + 4].sum() < cfg.touchdown_corners:
+            return None
         planned = plan.feet[6 * foot : 6 * foot + 6]
-        on_time = planned[2] - self.landing_z(x) <= cfg.touchdown_early_margin
-        if cfg.touchdown_unloaded_support and _touches(contact, foot) and not _touches(
-                contact, support_foot(int(x.support))):
-            # (on time: as the clock would land it, only sooner)
-            z = self.landing_z(x) if on_time else self._found_height(contact, plan.corners, foot)
-            return np.array([planned[0], planned[1], z, planned[5]])
-        if contact[4 * foot : 4 * foot + 4].sum() < cfg.touchdown_corners or on_time:
-            return None  # (on time: the clock lands it)
-        z = self._found_height(contact, plan.corners, foot)
+        z_plan = self.landing_z(x)
+        on_time = planned[2] - z_plan <= cfg.touchdown_early_margin
+        if on_time and not carried:
+            return None  # on time: the clock lands it
+        # (a carried swing on time: where the clock would store it, only sooner)
+        z = z_plan if on_time else self._found_height(contact, plan.corners, foot)
         return np.array([planned[0], planned[1], z, planned[5]])
 
     def _late_touchdown(self, x: SteppingState, plan: ControllerPlan, contact: np.ndarray, foot: int,
